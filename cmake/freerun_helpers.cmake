@@ -1,0 +1,34 @@
+# Helpers shared by every folder: warnings, the version stamp, test registration.
+
+# Warnings for every freerun target.
+function(freerun_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+endfunction()
+
+# freerun::version: a tiny library whose one source is regenerated at every build
+# from `git describe`, so each result can name the exact code that produced it.
+function(freerun_version_target)
+  set(out ${CMAKE_BINARY_DIR}/generated/version.cpp)
+  add_custom_target(freerun_version_stamp
+    COMMAND ${CMAKE_COMMAND} -DOUT=${out} -DSRC=${PROJECT_SOURCE_DIR}
+            -DPROJECT_VERSION=${PROJECT_VERSION}
+            -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
+    BYPRODUCTS ${out}
+    COMMENT "freerun version stamp")
+  add_library(freerun_version STATIC ${out})
+  add_dependencies(freerun_version freerun_version_stamp)
+  target_include_directories(freerun_version PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  add_library(freerun::version ALIAS freerun_version)
+endfunction()
+
+# freerun_add_test(NAME name SOURCES a.cpp b.cpp LIBS freerun::rom ... [LABELS l])
+# One executable per suite, discovered test by test by CTest.
+function(freerun_add_test)
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${T_NAME} PRIVATE FREERUN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  freerun_warnings(${T_NAME})
+  gtest_discover_tests(${T_NAME} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()

@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# freerun: install dependencies (Debian packages only), build, and run.
+#
+#   bash setup.sh run     install, build, run the main job (BB2 turns + zig-zag, fast model)
+#   bash setup.sh test    install, build, run the test suite (what CI runs)
+#   bash setup.sh build   install and build only
+#   bash setup.sh deps    install the Debian packages only
+#
+# Idempotent: packages already present are not reinstalled; the build is incremental.
+# Runs as root or through sudo. Environment: BUILD_DIR (default build), JOBS (default nproc).
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+cd "$here"
+mode="${1:-build}"
+build_dir="${BUILD_DIR:-build}"
+jobs="${JOBS:-$(nproc)}"
+
+# One list, used by CI and by users. OpenFOAM is optional (issue 8 backend); set
+# FREERUN_WITH_OPENFOAM=1 to install it as well.
+packages=(
+  g++ cmake make pkg-config
+  libeigen3-dev libceres-dev libsundials-dev nlohmann-json3-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libhypre-dev
+)
+if [[ "${FREERUN_WITH_OPENFOAM:-0}" == 1 ]]; then packages+=(openfoam); fi
+
+install_deps() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if ((${#missing[@]} == 0)); then
+    echo "setup: all ${#packages[@]} Debian packages present"
+    return
+  fi
+  local sudo=""
+  if [[ $(id -u) -ne 0 ]]; then
+    command -v sudo >/dev/null || { echo "setup: need root or sudo to install: ${missing[*]}" >&2; exit 1; }
+    sudo="sudo"
+  fi
+  echo "setup: installing ${missing[*]}"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+build() {
+  cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DFREERUN_BUILD_TESTS=ON -DFREERUN_BUILD_BENCH=ON
+  cmake --build "$build_dir" -j "$jobs"
+}
+
+case "$mode" in
+  deps)  install_deps ;;
+  build) install_deps; build ;;
+  run)   install_deps; build; "$build_dir/freerun" main-job ;;
+  test)  install_deps; build; ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" --timeout 900 ;;
+  *) echo "usage: bash setup.sh [deps|build|run|test]" >&2; exit 2 ;;
+esac

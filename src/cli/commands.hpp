@@ -1,0 +1,27 @@
+#pragma once
+// The `freerun` command is wired here: one file per command group, each adding its
+// subcommands to the app. Commands only parse options and call the libraries.
+//
+// Exit status: 0 success; 1 unexpected error; 2 bad input (InputError, nothing written);
+// 3 a run that failed (diverged, did not converge): message names time and state.
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+namespace freerun::cli {
+
+/// A run that failed for a physical or numerical reason (exit status 3).
+class RunFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Register a subcommand's action; errors are mapped to exit codes by main().
+void set_action(CLI::App* cmd, std::function<void()> action);
+
+void add_simulate_commands(CLI::App& app);  // simulate, sweep, check, main-job
+void add_identification_commands(CLI::App& app);  // captive --model rom, identify
+void add_cfd_commands(CLI::App& app);       // mesh, cfd ...
+
+}  // namespace freerun::cli
