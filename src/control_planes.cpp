@@ -6,14 +6,14 @@
 
 namespace freerun {
 
-std::vector<double> ControlPlanes::mix(const EffectiveAngles& e) const {
-  std::vector<double> out(planes.size());
+PlaneAngles ControlPlanes::mix(const EffectiveAngles& e) const {
+  PlaneAngles out(planes.size());
   for (std::size_t i = 0; i < planes.size(); ++i)
     out[i] = planes[i].a_r * e.delta_r + planes[i].a_s * e.delta_s + planes[i].a_b * e.delta_b;
   return out;
 }
 
-EffectiveAngles ControlPlanes::unmix(const std::vector<double>& a) const {
+EffectiveAngles ControlPlanes::unmix(const PlaneAngles& a) const {
   double nr = 0, dr = 0, ns = 0, ds = 0, nb = 0, db = 0;
   for (std::size_t i = 0; i < planes.size(); ++i) {
     const auto& p = planes[i];
@@ -27,7 +27,7 @@ EffectiveAngles ControlPlanes::unmix(const std::vector<double>& a) const {
   return {dr > 0 ? nr / dr : 0.0, ds > 0 ? ns / ds : 0.0, db > 0 ? nb / db : 0.0};
 }
 
-std::vector<double> ControlPlanes::limited_commands(const EffectiveAngles& e) const {
+PlaneAngles ControlPlanes::limited_commands(const EffectiveAngles& e) const {
   auto out = mix(e);
   for (std::size_t i = 0; i < out.size(); ++i)
     out[i] = std::clamp(out[i], -planes[i].angle_limit, planes[i].angle_limit);

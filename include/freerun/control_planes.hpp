@@ -27,6 +27,7 @@
 // Actuators: each plane follows its command through a first-order servo with time
 // constant tau, saturated in rate:  delta_dot = clamp((delta_c - delta)/tau, -rate, rate),
 // and the command is clamped to the angle limit.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,23 @@ struct EffectiveAngles {
   double delta_r = 0.0;  ///< effective rudder
   double delta_s = 0.0;  ///< effective sternplane
   double delta_b = 0.0;  ///< effective sail (bow) plane
+};
+
+/// Plane angles (rad) of up to max_planes planes: a fixed-capacity array, so that the
+/// simulators' right-hand sides never allocate.
+constexpr std::size_t max_planes = 8;
+struct PlaneAngles {
+  std::array<double, max_planes> a{};
+  std::size_t n = 0;
+  PlaneAngles() = default;
+  explicit PlaneAngles(std::size_t count, double value = 0.0) : n(count) { a.fill(value); }
+  std::size_t size() const { return n; }
+  double& operator[](std::size_t i) { return a[i]; }
+  double operator[](std::size_t i) const { return a[i]; }
+  double* data() { return a.data(); }
+  const double* data() const { return a.data(); }
+  const double* begin() const { return a.data(); }
+  const double* end() const { return a.data() + n; }
 };
 
 struct ControlPlane {
@@ -63,11 +81,11 @@ struct ControlPlanes {
 
   std::size_t size() const { return planes.size(); }
   /// Plane angles for the effective angles (not limited).
-  std::vector<double> mix(const EffectiveAngles& e) const;
+  PlaneAngles mix(const EffectiveAngles& e) const;
   /// Effective angles from plane angles (least-squares inverse).
-  EffectiveAngles unmix(const std::vector<double>& plane_angles) const;
+  EffectiveAngles unmix(const PlaneAngles& plane_angles) const;
   /// Plane commands clamped to each plane's angle limit.
-  std::vector<double> limited_commands(const EffectiveAngles& e) const;
+  PlaneAngles limited_commands(const EffectiveAngles& e) const;
   /// Servo rates for each plane, limited in rate.
   void actuator_rates(const double* commanded, const double* actual, double* rates) const;
   /// Largest |delta_r| that mixing can give with every plane inside its limit when

@@ -1,5 +1,267 @@
+// `freerun simulate`, `freerun sweep`, `freerun check`, `freerun terms`.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iomanip>
+#include <sstream>
+
 #include "cli/commands.hpp"
+#include "freerun/coefficients.hpp"
+#include "freerun/hydrodynamic_terms.hpp"
+#include "freerun/json_input.hpp"
+#include "freerun/manoeuvre.hpp"
+#include "freerun/metrics.hpp"
+#include "freerun/trajectory.hpp"
+#include "freerun/vehicle.hpp"
+#include "freerun/version.hpp"
+#include "rom/simulator.hpp"
+#include "rom/sweep.hpp"
 
 namespace freerun::cli {
-void add_simulate_commands(CLI::App&) {}
+namespace {
+
+struct RomOptions {
+  std::string integrator = "cvode-bdf";
+  double rtol = 1e-8;
+  double atol = 1e-10;
+  double rk4_step = 1e-3;
+  std::string attitude = "quaternion";
+  rom::SimulationSettings settings() const {
+    rom::SimulationSettings s;
+    s.integrator.method = integrator;
+    s.integrator.rtol = rtol;
+    s.integrator.atol = atol;
+    s.integrator.rk4_step = rk4_step;
+    s.attitude = attitude == "euler" ? rom::Attitude::euler : rom::Attitude::quaternion;
+    return s;
+  }
+};
+
+void add_rom_options(CLI::App* cmd, RomOptions& o) {
+  cmd->add_option("--integrator", o.integrator, "cvode-bdf, cvode-adams or rk4")
+      ->check(CLI::IsMember({"cvode-bdf", "cvode-adams", "rk4"}))
+      ->capture_default_str();
+  cmd->add_option("--rtol", o.rtol, "relative tolerance (CVODE)")->capture_default_str();
+  cmd->add_option("--atol", o.atol, "absolute tolerance (CVODE)")->capture_default_str();
+  cmd->add_option("--rk4-step", o.rk4_step, "step of the RK4 reference integrator, s")->capture_default_str();
+  cmd->add_option("--attitude", o.attitude, "attitude integration: quaternion or euler")
+      ->check(CLI::IsMember({"quaternion", "euler"}))
+      ->capture_default_str();
+}
+
+CoefficientSet coefficients_for(const Vehicle& v, const std::string& option) {
+  const std::string path = option.empty() ? v.coefficients_file : option;
+  if (path.empty())
+    throw InputError(v.file, "/coefficients",
+                     "a coefficient file (in the vehicle file or with --coefficients)", "none");
+  CoefficientSet c = load_coefficients(path);
+  if (std::abs(c.reference_length - v.reference_length) > 1e-9 * v.reference_length)
+    throw InputError(path, "/reference_length_m",
+                     "the reference length of " + v.file + " (" + format_number(v.reference_length) + " m)",
+                     format_number(c.reference_length) + " m");
+  c.provenance["file"] = path;
+  return c;
+}
+
+void write_run(const std::string& dir, const rom::SimulationResult& r, const CoefficientSet& c) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir);
+  write_trajectory_csv(dir + "/trajectory.csv", r.trajectory);
+  nlohmann::json side = r.trajectory.metadata;
+  side["coefficients"]["file"] = c.provenance.value("file", "");
+  side["columns"] = trajectory_columns(r.trajectory.plane_names);
+  nlohmann::json ev = nlohmann::json::array();
+  for (const auto& e : r.trajectory.events)
+    ev.push_back({{"t_s", e.t}, {"kind", e.kind}, {"x_m", e.state.p_N.x()}, {"y_m", e.state.p_N.y()},
+                  {"z_m", e.state.p_N.z()}, {"psi_deg", to_deg(e.state.euler.psi)},
+                  {"theta_deg", to_deg(e.state.euler.theta)}});
+  side["events"] = ev;
+  side["integrator_steps"] = r.summary.steps;
+  side["rhs_evaluations"] = r.summary.rhs_evaluations;
+  write_json_atomic(dir + "/trajectory.json", side);
+  nlohmann::json m = r.metrics;
+  m["freerun_version"] = version();
+  m["manoeuvre"] = r.trajectory.metadata["manoeuvre"].value("name", "");
+  m["vehicle"] = r.trajectory.metadata["vehicle"].value("name", "");
+  write_json_atomic(dir + "/metrics.json", m);
+}
+
+void simulate_action(const std::string& vehicle_file, const std::vector<std::string>& manoeuvre_files,
+                     const std::string& coeff_file, const std::string& out_dir, const RomOptions& o) {
+  // read and check everything before any run
+  const Vehicle v = load_vehicle(vehicle_file);
+  const CoefficientSet c = coefficients_for(v, coeff_file);
+  std::vector<Manoeuvre> ms;
+  Diagnostics diag;
+  for (const auto& f : manoeuvre_files) {
+    try {
+      ms.push_back(load_manoeuvre(f));
+      check_manoeuvre_against_vehicle(ms.back(), v, diag);
+    } catch (const InputError& e) {
+      for (const auto& d : e.diagnostics()) diag.add(d);
+    }
+  }
+  diag.throw_if_any();
+  const auto s = o.settings();
+  std::string err;
+  if (!s.IsValid(&err)) throw InputError("", "--integrator", "valid integrator settings", err);
+  std::vector<rom::SimulationResult> results = rom::run_parallel(v, c, ms, s, 0);
+  for (std::size_t i = 0; i < results.size(); ++i)
+    if (results[i].summary.status != rom::RunStatus::completed)
+      throw RunFailure(ms[i].name + " (" + ms[i].file + "): " + results[i].summary.message +
+                       "; no output written");
+  std::vector<std::string> names;
+  std::vector<nlohmann::json> metrics;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    names.push_back(ms[i].name);
+    metrics.push_back(results[i].metrics);
+    if (!out_dir.empty())
+      write_run(results.size() == 1 ? out_dir : out_dir + "/" + ms[i].name, results[i], c);
+  }
+  std::cout << v.name << ", coefficients " << c.provenance.value("file", "") << "\n"
+            << "freerun " << version() << ", fast model (" << o.integrator << ")\n\n"
+            << metrics_table(names, metrics);
+  if (!out_dir.empty()) std::cout << "\nwritten to " << out_dir << "\n";
+}
+
+void sweep_action(const std::string& file, const std::string& out_dir, unsigned threads,
+                  const RomOptions& o) {
+  const auto def = rom::load_sweep(file);
+  const Vehicle v = load_vehicle(def.vehicle_file);
+  const CoefficientSet c = coefficients_for(v, def.coefficients_file);
+  std::vector<std::vector<double>> values;
+  const auto cases = rom::sweep_cases(def, &values);
+  Diagnostics diag;
+  for (const auto& m : cases) check_manoeuvre_against_vehicle(m, v, diag);
+  diag.throw_if_any();
+  const auto results = rom::run_parallel(v, c, cases, o.settings(), threads);
+  std::vector<std::string> keys;
+  for (const auto& r : results)
+    for (auto it = r.metrics.begin(); it != r.metrics.end(); ++it)
+      if ((it->is_number() || it->is_null()) && std::find(keys.begin(), keys.end(), it.key()) == keys.end())
+        keys.push_back(it.key());
+  std::ostringstream csv;
+  csv.precision(10);
+  for (const auto& p : def.parameters) csv << p.pointer << ",";
+  csv << "status";
+  for (const auto& k : keys) csv << "," << k;
+  csv << "\n";
+  std::vector<std::string> names;
+  std::vector<nlohmann::json> ms;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    for (double x : values[i]) csv << x << ",";
+    const bool ok = results[i].summary.status == rom::RunStatus::completed;
+    csv << (ok ? "completed" : "failed");
+    for (const auto& k : keys) {
+      csv << ",";
+      if (ok && results[i].metrics.contains(k) && results[i].metrics[k].is_number())
+        csv << results[i].metrics[k].get<double>();
+    }
+    csv << "\n";
+    names.push_back(cases[i].name);
+    ms.push_back(ok ? results[i].metrics : nlohmann::json{{"failed", results[i].summary.message}});
+  }
+  std::cout << metrics_table(names, ms);
+  if (!out_dir.empty()) {
+    write_text_atomic(out_dir + "/sweep.csv", csv.str());
+    nlohmann::json side = {{"freerun_version", version()}, {"sweep", file},
+                           {"vehicle", v.resolved}, {"coefficients", c.provenance.value("file", "")},
+                           {"base_manoeuvre", def.base_manoeuvre}, {"settings", rom::to_json(o.settings())}};
+    for (const auto& p : def.parameters) side["parameters"][p.pointer] = p.values;
+    write_json_atomic(out_dir + "/sweep.json", side);
+    std::cout << "\nwritten to " << out_dir << "/sweep.csv\n";
+  }
+}
+
+void check_action(const std::vector<std::string>& files) {
+  Diagnostics all;
+  for (const auto& f : files) {
+    try {
+      const auto j = load_json_file(f);
+      const std::string tag = j.is_object() ? j.value("freerun", std::string()) : std::string();
+      Diagnostics d;
+      if (tag == "vehicle") {
+        const Vehicle v = parse_vehicle(j, f, d);
+        if (d.empty() && !v.coefficients_file.empty()) {
+          try {
+            load_coefficients(v.coefficients_file);
+          } catch (const InputError& e) {
+            for (const auto& x : e.diagnostics()) d.add(x);
+          }
+        }
+      } else if (tag == "manoeuvre") {
+        parse_manoeuvre(j, f, d);
+      } else if (tag == "coefficients") {
+        parse_coefficients(j, f, d);
+      } else if (tag == "sweep") {
+        rom::load_sweep(f);
+      } else {
+        d.add(f, "/freerun", "a file type: \"vehicle\", \"manoeuvre\", \"coefficients\" or \"sweep\"",
+              tag.empty() ? "no 'freerun' key" : "\"" + tag + "\"");
+      }
+      if (d.empty()) std::cout << "ok      " << f << " (" << tag << ")\n";
+      else std::cout << "errors  " << f << " (" << d.size() << ")\n";
+      all.append(d);
+    } catch (const InputError& e) {
+      std::cout << "errors  " << f << "\n";
+      for (const auto& x : e.diagnostics()) all.add(x);
+    }
+  }
+  all.throw_if_any();
+}
+
+void terms_action(bool markdown) {
+  const auto t = hydrodynamic_terms();
+  if (markdown) std::cout << "| term | axis | L power | regressor | origin |\n|---|---|---|---|---|\n";
+  for (const auto& x : t) {
+    if (markdown)
+      std::cout << "| " << x.name << " | " << axis_names[static_cast<int>(x.axis)] << " | " << x.L_power
+                << " | " << x.regressor_text() << " | " << x.origin << " |\n";
+    else
+      std::cout << std::left << std::setw(11) << x.name << axis_names[static_cast<int>(x.axis)] << "  (rho/2) L^"
+                << x.L_power << "  " << x.regressor_text() << "\n";
+  }
+}
+
+}  // namespace
+
+void add_simulate_commands(CLI::App& app) {
+  {
+    auto* cmd = app.add_subcommand("simulate", "Run manoeuvres with the fast coefficient model");
+    static std::string vehicle, coeff, out;
+    static std::vector<std::string> manoeuvres;
+    static RomOptions opt;
+    cmd->add_option("vehicle", vehicle, "vehicle JSON")->required()->check(CLI::ExistingFile);
+    cmd->add_option("manoeuvres", manoeuvres, "manoeuvre JSON files")->required()->check(CLI::ExistingFile);
+    cmd->add_option("--coefficients", coeff, "coefficient file (default: the vehicle's)");
+    cmd->add_option("-o,--output", out,
+                    "output directory: trajectory.csv, trajectory.json, metrics.json (one subfolder per manoeuvre when several)");
+    add_rom_options(cmd, opt);
+    set_action(cmd, [] { simulate_action(vehicle, manoeuvres, coeff, out, opt); });
+  }
+  {
+    auto* cmd = app.add_subcommand("sweep", "Run a grid of manoeuvre parameters in parallel");
+    static std::string file, out;
+    static unsigned threads = 0;
+    static RomOptions opt;
+    cmd->add_option("sweep", file, "sweep JSON")->required()->check(CLI::ExistingFile);
+    cmd->add_option("-o,--output", out, "output directory for sweep.csv and sweep.json");
+    cmd->add_option("-j,--threads", threads, "threads (0: all cores)")->capture_default_str();
+    add_rom_options(cmd, opt);
+    set_action(cmd, [] { sweep_action(file, out, threads, opt); });
+  }
+  {
+    auto* cmd = app.add_subcommand("check", "Validate case files; report every error at once");
+    static std::vector<std::string> files;
+    cmd->add_option("files", files, "case files")->required();
+    set_action(cmd, [] { check_action(files); });
+  }
+  {
+    auto* cmd = app.add_subcommand("terms", "List the hydrodynamic term table");
+    static bool md = false;
+    cmd->add_flag("--markdown", md, "as a markdown table");
+    set_action(cmd, [] { terms_action(md); });
+  }
+}
+
 }  // namespace freerun::cli

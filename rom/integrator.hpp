@@ -1,0 +1,60 @@
+#pragma once
+// ODE integration behind one small interface (MFEM's ODESolver idea): SUNDIALS CVODE
+// (Hindmarsh et al. 2005; BDF with a dense direct solver, or Adams-Moulton with
+// fixed-point iteration) is the production integrator, with its root finding locating
+// events to round-off; a classical fixed-step RK4 with Hermite-interpolated root location
+// is the reference implementation the tests compare against.
+//
+// Events: root functions g_i(t, y) that cross zero upwards. advance() stops at the first
+// root (or at t_out); after the caller changes the equations at an event it calls
+// restart() at the same time and state.
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace freerun::rom {
+
+class OdeSystem {
+ public:
+  virtual ~OdeSystem() = default;
+  virtual std::size_t size() const = 0;
+  virtual void rhs(double t, const double* y, double* ydot) = 0;
+  virtual std::size_t root_count() const { return 0; }
+  virtual void roots(double t, const double* y, double* g) { (void)t, (void)y, (void)g; }
+};
+
+struct IntegratorSettings {
+  std::string method = "cvode-bdf";  ///< "cvode-bdf", "cvode-adams", "rk4"
+  double rtol = 1e-8;
+  double atol = 1e-10;
+  double rk4_step = 1e-3;            ///< s, rk4 only
+  double max_step = 0.0;             ///< s, 0: no limit (cvode)
+  long max_steps = 1000000;
+  bool IsValid(std::string* error) const;
+};
+
+enum class AdvanceStatus { reached, root, failure };
+
+struct AdvanceResult {
+  AdvanceStatus status = AdvanceStatus::reached;
+  double t = 0.0;
+  std::vector<int> roots;  ///< per root function: 1 if it crossed at t
+  std::string message;     ///< on failure
+};
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  /// Start (or restart after a discontinuity) at t0, y0.
+  virtual void restart(double t0, const double* y0) = 0;
+  /// Integrate towards t_out; y receives the state at the returned time.
+  virtual AdvanceResult advance(double t_out, double* y) = 0;
+  virtual long steps() const = 0;
+  virtual long rhs_evaluations() const = 0;
+  virtual std::string name() const = 0;
+};
+
+/// "cvode-bdf", "cvode-adams" or "rk4"; throws std::invalid_argument for another name.
+std::unique_ptr<Integrator> make_integrator(OdeSystem& system, const IntegratorSettings& s);
+
+}  // namespace freerun::rom
