@@ -1,11 +1,13 @@
 // SUNDIALS CVODE(S) 6.x behind the Integrator interface.
 #include <cvodes/cvodes.h>
+#include <cvodes/cvodes_diag.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -35,7 +37,7 @@ class CvodeIntegrator final : public Integrator {
     if (SUNContext_Create(nullptr, &ctx_) != 0) throw std::runtime_error("SUNContext_Create failed");
     y_ = N_VNew_Serial(static_cast<sunindextype>(sys.size()), ctx_);
     N_VConst(0.0, y_);
-    bdf_ = s.method == "cvode-bdf";
+    bdf_ = s.method == "cvode-bdf" || s.method == "cvode-diag";
     mem_ = CVodeCreate(bdf_ ? CV_BDF : CV_ADAMS, ctx_);
     if (!mem_) throw std::runtime_error("CVodeCreate failed");
     check(CVodeInit(mem_, cvode_rhs, 0.0, y_), "CVodeInit");
@@ -43,7 +45,9 @@ class CvodeIntegrator final : public Integrator {
     check(CVodeSStolerances(mem_, s.rtol, s.atol), "CVodeSStolerances");
     check(CVodeSetMaxNumSteps(mem_, s.max_steps), "CVodeSetMaxNumSteps");
     if (s.max_step > 0) check(CVodeSetMaxStep(mem_, s.max_step), "CVodeSetMaxStep");
-    if (bdf_) {
+    if (s.method == "cvode-diag") {
+      check(CVDiag(mem_), "CVDiag");
+    } else if (bdf_) {
       A_ = SUNDenseMatrix(sys.size(), sys.size(), ctx_);
       LS_ = SUNLinSol_Dense(y_, A_, ctx_);
       check(CVodeSetLinearSolver(mem_, LS_, A_), "CVodeSetLinearSolver");
@@ -59,6 +63,7 @@ class CvodeIntegrator final : public Integrator {
     }
   }
   ~CvodeIntegrator() override {
+    if (std::getenv("FREERUN_CVODE_STATS")) CVodePrintAllStats(mem_, stderr, SUN_OUTPUTFORMAT_TABLE);
     CVodeFree(&mem_);
     if (LS_) SUNLinSolFree(LS_);
     if (A_) SUNMatDestroy(A_);
@@ -68,6 +73,11 @@ class CvodeIntegrator final : public Integrator {
   }
 
   void restart(double t0, const double* y0) override {
+    long n = 0, f = 0;
+    CVodeGetNumSteps(mem_, &n);
+    CVodeGetNumRhsEvals(mem_, &f);
+    steps_before_ += n;
+    rhs_before_ += f;
     std::memcpy(N_VGetArrayPointer(y_), y0, sys_.size() * sizeof(double));
     check(CVodeReInit(mem_, t0, y_), "CVodeReInit");
     t_ = t0;
@@ -76,7 +86,6 @@ class CvodeIntegrator final : public Integrator {
   AdvanceResult advance(double t_out, double* y) override {
     AdvanceResult r;
     double t = t_;
-    check(CVodeSetStopTime(mem_, t_out), "CVodeSetStopTime");
     const int flag = CVode(mem_, t_out, y_, &t, CV_NORMAL);
     r.t = t;
     std::memcpy(y, N_VGetArrayPointer(y_), sys_.size() * sizeof(double));
@@ -102,7 +111,7 @@ class CvodeIntegrator final : public Integrator {
   long rhs_evaluations() const override {
     long n = 0;
     CVodeGetNumRhsEvals(mem_, &n);
-    return n;
+    return n + rhs_before_;
   }
   std::string name() const override { return s_.method; }
 
@@ -120,7 +129,7 @@ class CvodeIntegrator final : public Integrator {
   SUNNonlinearSolver NLS_ = nullptr;
   bool bdf_ = true;
   double t_ = 0.0;
-  long steps_before_ = 0;
+  long steps_before_ = 0, rhs_before_ = 0;
 };
 
 class Rk4Integrator final : public Integrator {
@@ -227,8 +236,8 @@ bool IntegratorSettings::IsValid(std::string* error) const {
     if (error) *error = m;
     return false;
   };
-  if (method != "cvode-bdf" && method != "cvode-adams" && method != "rk4")
-    return fail("integrator method must be cvode-bdf, cvode-adams or rk4, not '" + method + "'");
+  if (method != "cvode-bdf" && method != "cvode-diag" && method != "cvode-adams" && method != "rk4")
+    return fail("integrator method must be cvode-bdf, cvode-diag, cvode-adams or rk4, not '" + method + "'");
   if (!(rtol > 0 && atol > 0)) return fail("tolerances must be positive");
   if (method == "rk4" && !(rk4_step > 0)) return fail("rk4 step must be positive");
   return true;

@@ -221,9 +221,11 @@ SimulationResult simulate(const Vehicle& v, const CoefficientSet& c, const Manoe
       }
       t = r.t;
       if (r.status == AdvanceStatus::root) {
+        bool restart = false;
         for (int i = 0; i < manoeuvre_event_count; ++i) {
           if (!r.roots[i]) continue;
           const auto ev = static_cast<ManoeuvreEvent>(i);
+          restart = restart || ManoeuvreLogic::changes_dynamics(ev);
           ode.phase = logic.on_event(ev, s, ode.phase);
           TrajectoryEvent te;
           te.t = t;
@@ -231,7 +233,9 @@ SimulationResult simulate(const Vehicle& v, const CoefficientSet& c, const Manoe
           te.state = record(s);
           tr.events.push_back(te);
         }
-        integ->restart(t, y.data());
+        // a new command is a discontinuity: restart the integrator there; a recorded mark
+        // only moves its root function, which CVODE re-evaluates after a root return
+        if (restart) integ->restart(t, y.data());
         if (t >= t_out - 1e-12) break;
         continue;
       }

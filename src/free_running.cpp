@@ -180,9 +180,11 @@ PropulsionModel resolve_propulsion(const Vehicle& v, const Manoeuvre& m,
   }
   if (m.propulsion.mode == PropulsionMode::rpm_for_speed) {
     if (!(n_sp > 0))
-      throw std::runtime_error("no propeller speed self-propels " + v.name + " at " +
-                               format_number(m.initial_speed) + " m/s (resistance " +
-                               format_number(resistance ? resistance(m.initial_speed) : 0.0) + " N)");
+      throw InputError(m.file, "/propulsion/mode",
+                       "a speed at which the propeller of " + v.name + " can balance the resistance",
+                       "no rpm self-propels at " + format_number(m.initial_speed) + " m/s (resistance " +
+                           format_number(resistance ? resistance(m.initial_speed) : 0.0) +
+                           " N from the coefficients)");
     p.rps = n_sp;
     p.setting.mode = PropulsionMode::fixed_rpm;
     p.setting.rps = n_sp;

@@ -134,21 +134,20 @@ constexpr BTerm kq_terms[] = {
     {-0.000465900, 0, 6, 2, 2},  {0.0000554194, 1, 6, 2, 2},
 };
 
-template <std::size_t N>
-double b_series(const BTerm (&terms)[N], double J, double PD, double AE, double Z) {
-  double s = 0.0;
-  for (const auto& c : terms)
-    s += c.C * std::pow(J, c.s) * std::pow(PD, c.t) * std::pow(AE, c.u) * std::pow(Z, c.v);
-  return s;
-}
 }  // namespace
 
 WageningenBCurves::WageningenBCurves(int blades, double pitch_ratio, double area_ratio,
                                      std::optional<double> reynolds)
-    : Z_(blades), PD_(pitch_ratio), AE_(area_ratio), Re_(reynolds) {}
+    : Z_(blades), PD_(pitch_ratio), AE_(area_ratio), Re_(reynolds) {
+  // every term is C J^s (...): fold the series into cubics in J once
+  for (const auto& c : kt_terms)
+    kt_[c.s] += c.C * std::pow(PD_, c.t) * std::pow(AE_, c.u) * std::pow(double(Z_), c.v);
+  for (const auto& c : kq_terms)
+    kq_[c.s] += c.C * std::pow(PD_, c.t) * std::pow(AE_, c.u) * std::pow(double(Z_), c.v);
+}
 
 double WageningenBCurves::KT(double J) const {
-  double kt = b_series(kt_terms, J, PD_, AE_, Z_);
+  double kt = kt_[0] + J * (kt_[1] + J * (kt_[2] + J * kt_[3]));
   if (Re_ && *Re_ > 2e6) {
     const double L = std::log10(*Re_) - 0.301, A = AE_, P = PD_, Z = Z_;
     kt += 0.000353485 - 0.00333758 * A * J * J - 0.00478125 * A * P * J +
@@ -160,7 +159,7 @@ double WageningenBCurves::KT(double J) const {
 }
 
 double WageningenBCurves::KQ(double J) const {
-  double kq = b_series(kq_terms, J, PD_, AE_, Z_);
+  double kq = kq_[0] + J * (kq_[1] + J * (kq_[2] + J * kq_[3]));
   if (Re_ && *Re_ > 2e6) {
     const double L = std::log10(*Re_) - 0.301, A = AE_, P = PD_, Z = Z_;
     kq += -0.000591412 + 0.00696898 * P - 0.0000666654 * Z * std::pow(P, 6) + 0.0160818 * A * A -

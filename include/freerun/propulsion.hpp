@@ -14,6 +14,7 @@
 // Wageningen B-series polynomials (Oosterveld & van Oossanen 1975, coefficients as
 // tabulated by Bernitsas, Ray & Kinley 1981; shared/data/reference.md section 5.2),
 // valid for Re(0.75R) = 2e6, optionally with the Reynolds-number correction.
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -63,6 +64,7 @@ class WageningenBCurves final : public PropellerCurves {
   int Z_;
   double PD_, AE_;
   std::optional<double> Re_;
+  std::array<double, 4> kt_{}, kq_{};  ///< the series folded into cubics in J
 };
 
 /// Monotone cubic Hermite slopes (Fritsch-Carlson) for a table.

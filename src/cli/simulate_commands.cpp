@@ -95,7 +95,7 @@ void simulate_action(const std::string& vehicle_file, const std::vector<std::str
   Diagnostics diag;
   for (const auto& f : manoeuvre_files) {
     try {
-      ms.push_back(load_manoeuvre(f));
+      ms.push_back(parse_manoeuvre(load_json_file(f), f, diag));
       check_manoeuvre_against_vehicle(ms.back(), v, diag);
     } catch (const InputError& e) {
       for (const auto& d : e.diagnostics()) diag.add(d);

@@ -157,7 +157,10 @@ TEST(Simulator, AutopilotGainSignsAreWhatMakesTheLoopsStable) {
 TEST(Simulator, SymmetricVehicleGivesMirrorImageTurns) {
   json p = bb2_turn(25, "port", 120), s = bb2_turn(25, "starboard", 120);
   for (json* j : {&p, &s}) (*j)["propulsion"] = {{"mode", "thrust"}, {"thrust_N", 20.0}};
-  const auto a = simulate(bb2(), bb2c(), manoeuvre(p)), b = simulate(bb2(), bb2c(), manoeuvre(s));
+  SimulationSettings tight;
+  tight.integrator.rtol = 1e-11;
+  tight.integrator.atol = 1e-13;
+  const auto a = simulate(bb2(), bb2c(), manoeuvre(p), tight), b = simulate(bb2(), bb2c(), manoeuvre(s), tight);
   double worst = 0;
   for (std::size_t i = 0; i < a.trajectory.samples.size(); ++i) {
     const auto &x = a.trajectory.samples[i], &y = b.trajectory.samples[i];

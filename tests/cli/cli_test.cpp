@@ -1,0 +1,126 @@
+// The freerun command end to end: a run writes its trajectory, sidecar and metrics with
+// the version; bad input exits 2 naming file and key and writes nothing; a diverging run
+// exits 3 naming time and state and writes nothing.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "freerun/json_input.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+struct Result {
+  int status;
+  std::string output;
+};
+Result run(const std::string& args) {
+  const std::string cmd = std::string(FREERUN_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int rc = pclose(p);
+  return {WEXITSTATUS(rc), out};
+}
+std::string src(const std::string& p) { return std::string(FREERUN_SOURCE_DIR) + "/" + p; }
+fs::path fresh_dir(const std::string& name) {
+  fs::path d = fs::path(testing::TempDir()) / name;
+  fs::remove_all(d);
+  return d;
+}
+}  // namespace
+
+TEST(Cli, SimulateWritesTrajectorySidecarAndMetrics) {
+  const auto out = fresh_dir("sim");
+  const auto r = run("simulate " + src("cases/bb2/vehicle.json") + " " +
+                     src("cases/bb2/manoeuvres/turn-port-20.json") + " -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("tactical_diameter_L"), std::string::npos);
+  ASSERT_TRUE(fs::exists(out / "trajectory.csv"));
+  std::ifstream csv(out / "trajectory.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("t_s,x_m,y_m,z_m,phi_deg,theta_deg,psi_deg,u_mps", 0), 0u);
+  const auto side = freerun::load_json_file((out / "trajectory.json").string());
+  EXPECT_TRUE(side.contains("freerun_version"));
+  EXPECT_EQ(side["vehicle"]["mass_kg"].get<double>(), 703.976);
+  const auto m = freerun::load_json_file((out / "metrics.json").string());
+  for (const char* k : {"advance_L", "transfer_L", "tactical_diameter_L", "turning_radius_L"})
+    EXPECT_TRUE(m[k].is_number()) << k;
+  // the same case and version give the same numbers
+  const auto out2 = fresh_dir("sim2");
+  run("simulate " + src("cases/bb2/vehicle.json") + " " + src("cases/bb2/manoeuvres/turn-port-20.json") +
+      " -o " + out2.string());
+  std::ifstream a(out / "trajectory.csv"), b(out2 / "trajectory.csv");
+  std::stringstream sa, sb;
+  sa << a.rdbuf();
+  sb << b.rdbuf();
+  EXPECT_EQ(sa.str(), sb.str());
+}
+
+TEST(Cli, BadInputExitsTwoNamesTheKeyAndWritesNothing) {
+  const auto dir = fresh_dir("bad");
+  fs::create_directories(dir);
+  auto j = freerun::load_json_file(src("cases/bb2/manoeuvres/turn-port-20.json"));
+  j["turning_circle"]["rudder_deg"] = 40.0;
+  j["initial"]["depht_m"] = 3.0;
+  std::ofstream(dir / "m.json") << j.dump();
+  const auto out = dir / "out";
+  const auto r = run("simulate " + src("cases/bb2/vehicle.json") + " " + (dir / "m.json").string() +
+                     " -o " + out.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("/turning_circle/rudder_deg"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("/initial/depht_m"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("m.json"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, CheckReportsEveryErrorOfEveryFile) {
+  const auto dir = fresh_dir("check");
+  fs::create_directories(dir);
+  auto v = freerun::load_json_file(src("cases/bb2/vehicle.json"));
+  v["mass_kg"] = 0.0;
+  v["inertia"]["Izz_kgm2"] = -1.0;
+  std::ofstream(dir / "v.json") << v.dump();
+  std::ofstream(dir / "m.json") << R"({"freerun": "manoeuvre", "name": 3})";
+  const auto r = run("check " + (dir / "v.json").string() + " " + (dir / "m.json").string() + " " +
+                     src("cases/bb2/manoeuvres/zigzag-20-20.json"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("/mass_kg"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("/inertia"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("/name"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("/type"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("ok      " + src("cases/bb2/manoeuvres/zigzag-20-20.json")), std::string::npos);
+}
+
+TEST(Cli, DivergingRunExitsThreeNamesTimeAndStateAndWritesNothing) {
+  const auto dir = fresh_dir("diverge");
+  fs::create_directories(dir);
+  auto c = freerun::load_json_file(src("cases/bb2/coefficients-provisional.json"));
+  c["terms"]["Xuabsu"]["value"] = 0.05;  // thrust-like "drag": the speed runs away
+  std::ofstream(dir / "c.json") << c.dump();
+  auto m = freerun::load_json_file(src("cases/bb2/manoeuvres/straight-1_19.json"));
+  m["propulsion"] = {{"mode", "fixed_rpm"}, {"speed_rpm", 270.0}};
+  std::ofstream(dir / "m.json") << m.dump();
+  const auto out = dir / "out";
+  const auto r = run("simulate " + src("cases/bb2/vehicle.json") + " " +
+                     (dir / "m.json").string() + " --coefficients " +
+                     (dir / "c.json").string() + " -o " + out.string());
+  EXPECT_EQ(r.status, 3) << r.output;
+  EXPECT_NE(r.output.find("t = "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("nu = ("), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("nan"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, HelpEverywhere) {
+  for (const char* c : {"", "simulate", "sweep", "check", "terms"}) {
+    const auto r = run(std::string(c) + " --help");
+    EXPECT_EQ(r.status, 0) << c;
+    EXPECT_NE(r.output.find("Usage"), std::string::npos) << c;
+  }
+}
