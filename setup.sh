@@ -52,7 +52,11 @@ build() {
 case "$mode" in
   deps)  install_deps ;;
   build) install_deps; build ;;
-  run)   install_deps; build; "$build_dir/freerun" main-job ;;
+  run)   install_deps; build
+         # the main job: BB2 20 and 30 deg turns and the 20/20 zig-zag with the fast model
+         "$build_dir/freerun" simulate cases/bb2/vehicle.json \
+           cases/bb2/manoeuvres/turn-port-20.json cases/bb2/manoeuvres/turn-port-30.json \
+           cases/bb2/manoeuvres/zigzag-20-20.json -o out/bb2 ;;
   test)  install_deps; build; ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" --timeout 900 ;;
   *) echo "usage: bash setup.sh [deps|build|run|test]" >&2; exit 2 ;;
 esac

@@ -168,6 +168,11 @@ Manoeuvre load_manoeuvre(const std::string& path) {
 
 void check_manoeuvre_against_vehicle(const Manoeuvre& m, const Vehicle& v, Diagnostics& diag) {
   const double max_r = v.planes.max_effective_rudder();
+  const bool needs_rudder = m.type == ManoeuvreType::turning_circle || m.type == ManoeuvreType::zigzag ||
+                            (m.type == ManoeuvreType::scripted && !m.script.delta_r.empty());
+  if (needs_rudder && !std::isfinite(max_r))
+    diag.add(m.file, "/type", "a vehicle with rudder planes for this manoeuvre (" + v.file + " has none)",
+             "\"" + std::string(manoeuvre_type_name(m.type)) + "\"");
   auto check_angle = [&](double a, const std::string& path, const char* what) {
     if (std::abs(a) > max_r * (1 + 1e-12))
       diag.add(m.file, path,

@@ -162,9 +162,9 @@ Vehicle parse_vehicle(const nlohmann::json& j, const std::string& file, Diagnost
     // other hull keys belong to the hull form; the mesher validates them
   }
 
-  // stern planes
-  {
-    auto s = r.object("stern");
+  // stern planes (a bare hull has none)
+  if (auto so = r.optional_object("stern")) {
+    auto& s = *so;
     const std::string cfg = s.choice("configuration", {"x", "cruciform"});
     v.planes.stern = cfg == "x" ? SternConfiguration::x_stern : SternConfiguration::cruciform;
     auto planes = standard_stern_planes(v.planes.stern);
@@ -178,7 +178,8 @@ Vehicle parse_vehicle(const nlohmann::json& j, const std::string& file, Diagnost
     s->finish();
     v.planes.planes.insert(v.planes.planes.end(), planes.begin(), planes.end());
   }
-  v.planes.servo_time_constant = r.quantity("servo_time_constant", Dimension::time, 0.05);
+  if (!v.planes.planes.empty())  // required with planes, meaningless without
+    v.planes.servo_time_constant = r.quantity("servo_time_constant", Dimension::time, 0.05);
   r.require(v.planes.servo_time_constant > 0, "servo_time_constant_s",
             "a positive servo time constant", format_number(v.planes.servo_time_constant));
 
@@ -202,8 +203,8 @@ Vehicle parse_vehicle(const nlohmann::json& j, const std::string& file, Diagnost
     v.propeller = prop;
   }
 
-  {
-    auto a = r.object("autopilot");
+  if (auto ao = r.optional_object("autopilot")) {
+    auto& a = *ao;
     auto& g = v.autopilot;
     g.Py = a.quantity("Py", Dimension::angle_per_length);
     g.Dy = a.quantity("Dy", Dimension::angle_per_velocity);
