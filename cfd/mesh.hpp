@@ -14,6 +14,7 @@
 // followed by `update_geometry`; the swept volume of each face per step (for grid
 // fluxes) is computed from old and new points by `face_swept_volumes`.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 

@@ -1,0 +1,332 @@
+#include "cfd/revolution_mesher.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cfd/mesh_builder.hpp"
+
+namespace freerun::cfd {
+
+namespace {
+double solve_sinh(double B) {  // sinh(y)/y = B, B > 1
+  double y = B < 2.7829681 ? std::sqrt(6 * (B - 1)) * (1 - 0.15 * (B - 1)) : std::log(2 * B * std::log(2 * B)) + 0.5;
+  for (int it = 0; it < 100; ++it) {
+    const double f = std::sinh(y) / y - B, df = (std::cosh(y) * y - std::sinh(y)) / (y * y);
+    const double dy = f / df;
+    y -= dy;
+    if (y <= 0) y = 1e-6;
+    if (std::abs(dy) < 1e-14 * y) break;
+  }
+  return y;
+}
+double solve_sin(double B) {  // sin(y)/y = B, 0 < B < 1
+  double y = std::sqrt(6 * (1 - B));
+  for (int it = 0; it < 100; ++it) {
+    const double f = std::sin(y) / y - B, df = (std::cos(y) * y - std::sin(y)) / (y * y);
+    const double dy = f / df;
+    y -= dy;
+    y = std::clamp(y, 1e-8, 3.14159);
+    if (std::abs(dy) < 1e-14) break;
+  }
+  return y;
+}
+}  // namespace
+
+std::vector<double> vinokur_distribution(int n, double ds0, double ds1) {
+  std::vector<double> t(n + 1);
+  for (int i = 0; i <= n; ++i) t[i] = double(i) / n;
+  if (ds0 > 0 && ds1 > 0) {
+    const double s0 = 1.0 / (n * ds0), s1 = 1.0 / (n * ds1);
+    const double B = std::sqrt(s0 * s1), A = std::sqrt(s0 / s1);
+    if (std::abs(B - 1) < 1e-6) {
+      for (int i = 0; i <= n; ++i) {
+        const double xi = double(i) / n;
+        t[i] = xi / (A + (1 - A) * xi);
+      }
+      return t;
+    }
+    const double dy = B > 1 ? solve_sinh(B) : solve_sin(B);
+    for (int i = 0; i <= n; ++i) {
+      const double xi = double(i) / n;
+      const double u = B > 1 ? 0.5 * (1 + std::tanh(dy * (xi - 0.5)) / std::tanh(0.5 * dy))
+                             : 0.5 * (1 + std::tan(dy * (xi - 0.5)) / std::tan(0.5 * dy));
+      t[i] = u / (A + (1 - A) * u);
+    }
+    return t;
+  }
+  const bool at_start = ds0 > 0;
+  const double ds = at_start ? ds0 : ds1;
+  if (ds <= 0) return t;
+  const double B = 1.0 / (n * ds);
+  if (std::abs(B - 1) < 1e-6) return t;
+  const double dy = B > 1 ? solve_sinh(B) : solve_sin(B);
+  if (at_start) {
+    for (int i = 0; i <= n; ++i) {
+      const double xi = double(i) / n;
+      t[i] = B > 1 ? 1 + std::tanh(0.5 * dy * (xi - 1)) / std::tanh(0.5 * dy)
+                   : 1 + std::tan(0.5 * dy * (xi - 1)) / std::tan(0.5 * dy);
+    }
+    return t;
+  }
+  // when clustering at the end, v was computed for mirrored xi: t(i) = 1 - v(1 - i/n)
+  if (!at_start) {
+    std::vector<double> u(n + 1);
+    for (int i = 0; i <= n; ++i) {
+      const double xi = 1.0 - double(i) / n;
+      const double v = B > 1 ? 1 + std::tanh(0.5 * dy * (xi - 1)) / std::tanh(0.5 * dy)
+                             : 1 + std::tan(0.5 * dy * (xi - 1)) / std::tan(0.5 * dy);
+      u[i] = 1.0 - v;
+    }
+    return u;
+  }
+  return t;
+}
+
+void RevolutionMeshSpec::validate(Diagnostics& d, const std::string& f) const {
+  auto pos = [&](double v, const char* k) {
+    if (!(v > 0)) d.add(f, std::string("/") + k, "a positive value", format_number(v));
+  };
+  pos(upstream, "upstream_m");
+  pos(downstream, "downstream_m");
+  pos(radius, "radius_m");
+  pos(nose_spacing, "nose_spacing_m");
+  pos(tail_spacing, "tail_spacing_m");
+  pos(first_cell_height, "first_cell_height_m");
+  auto cnt = [&](int v, const char* k) {
+    if (v < 1) d.add(f, std::string("/medium/") + k, "a positive count", std::to_string(v));
+  };
+  cnt(cells_upstream, "cells_upstream");
+  cnt(cells_body, "cells_body");
+  cnt(cells_downstream, "cells_downstream");
+  cnt(cells_normal, "cells_normal");
+  if (topology == "full" && cells_theta < 3) d.add(f, "/medium/cells_theta", "at least 3 for a full revolution", std::to_string(cells_theta));
+  if (topology != "full" && topology != "wedge") d.add(f, "/topology", "wedge or full", topology);
+  if (!(refinement_ratio > 1)) d.add(f, "/refinement_ratio", "a ratio > 1", format_number(refinement_ratio));
+}
+
+MeshLevel mesh_level_from_string(const std::string& s, const std::string& file) {
+  if (s == "coarse") return MeshLevel::coarse;
+  if (s == "medium") return MeshLevel::medium;
+  if (s == "fine") return MeshLevel::fine;
+  throw InputError(file, "--level", "coarse, medium or fine", "'" + s + "'");
+}
+
+std::string to_string(MeshLevel l) {
+  return l == MeshLevel::coarse ? "coarse" : l == MeshLevel::medium ? "medium" : "fine";
+}
+
+RevolutionMeshSpec at_level(const RevolutionMeshSpec& m, MeshLevel level) {
+  if (level == MeshLevel::medium) return m;
+  const double f = level == MeshLevel::fine ? m.refinement_ratio : 1.0 / m.refinement_ratio;
+  RevolutionMeshSpec s = m;
+  auto sc = [&](int n) { return std::max(1, static_cast<int>(std::lround(n * f))); };
+  s.cells_upstream = sc(m.cells_upstream);
+  s.cells_body = sc(m.cells_body);
+  s.cells_downstream = sc(m.cells_downstream);
+  s.cells_normal = sc(m.cells_normal);
+  if (m.topology == "full") s.cells_theta = sc(m.cells_theta);
+  s.nose_spacing = m.nose_spacing / f;
+  s.tail_spacing = m.tail_spacing / f;
+  s.first_cell_height = m.first_cell_height / f;
+  return s;
+}
+
+double first_cell_height_for_yplus(double yplus, double U, double L, double nu) {
+  const double Re = U * L / nu;
+  const double cf = 0.026 * std::pow(Re, -1.0 / 7.0);
+  const double utau = U * std::sqrt(0.5 * cf);
+  return 2.0 * yplus * nu / utau;
+}
+
+RevolutionMeshSpec read_revolution_mesh_spec(const std::string& file) {
+  const nlohmann::json j = load_json_file(file);
+  Diagnostics d;
+  JsonObjectReader r(j, file, "", d);
+  RevolutionMeshSpec s;
+  const std::string tag = r.string("freerun");
+  r.require(tag == "cfd_mesh", "freerun", "the file type \"cfd_mesh\"", "\"" + tag + "\"");
+  s.hull = r.choice("hull", {"suboff", "spheroid6", "bb2"});
+  s.topology = r.choice("topology", {"wedge", "full"});
+  if (s.topology == "wedge") s.wedge_angle = r.quantity("wedge_angle", Dimension::angle);
+  s.upstream = r.quantity("upstream", Dimension::length);
+  s.downstream = r.quantity("downstream", Dimension::length);
+  s.radius = r.quantity("radius", Dimension::length);
+  s.nose_spacing = r.quantity("nose_spacing", Dimension::length);
+  s.tail_spacing = r.quantity("tail_spacing", Dimension::length);
+  s.refinement_ratio = r.number("refinement_ratio");
+  auto first = r.object("first_cell");
+  if (first.has_quantity("height")) {
+    s.first_cell_height = first.quantity("height", Dimension::length);
+  } else {
+    const double yp = first.number("yplus");
+    const double U = first.quantity("speed", Dimension::velocity);
+    const double nu = first.number("kinematic_viscosity_m2ps");
+    if (d.empty()) s.first_cell_height = first_cell_height_for_yplus(yp, U, make_hull(s.hull)->length(), nu);
+  }
+  first.finish();
+  auto med = r.object("medium");
+  s.cells_upstream = med.integer("cells_upstream");
+  s.cells_body = med.integer("cells_body");
+  s.cells_downstream = med.integer("cells_downstream");
+  s.cells_normal = med.integer("cells_normal");
+  if (s.topology == "full") s.cells_theta = med.integer("cells_theta");
+  med.finish();
+  r.finish();
+  d.throw_if_any();
+  s.validate(d, file);
+  d.throw_if_any();
+  return s;
+}
+
+Mesh make_revolution_mesh(const RevolutionMeshSpec& s) {
+  Diagnostics d;
+  s.validate(d, "mesh spec");
+  d.throw_if_any();
+  const auto hull = make_hull(s.hull);
+  const double L = hull->length();
+  // arc-length table of the profile
+  const int nt = 20000;
+  std::vector<double> tx(nt + 1), tr(nt + 1), ts(nt + 1, 0.0);
+  for (int i = 0; i <= nt; ++i) {
+    tx[i] = 0.5 * L * (1 - std::cos(3.14159265358979 * i / nt));
+    tr[i] = hull->radius(tx[i]);
+    if (i) ts[i] = ts[i - 1] + std::hypot(tx[i] - tx[i - 1], tr[i] - tr[i - 1]);
+  }
+  const double S = ts.back();
+  auto at_arc = [&](double s, double& x, double& r) {
+    const auto it = std::lower_bound(ts.begin(), ts.end(), s);
+    std::size_t k = std::clamp<std::size_t>(static_cast<std::size_t>(it - ts.begin()), 1, nt);
+    const double w = (s - ts[k - 1]) / std::max(1e-300, ts[k] - ts[k - 1]);
+    x = tx[k - 1] + w * (tx[k] - tx[k - 1]);
+    r = tr[k - 1] + w * (tr[k] - tr[k - 1]);
+  };
+  // lower boundary
+  std::vector<double> px, pr;
+  const auto up = vinokur_distribution(s.cells_upstream, 0, s.nose_spacing / s.upstream);
+  for (int i = 0; i < s.cells_upstream; ++i) {
+    px.push_back(-s.upstream + up[i] * s.upstream);
+    pr.push_back(0);
+  }
+  const int i_nose = static_cast<int>(px.size());
+  const auto body = vinokur_distribution(s.cells_body, s.nose_spacing / S, s.tail_spacing / S);
+  for (int i = 0; i <= s.cells_body; ++i) {
+    double x, r;
+    at_arc(body[i] * S, x, r);
+    if (i == 0) x = 0, r = 0;
+    if (i == s.cells_body) x = L, r = 0;
+    px.push_back(x);
+    pr.push_back(r);
+  }
+  const int i_tail = static_cast<int>(px.size()) - 1;
+  const auto dn = vinokur_distribution(s.cells_downstream, s.tail_spacing / s.downstream, 0);
+  for (int i = 1; i <= s.cells_downstream; ++i) {
+    px.push_back(L + dn[i] * s.downstream);
+    pr.push_back(0);
+  }
+  const int NI = static_cast<int>(px.size()) - 1;
+  // normals
+  std::vector<double> nx(NI + 1), nr(NI + 1), sarc(NI + 1, 0.0);
+  for (int i = 0; i <= NI; ++i) {
+    if (i) sarc[i] = sarc[i - 1] + std::hypot(px[i] - px[i - 1], pr[i] - pr[i - 1]);
+    if (i < i_nose || i > i_tail) {
+      nx[i] = 0, nr[i] = 1;
+      continue;
+    }
+    const int a = std::max(i - 1, 0), b = std::min(i + 1, NI);
+    const double txv = px[b] - px[a], trv = pr[b] - pr[a];
+    const double m = std::hypot(txv, trv);
+    nx[i] = -trv / m;
+    nr[i] = txv / m;
+  }
+  {
+    const double d0 = 0.02 * L;
+    std::vector<double> w(NI + 1);
+    for (int i = 0; i <= NI; ++i) {
+      const double dist = std::min(std::abs(sarc[i] - sarc[i_nose]), std::abs(sarc[i] - sarc[i_tail]));
+      w[i] = 0.5 * std::exp(-(dist / d0) * (dist / d0));
+    }
+    for (int pass = 0; pass < 200; ++pass) {
+      std::vector<double> ax = nx, ar = nr;
+      for (int i = 1; i < NI; ++i) {
+        ax[i] = (1 - w[i]) * nx[i] + w[i] * 0.5 * (nx[i - 1] + nx[i + 1]);
+        ar[i] = (1 - w[i]) * nr[i] + w[i] * 0.5 * (nr[i - 1] + nr[i + 1]);
+        const double m = std::hypot(ax[i], ar[i]);
+        ax[i] /= m, ar[i] /= m;
+      }
+      nx = ax, nr = ar;
+    }
+  }
+  // grid in the meridian plane
+  const int NJ = s.cells_normal;
+  const double xin = -s.upstream, xout = L + s.downstream;
+  std::vector<double> gx((NI + 1) * (NJ + 1)), gr((NI + 1) * (NJ + 1));
+  auto g = [&](int i, int j) { return i + (NI + 1) * j; };
+  for (int i = 0; i <= NI; ++i) {
+    const double qx = xin + (xout - xin) * sarc[i] / sarc[NI], qr = s.radius;
+    const double H = std::hypot(qx - px[i], qr - pr[i]);
+    // first spacing: the wall value over the hull, growing along the axis away from it
+    double h1 = s.first_cell_height;
+    if (i < i_nose || i > i_tail) {
+      const double dist = i < i_nose ? -px[i] : px[i] - L;
+      const double blend = std::min(1.0, dist / (0.5 * L));
+      h1 = std::exp(std::log(h1) + blend * (std::log(0.02 * s.radius) - std::log(h1)));
+    }
+    const auto t = vinokur_distribution(NJ, h1 / H, 0);
+    for (int j = 0; j <= NJ; ++j) {
+      const double sj = t[j];
+      const double f = sj * sj * (3 - 2 * sj);
+      gx[g(i, j)] = px[i] + sj * ((1 - f) * H * nx[i] + f * (qx - px[i]));
+      gr[g(i, j)] = pr[i] + sj * ((1 - f) * H * nr[i] + f * (qr - pr[i]));
+    }
+  }
+  // revolve
+  MeshBuilder b;
+  const int p_in = b.add_patch("inlet", PatchKind::patch);
+  const int p_out = b.add_patch("outlet", PatchKind::patch);
+  const int p_far = b.add_patch("farfield", PatchKind::patch);
+  const int p_hull = b.add_patch("hull", PatchKind::wall);
+  const bool wedge = s.topology == "wedge";
+  const int p_wn = wedge ? b.add_patch("wedge_neg", PatchKind::wedge) : -1;
+  const int p_wp = wedge ? b.add_patch("wedge_pos", PatchKind::wedge) : -1;
+  const int p_axis = b.add_patch("axis", PatchKind::patch);  // collapses: stays empty
+  const int NK = wedge ? 1 : s.cells_theta;
+  const int nplanes = wedge ? 2 : NK;
+  std::vector<int> pid((NI + 1) * (NJ + 1) * nplanes, -1);
+  for (int j = 0; j <= NJ; ++j)
+    for (int i = 0; i <= NI; ++i) {
+      const double x = gx[g(i, j)], r = gr[g(i, j)];
+      const bool on_axis = j == 0 && (i <= i_nose || i >= i_tail);
+      int shared = -1;
+      for (int k = 0; k < nplanes; ++k) {
+        const double th = wedge ? (k == 0 ? -0.5 : 0.5) * s.wedge_angle : 2 * 3.14159265358979323846 * k / NK;
+        if (on_axis) {
+          if (shared < 0) shared = b.add_point(Vec3(x, 0, 0));
+          pid[g(i, j) + (NI + 1) * (NJ + 1) * k] = shared;
+        } else {
+          pid[g(i, j) + (NI + 1) * (NJ + 1) * k] = b.add_point(Vec3(x, r * std::cos(th), r * std::sin(th)));
+        }
+      }
+    }
+  auto P = [&](int i, int j, int k) { return pid[g(i, j) + (NI + 1) * (NJ + 1) * (k % nplanes)]; };
+  for (int k = 0; k < NK; ++k)
+    for (int j = 0; j < NJ; ++j)
+      for (int i = 0; i < NI; ++i) {
+        const int k1 = wedge ? 1 : (k + 1) % NK;
+        const int v[8] = {P(i, j, k),  P(i + 1, j, k),  P(i + 1, j + 1, k),  P(i, j + 1, k),
+                          P(i, j, k1), P(i + 1, j, k1), P(i + 1, j + 1, k1), P(i, j + 1, k1)};
+        const bool body_face = j == 0 && i >= i_nose && i < i_tail;
+        const int tags[6] = {i == 0 ? p_in : -1,
+                             i == NI - 1 ? p_out : -1,
+                             j == 0 ? (body_face ? p_hull : p_axis) : -1,
+                             j == NJ - 1 ? p_far : -1,
+                             wedge ? p_wn : -1,
+                             wedge ? p_wp : -1};
+        b.add_hex(v, tags);
+      }
+  Mesh m = b.build("revolution mesh of " + s.hull);
+  // drop the empty axis patch
+  if (!m.patches.empty() && m.patches.back().name == "axis" && m.patches.back().size == 0) m.patches.pop_back();
+  return m;
+}
+
+}  // namespace freerun::cfd

@@ -1,0 +1,62 @@
+#pragma once
+// Built-in mesher for bodies of revolution (freerun/hull_geometry.hpp).
+//
+// A structured grid in the meridian (x, r) half plane is revolved about the x axis. The
+// lower boundary runs along the axis from the inlet to the nose, over the hull to the
+// tail and along the axis to the outlet; grid lines leave it along the (smoothed) surface
+// normal and blend into straight lines to the outer cylinder r = radius_m, so cells are
+// hexahedra fitted to the hull, orthogonal at the wall. Axial spacing: Vinokur (1983)
+// two-sided tanh stretching in arc length over the hull with prescribed spacings at nose
+// and tail, one-sided stretching upstream and downstream. Wall-normal spacing: one-sided
+// Vinokur stretching from the first cell height. Cells touching the axis have a collapsed
+// edge and become prisms.
+//
+// Topologies: "wedge" (one cell of angle wedge_angle about the x-y plane, patches
+// wedge_neg and wedge_pos of kind wedge, for axisymmetric straight-ahead flow) and "full"
+// (cells_theta sectors round the axis). Patches: inlet, outlet, farfield, hull (wall).
+//
+// Levels: level "medium" uses the given counts; "coarse" and "fine" divide and multiply
+// every count (and the nose/tail spacings and first cell height) by the refinement ratio
+// r, rounded, so a coarse/medium/fine series has a constant ratio for the GCI.
+#include <string>
+
+#include "cfd/mesh.hpp"
+#include "freerun/hull_geometry.hpp"
+#include "freerun/json_input.hpp"
+
+namespace freerun::cfd {
+
+struct RevolutionMeshSpec {
+  std::string hull = "suboff";     ///< make_hull() name
+  std::string topology = "wedge";  ///< wedge | full
+  double wedge_angle = 5.0 * 3.14159265358979 / 180.0;  ///< rad
+  double upstream = 0, downstream = 0, radius = 0;      ///< m: domain extents from nose/tail/axis
+  int cells_upstream = 0, cells_body = 0, cells_downstream = 0, cells_normal = 0, cells_theta = 1;
+  double nose_spacing = 0, tail_spacing = 0;  ///< m, axial arc-length spacing at nose and tail
+  double first_cell_height = 0;               ///< m
+  double refinement_ratio = 1.4142135623730951;
+  /// Check; one Diagnostic per bad field.
+  void validate(Diagnostics& d, const std::string& file) const;
+};
+
+enum class MeshLevel { coarse, medium, fine };
+MeshLevel mesh_level_from_string(const std::string& s, const std::string& file);
+std::string to_string(MeshLevel l);
+
+/// Spec at a level (counts and spacings scaled by the refinement ratio).
+RevolutionMeshSpec at_level(const RevolutionMeshSpec& medium, MeshLevel level);
+
+/// First cell height for a target y+ at the first cell centre (y_P = h/2) from the flat
+/// plate skin friction at Re_L, c_f = 0.026 Re_L^(-1/7) (White 2006): h = 2 y+ nu / u_tau.
+double first_cell_height_for_yplus(double yplus, double speed, double length, double nu);
+
+/// Read a "cfd_mesh" JSON file (cases/suboff/cfd-mesh.json).
+RevolutionMeshSpec read_revolution_mesh_spec(const std::string& file);
+
+Mesh make_revolution_mesh(const RevolutionMeshSpec& spec);
+
+/// Vinokur (1983) stretching: n+1 points in [0,1] with first spacing ds0 and last ds1
+/// (either may be <= 0 for "free").
+std::vector<double> vinokur_distribution(int n, double ds0, double ds1);
+
+}  // namespace freerun::cfd

@@ -1,0 +1,165 @@
+// Method of manufactured solutions (Roache 2002): observed order of accuracy of the
+// discretisation on a sequence of meshes refined by 2, orthogonal and non-orthogonal.
+//  - steady convection-diffusion div(u phi) - Gamma lap(phi) = S with
+//    phi = sin(pi x) sin(pi y) + x y, u = (1, 0.5), Gamma = 0.05;
+//  - steady incompressible Navier-Stokes with u = sin(pi x) cos(pi y),
+//    v = -cos(pi x) sin(pi y), p = (cos 2 pi x + cos 2 pi y)/4, nu = 0.05, forcing
+//    f = (u.grad)u - nu lap u + grad p; velocity prescribed on the boundary.
+// Designed order 2 (linear-upwind / linear convection, least-squares gradients,
+// over-relaxed non-orthogonal correction); the tests ask for an observed order > 1.8.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cfd/fv_operators.hpp"
+#include "cfd/incompressible_flow.hpp"
+#include "test_util.hpp"
+
+using namespace freerun::cfd;
+namespace {
+constexpr double pi = 3.14159265358979323846;
+
+double solve_scalar_mms(int n, double warp, ConvectionScheme scheme) {
+  Mesh m = test::square_mesh(n, n, warp);
+  FvMesh fm(m);
+  const Vec3 u(1.0, 0.5, 0.0);
+  const double G = 0.05;
+  auto exact = [](const Vec3& x) { return std::sin(pi * x.x()) * std::sin(pi * x.y()) + x.x() * x.y(); };
+  auto source = [&](const Vec3& x) {
+    const double s = std::sin(pi * x.x()), c = std::cos(pi * x.x()), sy = std::sin(pi * x.y()), cy = std::cos(pi * x.y());
+    const double dx = pi * c * sy + x.y(), dy = pi * s * cy + x.x();
+    const double lap = -2 * pi * pi * s * sy;
+    return u.x() * dx + u.y() * dy - G * lap;
+  };
+  ScalarField phi("phi", m, 0.0);
+  for (std::size_t p = 0; p < m.patches.size(); ++p)
+    phi.patch_bc[p] = m.patches[p].kind == PatchKind::symmetry ? BcKind::symmetry : BcKind::fixed_value;
+  const int ni = m.n_internal_faces();
+  for (int f = ni; f < m.n_faces(); ++f) phi.fixed[f - ni] = exact(m.Cf[f]);
+  std::vector<double> flux(m.n_faces());
+  for (int f = 0; f < m.n_faces(); ++f) flux[f] = u.dot(m.Sf[f]);
+  std::vector<double> gamma(m.n_faces(), G);
+  GradientSettings gs{GradScheme::least_squares, false};
+  auto solver = make_linear_solver(test::solver("pbicgstab", 1e-14, 0, 500));
+  for (int it = 0; it < 60; ++it) {
+    update_boundary(m, fm.face_patch(), phi, flux);
+    const auto g = fvc::grad(fm, phi, gs);
+    FvMatrix<double> eq = fvm::div(fm, flux, phi, scheme, g) - fvm::laplacian(fm, gamma, phi, g, true);
+    for (int c = 0; c < m.n_cells; ++c) eq.source[c] += source(m.C[c]) * m.V[c];
+    const auto perf = eq.solve(fm, phi.c, *solver);
+    if (perf.initial_residual < 1e-12) break;
+  }
+  double e2 = 0, vol = 0;
+  for (int c = 0; c < m.n_cells; ++c) {
+    const double e = phi.c[c] - exact(m.C[c]);
+    e2 += e * e * m.V[c];
+    vol += m.V[c];
+  }
+  return std::sqrt(e2 / vol);
+}
+
+struct NsForcing final : MomentumSource {
+  double nu;
+  void add(const Mesh& m, const FlowState&, std::vector<Vec3>& su, std::vector<double>&) const override {
+    for (int c = 0; c < m.n_cells; ++c) {
+      const double x = m.C[c].x(), y = m.C[c].y();
+      const double sx = std::sin(pi * x), cx = std::cos(pi * x), sy = std::sin(pi * y), cy = std::cos(pi * y);
+      const double u = sx * cy, v = -cx * sy;
+      const double ux = pi * cx * cy, uy = -pi * sx * sy, vx = pi * sx * sy, vy = -pi * cx * cy;
+      const double lapu = -2 * pi * pi * u, lapv = -2 * pi * pi * v;
+      const double px = -0.5 * pi * std::sin(2 * pi * x), py = -0.5 * pi * std::sin(2 * pi * y);
+      su[c] += Vec3(u * ux + v * uy - nu * lapu + px, u * vx + v * vy - nu * lapv + py, 0.0);
+    }
+  }
+};
+
+struct NsErrors {
+  double u, p;
+};
+
+NsErrors solve_ns_mms(int n, double warp) {
+  Mesh m = test::square_mesh(n, n, warp);
+  FvMesh fm(m);
+  const double nu = 0.05;
+  auto Uex = [](const Vec3& x) {
+    return Vec3(std::sin(pi * x.x()) * std::cos(pi * x.y()), -std::cos(pi * x.x()) * std::sin(pi * x.y()), 0.0);
+  };
+  auto pex = [](const Vec3& x) { return 0.25 * (std::cos(2 * pi * x.x()) + std::cos(2 * pi * x.y())); };
+  FlowState s;
+  s.U = VectorField("U", m, Vec3::Zero());
+  s.p = ScalarField("p", m, 0.0);
+  const int ni = m.n_internal_faces();
+  for (std::size_t p = 0; p < m.patches.size(); ++p) {
+    const bool sym = m.patches[p].kind == PatchKind::symmetry;
+    s.U.patch_bc[p] = sym ? BcKind::symmetry : BcKind::fixed_value;
+    s.p.patch_bc[p] = sym ? BcKind::symmetry : BcKind::zero_gradient;
+  }
+  for (int f = ni; f < m.n_faces(); ++f) s.U.fixed[f - ni] = Uex(m.Cf[f]);
+  FlowSettings fs;
+  fs.grad_U = fs.grad_p = GradientSettings{GradScheme::least_squares, false};
+  fs.div_U = ConvectionScheme::linear_upwind;
+  fs.alpha_U = 0.9;
+  fs.alpha_p = 0.5;
+  fs.U_solver = test::solver("pbicgstab", 1e-14, 0.01, 200);
+  fs.p_solver = test::solver("pcg", 1e-14, 0.01, 500);
+  LaminarModel lam(m, nu);
+  IncompressibleFlow flow(fm, fs, lam);
+  NsForcing forcing;
+  forcing.nu = nu;
+  flow.add_source(&forcing);
+  flow.initialise(s);
+  for (int it = 0; it < 3000; ++it) {
+    const auto r = flow.simple_iteration(s);
+    if (getenv("MMS_DEBUG") && it % 100 == 0) std::printf("it %d U %.3e %.3e p %.3e cont %.3e\n", it, r.U.x(), r.U.y(), r.p, r.continuity);
+    if (std::max(r.U.maxCoeff(), r.p) < 1e-9) break;
+  }
+  double eu = 0, ep = 0, vol = 0, pm = 0, pem = 0;
+  for (int c = 0; c < m.n_cells; ++c) {
+    pm += s.p.c[c] * m.V[c];
+    pem += pex(m.C[c]) * m.V[c];
+    vol += m.V[c];
+  }
+  pm /= vol;
+  pem /= vol;
+  for (int c = 0; c < m.n_cells; ++c) {
+    eu += (s.U.c[c] - Uex(m.C[c])).squaredNorm() * m.V[c];
+    const double e = (s.p.c[c] - pm) - (pex(m.C[c]) - pem);
+    ep += e * e * m.V[c];
+  }
+  return {std::sqrt(eu / vol), std::sqrt(ep / vol)};
+}
+}  // namespace
+
+TEST(Mms, ConvectionDiffusionSecondOrderOnOrthogonalMeshes) {
+  const double e1 = solve_scalar_mms(10, 0, ConvectionScheme::linear_upwind);
+  const double e2 = solve_scalar_mms(20, 0, ConvectionScheme::linear_upwind);
+  const double e3 = solve_scalar_mms(40, 0, ConvectionScheme::linear_upwind);
+  const double order = std::log2(e2 / e3);
+  std::printf("convection-diffusion orthogonal: L2 errors %.3e %.3e %.3e, orders %.2f %.2f\n", e1, e2, e3,
+              std::log2(e1 / e2), order);
+  EXPECT_GT(order, 1.8);
+  EXPECT_LT(order, 2.3);
+  // first-order upwind shows order ~1 on the same meshes (the test can tell the difference)
+  const double u2 = solve_scalar_mms(20, 0, ConvectionScheme::upwind), u3 = solve_scalar_mms(40, 0, ConvectionScheme::upwind);
+  EXPECT_LT(std::log2(u2 / u3), 1.3);
+}
+
+TEST(Mms, ConvectionDiffusionSecondOrderOnNonOrthogonalMeshes) {
+  const double e2 = solve_scalar_mms(20, 0.06, ConvectionScheme::linear_upwind);
+  const double e3 = solve_scalar_mms(40, 0.06, ConvectionScheme::linear_upwind);
+  const double order = std::log2(e2 / e3);
+  std::printf("convection-diffusion non-orthogonal: L2 errors %.3e %.3e, order %.2f\n", e2, e3, order);
+  EXPECT_GT(order, 1.8);
+}
+
+TEST(Mms, NavierStokesSecondOrderOnOrthogonalAndNonOrthogonalMeshes) {
+  for (double warp : {0.0, 0.06}) {
+    const int n0 = getenv("MMS_N") ? atoi(getenv("MMS_N")) : 16;
+    const NsErrors a = solve_ns_mms(n0, warp), b = solve_ns_mms(2 * n0, warp);
+    const double ou = std::log2(a.u / b.u), op = std::log2(a.p / b.p);
+    std::printf("Navier-Stokes warp %.2f: U errors %.3e %.3e (order %.2f), p errors %.3e %.3e (order %.2f)\n", warp,
+                a.u, b.u, ou, a.p, b.p, op);
+    EXPECT_GT(ou, 1.8) << "warp " << warp;
+    EXPECT_GT(op, 1.5) << "warp " << warp;
+  }
+}
