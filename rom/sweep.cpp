@@ -1,6 +1,7 @@
 #include "rom/sweep.hpp"
 
 #include <atomic>
+#include <functional>
 #include <thread>
 
 #include "freerun/json_input.hpp"
@@ -21,7 +22,9 @@ SweepDefinition load_sweep(const std::string& path) {
   auto p = r.object("parameters");
   for (const auto& key : p.keys()) {
     SweepParameter sp;
-    sp.pointer = key;
+    sp.key = key;
+    sp.vehicle = key.rfind("vehicle:", 0) == 0;
+    sp.pointer = sp.vehicle ? key.substr(8) : key;
     sp.values = p.number_array(key);
     p.require(!sp.values.empty(), key, "a non-empty array of values", "[]");
     d.parameters.push_back(sp);
@@ -30,38 +33,48 @@ SweepDefinition load_sweep(const std::string& path) {
   r.finish();
   diag.throw_if_any();
   d.base_manoeuvre = load_json_file(d.manoeuvre_file);
+  d.base_vehicle = load_json_file(d.vehicle_file);
   for (const auto& sp : d.parameters) {
     nlohmann::json::json_pointer ptr;
     try {
       ptr = nlohmann::json::json_pointer(sp.pointer);
     } catch (const std::exception&) {
-      throw InputError(path, "/parameters/" + sp.pointer, "a JSON pointer such as /turning_circle/rudder_deg",
-                       "'" + sp.pointer + "'");
+      diag.add(path, "/parameters/" + sp.key,
+               "a JSON pointer such as /turning_circle/rudder_deg or vehicle:/autopilot/Pz_degpm",
+               "'" + sp.key + "'");
+      continue;
     }
-    if (!d.base_manoeuvre.contains(ptr))
-      throw InputError(path, "/parameters/" + sp.pointer,
-                       "a key that exists in " + d.manoeuvre_file, "no such key there");
+    const auto& base = sp.vehicle ? d.base_vehicle : d.base_manoeuvre;
+    if (!base.contains(ptr))
+      diag.add(path, "/parameters/" + sp.key,
+               "a key that exists in " + (sp.vehicle ? d.vehicle_file : d.manoeuvre_file),
+               "no such key there");
   }
+  diag.throw_if_any();
   return d;
 }
 
-std::vector<Manoeuvre> sweep_cases(const SweepDefinition& d, std::vector<std::vector<double>>* values) {
-  std::vector<Manoeuvre> out;
+std::vector<SweepCase> sweep_cases(const SweepDefinition& d) {
+  std::vector<SweepCase> out;
   std::vector<std::size_t> idx(d.parameters.size(), 0);
   Diagnostics diag;
   while (true) {
-    nlohmann::json m = d.base_manoeuvre;
-    std::vector<double> vals;
+    nlohmann::json m = d.base_manoeuvre, v = d.base_vehicle;
+    SweepCase c;
     std::string suffix;
     for (std::size_t k = 0; k < idx.size(); ++k) {
-      const double v = d.parameters[k].values[idx[k]];
-      m[nlohmann::json::json_pointer(d.parameters[k].pointer)] = v;
-      vals.push_back(v);
-      suffix += "_" + format_number(v);
+      const auto& p = d.parameters[k];
+      const double x = p.values[idx[k]];
+      (p.vehicle ? v : m)[nlohmann::json::json_pointer(p.pointer)] = x;
+      c.values.push_back(x);
+      suffix += "_" + format_number(x);
     }
     m["name"] = m.value("name", std::string("case")) + suffix;
-    out.push_back(parse_manoeuvre(m, d.manoeuvre_file + " (sweep case" + suffix + ")", diag));
-    if (values) values->push_back(vals);
+    const std::string where = " (sweep case" + suffix + ")";
+    c.vehicle = parse_vehicle(v, d.vehicle_file, diag);
+    c.manoeuvre = parse_manoeuvre(m, d.manoeuvre_file + where, diag);
+    if (diag.empty()) check_manoeuvre_against_vehicle(c.manoeuvre, c.vehicle, diag);
+    out.push_back(std::move(c));
     std::size_t k = 0;
     while (k < idx.size() && ++idx[k] == d.parameters[k].values.size()) idx[k++] = 0;
     if (k == idx.size()) break;
@@ -70,18 +83,18 @@ std::vector<Manoeuvre> sweep_cases(const SweepDefinition& d, std::vector<std::ve
   return out;
 }
 
-std::vector<SimulationResult> run_parallel(const Vehicle& v, const CoefficientSet& c,
-                                           const std::vector<Manoeuvre>& cases,
-                                           const SimulationSettings& s, unsigned threads) {
+namespace {
+std::vector<SimulationResult> parallel(std::size_t n, unsigned threads,
+                                       const std::function<SimulationResult(std::size_t)>& run) {
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(1, cases.size())));
-  std::vector<SimulationResult> results(cases.size());
-  std::vector<std::exception_ptr> errors(cases.size());
+  threads = std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(1, n)));
+  std::vector<SimulationResult> results(n);
+  std::vector<std::exception_ptr> errors(n);
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
-    for (std::size_t i = next++; i < cases.size(); i = next++) {
+    for (std::size_t i = next++; i < n; i = next++) {
       try {
-        results[i] = simulate(v, c, cases[i], s);
+        results[i] = run(i);
       } catch (...) {
         errors[i] = std::current_exception();
       }
@@ -94,6 +107,19 @@ std::vector<SimulationResult> run_parallel(const Vehicle& v, const CoefficientSe
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
   return results;
+}
+}  // namespace
+
+std::vector<SimulationResult> run_parallel(const Vehicle& v, const CoefficientSet& c,
+                                           const std::vector<Manoeuvre>& cases,
+                                           const SimulationSettings& s, unsigned threads) {
+  return parallel(cases.size(), threads, [&](std::size_t i) { return simulate(v, c, cases[i], s); });
+}
+
+std::vector<SimulationResult> run_parallel(const std::vector<SweepCase>& cases, const CoefficientSet& c,
+                                           const SimulationSettings& s, unsigned threads) {
+  return parallel(cases.size(), threads,
+                  [&](std::size_t i) { return simulate(cases[i].vehicle, c, cases[i].manoeuvre, s); });
 }
 
 }  // namespace freerun::rom

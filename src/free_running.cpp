@@ -29,6 +29,7 @@ ManoeuvreLogic::ManoeuvreLogic(const Vehicle& v, const Manoeuvre& m) : v_(v), m_
   targets_.pitch = m.desired_pitch.value_or(0.0);
   targets_.heading = m.initial_heading;
   targets_.track_origin = Vec3(0, 0, m.initial_depth);
+  if (m.jam) jam_index_ = v.plane_index(m.jam->plane);
 }
 
 BodyState ManoeuvreLogic::initial_state() const {
@@ -88,6 +89,7 @@ ControlCommands ManoeuvreLogic::commands(const BodyState& s, const BodyRates& ra
     }
   }
   c.planes = v_.planes.limited_commands(c.effective);
+  if (ph.jammed && jam_index_ >= 0) c.planes[jam_index_] = m_.jam->angle;
   return c;
 }
 
@@ -96,6 +98,7 @@ void ManoeuvreLogic::event_functions(const BodyState& s, const ManoeuvrePhase& p
   g[1] = -1.0;
   g[2] = -1.0;
   g[3] = -1.0;
+  g[4] = (m_.jam && !ph.jammed) ? s.t - m_.jam->time : -1.0;
   if (!ph.executed) return;
   if (!ph.finished && m_.type == ManoeuvreType::zigzag)
     g[1] = ph.sign * (s.psi - ph.psi0) - m_.zigzag_change;
@@ -127,6 +130,7 @@ ManoeuvrePhase ManoeuvreLogic::on_event(ManoeuvreEvent ev, const BodyState& s, M
       break;
     case ManoeuvreEvent::breakpoint: ++ph.segment; break;
     case ManoeuvreEvent::heading_mark: ++ph.heading_marks; break;
+    case ManoeuvreEvent::jam: ph.jammed = true; break;
   }
   return ph;
 }
@@ -138,6 +142,7 @@ std::string ManoeuvreLogic::event_label(ManoeuvreEvent ev, const ManoeuvrePhase&
     case ManoeuvreEvent::breakpoint: return "breakpoint " + std::to_string(after.segment);
     case ManoeuvreEvent::heading_mark:
       return "heading change " + std::to_string(90 * after.heading_marks) + " deg";
+    case ManoeuvreEvent::jam: return "jam of " + m_.jam->plane;
   }
   return "?";
 }

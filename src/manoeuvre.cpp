@@ -143,6 +143,15 @@ Manoeuvre parse_manoeuvre(const nlohmann::json& j, const std::string& file, Diag
     m.script.linear = s.choice("interpolation", {"hold", "linear"}) == "linear";
     s.finish();
   }
+  if (auto jr = r.optional_object("jam")) {
+    PlaneJam jm;
+    jm.plane = jr->string("plane", "");
+    jm.angle = jr->quantity("angle", Dimension::angle, 0.0);
+    jm.time = jr->quantity("time", Dimension::time, 0.0);
+    jr->require(jm.time >= 0, "time_s", "a non-negative time", format_number(jm.time));
+    jr->finish();
+    m.jam = jm;
+  }
   if (auto a = r.optional_object("autopilot")) {
     m.autopilot = a->optional_boolean("enabled").value_or(true);
     m.hold_track = a->optional_boolean("hold_track").value_or(false);
@@ -189,6 +198,18 @@ void check_manoeuvre_against_vehicle(const Manoeuvre& m, const Vehicle& v, Diagn
       check_angle(m.script.delta_r[i], "/scripted/delta_r_deg/" + std::to_string(i), "a rudder angle");
     for (std::size_t i = 0; i < m.script.delta_s.size(); ++i)
       check_angle(m.script.delta_s[i], "/scripted/delta_s_deg/" + std::to_string(i), "a sternplane angle");
+  }
+  if (m.jam) {
+    const int i = v.plane_index(m.jam->plane);
+    if (i < 0) {
+      std::string names;
+      for (const auto& p : v.planes.planes) names += (names.empty() ? "" : ", ") + p.name;
+      diag.add(m.file, "/jam/plane", "a plane of " + v.name + " (" + names + ")", "\"" + m.jam->plane + "\"");
+    } else if (std::abs(m.jam->angle) > v.planes.planes[i].angle_limit * (1 + 1e-12)) {
+      diag.add(m.file, "/jam/angle_deg", "an angle within the plane's limit of " +
+               format_number(to_deg(v.planes.planes[i].angle_limit)) + " deg",
+               format_number(to_deg(m.jam->angle)) + " deg");
+    }
   }
   const bool needs_prop = m.propulsion.mode == PropulsionMode::rpm_for_speed ||
                           m.propulsion.mode == PropulsionMode::fixed_rpm;

@@ -48,6 +48,7 @@ struct ManoeuvrePhase {
   std::size_t segment = 0;    ///< scripted: index of the current breakpoint
   int heading_marks = 0;      ///< 90-deg marks passed in a turn
   bool finished = false;      ///< zig-zag: reversal count reached
+  bool jammed = false;        ///< the jammed plane has stuck
   Vec3 p0 = Vec3::Zero();     ///< position at execute
   double psi0 = 0.0, theta0 = 0.0;
 };
@@ -57,8 +58,8 @@ struct ControlCommands {
   PlaneAngles planes;           ///< per-plane commands, limited
 };
 
-enum class ManoeuvreEvent : int { execute = 0, reversal = 1, breakpoint = 2, heading_mark = 3 };
-constexpr int manoeuvre_event_count = 4;
+enum class ManoeuvreEvent : int { execute = 0, reversal = 1, breakpoint = 2, heading_mark = 3, jam = 4 };
+constexpr int manoeuvre_event_count = 5;
 
 class ManoeuvreLogic {
  public:
@@ -88,6 +89,7 @@ class ManoeuvreLogic {
   const Vehicle& v_;
   const Manoeuvre& m_;
   AutopilotTargets targets_;
+  int jam_index_ = -1;
 };
 
 /// Propulsion: a resolved rotational speed (or prescribed thrust) and the resulting wrench.

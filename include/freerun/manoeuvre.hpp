@@ -45,6 +45,13 @@ struct ScriptedCommands {
   bool linear = false;    ///< linear between points, else held until the next point
 };
 
+/// A plane that runs to an angle at a given time and stays there (what-if studies).
+struct PlaneJam {
+  std::string plane;   ///< plane name in the vehicle file
+  double angle = 0.0;  ///< rad
+  double time = 0.0;   ///< s
+};
+
 struct Manoeuvre {
   std::string name;
   std::string file;
@@ -69,6 +76,7 @@ struct Manoeuvre {
   bool hold_track = false;       ///< straight line: track keeping as well as course
   std::optional<double> desired_depth;  ///< default: initial depth
   std::optional<double> desired_pitch;  ///< default: 0
+  std::optional<PlaneJam> jam;   ///< a jammed plane, if any
 
   nlohmann::json resolved;       ///< the resolved definition, for sidecars
 };

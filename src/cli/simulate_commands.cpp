@@ -127,14 +127,10 @@ void simulate_action(const std::string& vehicle_file, const std::vector<std::str
 void sweep_action(const std::string& file, const std::string& out_dir, unsigned threads,
                   const RomOptions& o) {
   const auto def = rom::load_sweep(file);
-  const Vehicle v = load_vehicle(def.vehicle_file);
-  const CoefficientSet c = coefficients_for(v, def.coefficients_file);
-  std::vector<std::vector<double>> values;
-  const auto cases = rom::sweep_cases(def, &values);
-  Diagnostics diag;
-  for (const auto& m : cases) check_manoeuvre_against_vehicle(m, v, diag);
-  diag.throw_if_any();
-  const auto results = rom::run_parallel(v, c, cases, o.settings(), threads);
+  const Vehicle base = load_vehicle(def.vehicle_file);
+  const CoefficientSet c = coefficients_for(base, def.coefficients_file);
+  const auto cases = rom::sweep_cases(def);
+  const auto results = rom::run_parallel(cases, c, o.settings(), threads);
   std::vector<std::string> keys;
   for (const auto& r : results)
     for (auto it = r.metrics.begin(); it != r.metrics.end(); ++it)
@@ -142,14 +138,14 @@ void sweep_action(const std::string& file, const std::string& out_dir, unsigned 
         keys.push_back(it.key());
   std::ostringstream csv;
   csv.precision(10);
-  for (const auto& p : def.parameters) csv << p.pointer << ",";
+  for (const auto& p : def.parameters) csv << p.key << ",";
   csv << "status";
   for (const auto& k : keys) csv << "," << k;
   csv << "\n";
   std::vector<std::string> names;
   std::vector<nlohmann::json> ms;
   for (std::size_t i = 0; i < results.size(); ++i) {
-    for (double x : values[i]) csv << x << ",";
+    for (double x : cases[i].values) csv << x << ",";
     const bool ok = results[i].summary.status == rom::RunStatus::completed;
     csv << (ok ? "completed" : "failed");
     for (const auto& k : keys) {
@@ -158,16 +154,19 @@ void sweep_action(const std::string& file, const std::string& out_dir, unsigned 
         csv << results[i].metrics[k].get<double>();
     }
     csv << "\n";
-    names.push_back(cases[i].name);
+    names.push_back(cases[i].manoeuvre.name);
     ms.push_back(ok ? results[i].metrics : nlohmann::json{{"failed", results[i].summary.message}});
   }
   std::cout << metrics_table(names, ms);
   if (!out_dir.empty()) {
     write_text_atomic(out_dir + "/sweep.csv", csv.str());
     nlohmann::json side = {{"freerun_version", version()}, {"sweep", file},
-                           {"vehicle", v.resolved}, {"coefficients", c.provenance.value("file", "")},
+                           {"vehicle", base.resolved}, {"coefficients", c.provenance.value("file", "")},
                            {"base_manoeuvre", def.base_manoeuvre}, {"settings", rom::to_json(o.settings())}};
-    for (const auto& p : def.parameters) side["parameters"][p.pointer] = p.values;
+    for (const auto& p : def.parameters) side["parameters"][p.key] = p.values;
+    for (std::size_t i = 0; i < results.size(); ++i)
+      if (results[i].summary.status != rom::RunStatus::completed)
+        side["failed"].push_back({{"case", cases[i].manoeuvre.name}, {"message", results[i].summary.message}});
     write_json_atomic(out_dir + "/sweep.json", side);
     std::cout << "\nwritten to " << out_dir << "/sweep.csv\n";
   }

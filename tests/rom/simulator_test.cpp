@@ -272,3 +272,20 @@ TEST(Simulator, StabilityIndexAgreesInSignWithTheSimulation) {
     EXPECT_EQ(grows, Gh < 0) << v->name << ": G_h = " << Gh << ", |r| " << r0 << " -> " << r_end;
   }
 }
+
+// A jammed plane runs to its angle and stays; the autopilot holds depth and course with
+// the other three (what-if support for issue 7).
+TEST(Simulator, JammedPlaneStaysAndTheAutopilotCompensates) {
+  const Manoeuvre m = load_manoeuvre(src("cases/bb2/manoeuvres/jam-up-port.json"));
+  const auto r = simulate(bb2(), bb2c(), m);
+  ASSERT_EQ(r.summary.status, RunStatus::completed) << r.summary.message;
+  const int i = bb2().plane_index("up_port");
+  const auto& end = r.trajectory.samples.back();
+  EXPECT_NEAR(to_deg(end.planes[i]), 10.0, 1e-6);
+  EXPECT_LT(std::abs(end.p_N.z() - 2.5), 0.02);
+  EXPECT_LT(std::abs(to_deg(end.euler.psi)), 0.5);
+  bool found = false;
+  for (const auto& e : r.trajectory.events) found = found || (e.kind == "jam of up_port" && std::abs(e.t - 5.0) < 1e-9);
+  EXPECT_TRUE(found);
+  EXPECT_GT(r.metrics["max_depth_change_m"].get<double>(), 0.05);  // it did disturb the boat
+}
