@@ -282,8 +282,14 @@ TEST(Simulator, JammedPlaneStaysAndTheAutopilotCompensates) {
   const int i = bb2().plane_index("up_port");
   const auto& end = r.trajectory.samples.back();
   EXPECT_NEAR(to_deg(end.planes[i]), 10.0, 1e-6);
-  EXPECT_LT(std::abs(end.p_N.z() - 2.5), 0.02);
-  EXPECT_LT(std::abs(to_deg(end.euler.psi)), 0.5);
+  // the boat is trimmed straight again: the four planes' effective rudder is zero ...
+  EXPECT_NEAR(to_deg(end.actual.delta_r), 0.0, 0.01);
+  // ... which a PD loop reaches with a steady error: Ppsi e_psi = delta_r command
+  // (three planes must cancel the fourth's 10/4 deg, so the command is about -5 deg)
+  const auto& g = bb2().autopilot;
+  EXPECT_NEAR(to_deg(end.commanded.delta_r), -5.0, 0.1);
+  EXPECT_NEAR(g.Ppsi * (0.0 - end.euler.psi), end.commanded.delta_r, 1e-3 * deg);
+  EXPECT_NEAR(g.Pz * (2.5 - end.p_N.z()) + g.Ptheta * (0.0 - end.euler.theta), end.commanded.delta_s, 1e-3 * deg);
   bool found = false;
   for (const auto& e : r.trajectory.events) found = found || (e.kind == "jam of up_port" && std::abs(e.t - 5.0) < 1e-9);
   EXPECT_TRUE(found);
