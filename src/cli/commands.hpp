@@ -23,5 +23,6 @@ void set_action(CLI::App* cmd, std::function<void()> action);
 void add_simulate_commands(CLI::App& app);  // simulate, sweep, check, main-job
 void add_identification_commands(CLI::App& app);  // captive --model rom, identify
 void add_cfd_commands(CLI::App& app);       // mesh, cfd ...
+void add_compare_commands(CLI::App& app);   // compare
 
 }  // namespace freerun::cli
