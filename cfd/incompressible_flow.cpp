@@ -103,8 +103,12 @@ FvMatrix<Vec3> IncompressibleFlow::momentum_predictor(FlowState& s, double alpha
   for (int c = 0; c < m.n_cells; ++c) withP.source[c] -= gradp[c] * m.V[c];
   // residual per component
   {
+    // normalised by the largest component's factor, so that a component that is zero to
+    // round-off (2-D and axisymmetric cases) does not dominate the residual
     CsrMatrix A;
     std::vector<double> x(m.n_cells), b(m.n_cells), Ax;
+    double nf_max = 1e-300;
+    Vec3 res_sum = Vec3::Zero();
     for (int i = 0; i < 3; ++i) {
       to_csr(fm_, withP, i, A);
       for (int c = 0; c < m.n_cells; ++c) {
@@ -114,8 +118,10 @@ FvMatrix<Vec3> IncompressibleFlow::momentum_predictor(FlowState& s, double alpha
       A.multiply(x, Ax);
       double res = 0;
       for (int c = 0; c < m.n_cells; ++c) res += std::abs(b[c] - Ax[c]);
-      r.U[i] = res / residual_norm_factor(A, x, b, Ax);
+      res_sum[i] = res;
+      nf_max = std::max(nf_max, residual_norm_factor(A, x, b, Ax));
     }
+    r.U = res_sum / nf_max;
   }
   withP.solve(fm_, s.U.c, *U_solver_);
   update_velocity_boundaries(s);

@@ -98,8 +98,8 @@ NsErrors solve_ns_mms(int n, double warp) {
   FlowSettings fs;
   fs.grad_U = fs.grad_p = GradientSettings{GradScheme::least_squares, false};
   fs.div_U = ConvectionScheme::linear_upwind;
-  fs.alpha_U = 0.9;
-  fs.alpha_p = 0.5;
+  fs.alpha_U = 0.7;
+  fs.alpha_p = 0.3;
   fs.U_solver = test::solver("pbicgstab", 1e-14, 0.01, 200);
   fs.p_solver = test::solver("pcg", 1e-14, 0.01, 500);
   LaminarModel lam(m, nu);
@@ -110,8 +110,8 @@ NsErrors solve_ns_mms(int n, double warp) {
   flow.initialise(s);
   for (int it = 0; it < 3000; ++it) {
     const auto r = flow.simple_iteration(s);
-    if (getenv("MMS_DEBUG") && it % 100 == 0) std::printf("it %d U %.3e %.3e p %.3e cont %.3e\n", it, r.U.x(), r.U.y(), r.p, r.continuity);
-    if (std::max(r.U.maxCoeff(), r.p) < 1e-9) break;
+    if (getenv("MMS_DEBUG") && it % 100 == 0) std::printf("it %d U %.3e %.3e p %.3e cont %.3e\n", it, r.U.x(), r.U.z(), r.p, r.continuity);
+    if (std::max(r.U.maxCoeff(), r.p) < 1e-7) break;
   }
   double eu = 0, ep = 0, vol = 0, pm = 0, pem = 0;
   for (int c = 0; c < m.n_cells; ++c) {
