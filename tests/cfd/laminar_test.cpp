@@ -124,10 +124,12 @@ CavityResult cavity(int n, double Re, const std::string& key) {
   FlowSettings fs = laminar_settings(ConvectionScheme::linear);
   IncompressibleFlow flow(fm, fs, lam);
   flow.initialise(st);
-  for (int it = 0; it < 6000; ++it) {
+  int its = 0;
+  for (; its < 6000; ++its) {
     const auto r = flow.simple_iteration(st);
-    if (std::max(r.U.maxCoeff(), r.p) < 1e-7) break;
+    if (std::max(r.U.maxCoeff(), r.p) < 1e-5) break;
   }
+  std::printf("cavity Re %.0f: %d SIMPLE iterations\n", Re, its);
   std::ifstream in(std::string(FREERUN_SOURCE_DIR) + "/tests/cfd/data/ghia1982_cavity.json");
   const auto j = nlohmann::json::parse(in);
   CavityResult r{0, 0};

@@ -1,0 +1,194 @@
+#include "cfd/cfd_case.hpp"
+
+#include <filesystem>
+
+#include "cfd/mesh_io.hpp"
+#include "cfd/revolution_mesher.hpp"
+#include "freerun/json_input.hpp"
+
+namespace freerun::cfd {
+
+namespace fs = std::filesystem;
+
+namespace {
+LinearSolverSettings read_solver(JsonObjectReader r) {
+  LinearSolverSettings s;
+  s.type = r.choice("type", linear_solver_types());
+  s.tolerance = r.number("tolerance");
+  s.rel_tol = r.number("rel_tol");
+  s.max_iter = r.integer("max_iter");
+  r.finish();
+  return s;
+}
+ConvectionScheme read_conv(JsonObjectReader& r, const char* key) {
+  const std::string v = r.choice(key, {"upwind", "linear", "linear_upwind", "van_leer", "minmod"});
+  bool ok = true;
+  return convection_scheme_from_string(v, &ok);
+}
+GradientSettings read_grad(JsonObjectReader& r, const char* key, const char* lim) {
+  GradientSettings g;
+  bool ok = true;
+  g.scheme = grad_scheme_from_string(r.choice(key, {"gauss_linear", "least_squares"}), &ok);
+  g.limited = r.boolean(lim);
+  return g;
+}
+}  // namespace
+
+CfdCase read_cfd_case(const std::string& file) {
+  CfdCase c;
+  c.file = file;
+  const nlohmann::json j = load_json_file(file);
+  c.resolved = j;
+  Diagnostics d;
+  JsonObjectReader r(j, file, "", d);
+  const std::string tag = r.string("freerun");
+  r.require(tag == "cfd_case", "freerun", "the file type \"cfd_case\"", "\"" + tag + "\"");
+  const fs::path base = fs::path(file).parent_path();
+  auto resolve = [&](const std::string& p) { return fs::path(p).is_absolute() ? p : (base / p).lexically_normal().string(); };
+  {
+    auto m = r.object("mesh");
+    c.mesh_kind = m.choice("kind", {"generate", "polymesh", "gmsh"});
+    c.mesh_path = resolve(m.string("path"));
+    if (c.mesh_kind == "generate") c.mesh_level = m.choice("level", {"coarse", "medium", "fine"});
+    m.finish();
+  }
+  {
+    auto f = r.object("fluid");
+    c.rho = f.quantity("density", Dimension::density);
+    c.nu = f.number("kinematic_viscosity_m2ps");
+    f.require(c.nu > 0, "kinematic_viscosity_m2ps", "a positive viscosity", format_number(c.nu));
+    f.finish();
+  }
+  {
+    auto f = r.object("flow");
+    c.speed = f.quantity("speed", Dimension::velocity);
+    const auto dir = f.number_array("direction");
+    if (dir.size() == 3) c.flow_direction = Vec3(dir[0], dir[1], dir[2]).normalized();
+    else f.error("direction", "3 components", std::to_string(dir.size()));
+    f.finish();
+  }
+  {
+    auto t = r.object("turbulence");
+    c.turbulence = t.choice("model", {"laminar", "kOmegaSST"});
+    if (c.turbulence != "laminar") {
+      c.turbulence_intensity = t.number("intensity");
+      c.viscosity_ratio = t.number("viscosity_ratio");
+    }
+    t.finish();
+  }
+  {
+    auto b = r.object("boundaries");
+    for (const auto& key : b.keys()) {
+      auto p = b.object(key);
+      const std::string ty =
+          p.choice("type", {"velocity_inlet", "pressure_outlet", "far_field", "no_slip_wall", "slip", "symmetry", "wedge"});
+      const PhysicalBc bc = ty == "velocity_inlet"    ? PhysicalBc::velocity_inlet
+                            : ty == "pressure_outlet" ? PhysicalBc::pressure_outlet
+                            : ty == "far_field"       ? PhysicalBc::far_field
+                            : ty == "no_slip_wall"    ? PhysicalBc::no_slip_wall
+                            : ty == "slip"            ? PhysicalBc::slip
+                            : ty == "symmetry"        ? PhysicalBc::symmetry
+                                                      : PhysicalBc::wedge;
+      c.boundaries.push_back({key, bc});
+      p.finish();
+    }
+    b.finish();
+  }
+  {
+    auto s = r.object("schemes");
+    c.flow.grad_U = read_grad(s, "grad_U", "grad_U_limited");
+    c.flow.grad_p = read_grad(s, "grad_p", "grad_p_limited");
+    c.flow.div_U = read_conv(s, "div_U");
+    if (c.turbulence != "laminar") {
+      c.div_turbulence = read_conv(s, "div_turbulence");
+      c.grad_turbulence = read_grad(s, "grad_turbulence", "grad_turbulence_limited");
+    }
+    c.flow.nonorthogonal_correction = s.boolean("nonorthogonal_correction");
+    c.flow.nonorthogonal_correctors = s.integer("nonorthogonal_correctors");
+    const std::string ddt = s.choice("ddt", {"steady", "euler", "bdf2"});
+    bool ok = true;
+    c.flow.ddt = ddt_scheme_from_string(ddt, &ok);
+    c.transient = c.flow.ddt != DdtScheme::steady;
+    s.finish();
+  }
+  {
+    auto s = r.object("solvers");
+    c.flow.U_solver = read_solver(s.object("U"));
+    c.flow.p_solver = read_solver(s.object("p"));
+    if (c.turbulence != "laminar") c.turbulence_solver = read_solver(s.object("turbulence"));
+    s.finish();
+  }
+  {
+    auto s = r.object(c.transient ? "pimple" : "simple");
+    c.flow.alpha_U = s.number("relaxation_U");
+    c.flow.alpha_p = s.number("relaxation_p");
+    if (c.turbulence != "laminar") c.alpha_turbulence = s.number("relaxation_turbulence");
+    c.residual_tolerance = s.number("residual_tolerance");
+    c.force_tolerance = s.number("force_tolerance");
+    c.force_window = s.integer("force_window");
+    if (c.transient) {
+      c.flow.dt = s.quantity("time_step", Dimension::time);
+      c.iterations = s.integer("time_steps");
+      c.flow.outer_correctors = s.integer("outer_correctors");
+      c.flow.pressure_correctors = s.integer("pressure_correctors");
+    } else {
+      c.iterations = s.integer("iterations");
+    }
+    s.finish();
+  }
+  {
+    auto f = r.object("forces");
+    if (const auto* p = f.raw("patches"); p && p->is_array())
+      for (const auto& x : *p) c.force_patches.push_back(x.get<std::string>());
+    else
+      f.error("patches", "an array of patch names", "none");
+    c.reference_point = f.quantity3("reference_point", Dimension::length);
+    c.reference_area = f.quantity("reference_area", Dimension::area);
+    c.reference_length = f.quantity("reference_length", Dimension::length);
+    c.mesh_axes = f.choice("mesh_axes", {"body", "x_aft"});
+    f.finish();
+  }
+  {
+    auto o = r.object("output");
+    c.output_dir = resolve(o.string("directory"));
+    c.checkpoint_interval = o.integer("checkpoint_interval");
+    c.progress_interval = o.integer("progress_interval");
+    c.write_vtk = o.boolean("vtk");
+    o.finish();
+  }
+  r.finish();
+  d.throw_if_any();
+  return c;
+}
+
+Mesh load_case_mesh(const CfdCase& c) {
+  if (c.mesh_kind == "polymesh") return read_polymesh(c.mesh_path);
+  if (c.mesh_kind == "gmsh") return read_gmsh(c.mesh_path);
+  const auto spec = read_revolution_mesh_spec(c.mesh_path);
+  Mesh m = make_revolution_mesh(at_level(spec, mesh_level_from_string(c.mesh_level, c.file)));
+  validate_mesh(m, c.mesh_path);
+  return m;
+}
+
+void check_case_against_mesh(const CfdCase& c, const Mesh& m) {
+  Diagnostics d;
+  for (const auto& p : m.patches) {
+    bool found = false;
+    for (const auto& [name, bc] : c.boundaries) found = found || name == p.name;
+    if (!found) d.add(c.file, "/boundaries/" + p.name, "a boundary condition for mesh patch '" + p.name + "'", "none");
+  }
+  for (const auto& [name, bc] : c.boundaries) {
+    const int pi = m.find_patch(name);
+    if (pi < 0) {
+      d.add(c.file, "/boundaries/" + name, "a patch of the mesh", "no patch '" + name + "'");
+      continue;
+    }
+    if (bc == PhysicalBc::wedge && m.patches[pi].kind != PatchKind::wedge)
+      d.add(c.file, "/boundaries/" + name + "/type", "wedge only on wedge patches", "patch kind " + to_string(m.patches[pi].kind));
+  }
+  for (const auto& f : c.force_patches)
+    if (m.find_patch(f) < 0) d.add(c.file, "/forces/patches", "patch names of the mesh", "'" + f + "'");
+  d.throw_if_any();
+}
+
+}  // namespace freerun::cfd

@@ -1,0 +1,41 @@
+#include "cfd/gci.hpp"
+
+#include <cmath>
+
+namespace freerun::cfd {
+
+GciResult grid_convergence_index(double h1, double h2, double h3, double f1, double f2, double f3) {
+  GciResult g;
+  const double r21 = h2 / h1, r32 = h3 / h2;
+  const double e21 = f2 - f1, e32 = f3 - f2;
+  if (e21 == 0 || e32 == 0) {
+    g.note = "solutions equal on two meshes: no order can be computed";
+    g.converged = false;
+    return g;
+  }
+  const double s = (e32 / e21) >= 0 ? 1.0 : -1.0;
+  g.oscillatory = s < 0;
+  double p = std::abs(std::log(std::abs(e32 / e21))) / std::log(r21);
+  g.converged = false;
+  for (int it = 0; it < 200; ++it) {
+    const double q = std::log((std::pow(r21, p) - s) / (std::pow(r32, p) - s));
+    const double pn = std::abs(std::log(std::abs(e32 / e21)) + q) / std::log(r21);
+    if (std::abs(pn - p) < 1e-12) {
+      p = pn;
+      g.converged = true;
+      break;
+    }
+    p = pn;
+  }
+  g.p = p;
+  const double r21p = std::pow(r21, p);
+  g.f_ext = (r21p * f1 - f2) / (r21p - 1);
+  g.e_a21 = std::abs((f1 - f2) / f1);
+  g.e_ext21 = std::abs((g.f_ext - f1) / g.f_ext);
+  g.gci_fine = 1.25 * g.e_a21 / (r21p - 1);
+  g.gci_medium = 1.25 * std::abs((f2 - f3) / f2) / (std::pow(r32, p) - 1);
+  if (g.oscillatory) g.note = "oscillatory convergence (e32/e21 < 0)";
+  return g;
+}
+
+}  // namespace freerun::cfd

@@ -1,0 +1,29 @@
+#pragma once
+// Grid convergence index (Celik et al. 2008, J. Fluids Eng. 130, 078001; ITTC
+// 7.5-03-01-01): from solutions f1 (fine), f2, f3 (coarse) on meshes of representative
+// size h1 < h2 < h3, r21 = h2/h1, r32 = h3/h2, the apparent order p solves
+//   p = |ln|e32/e21| + q(p)| / ln r21,  q(p) = ln((r21^p - s)/(r32^p - s)),  s = sign(e32/e21)
+// by fixed-point iteration; then the extrapolated value f_ext = (r21^p f1 - f2)/(r21^p - 1),
+// the approximate relative error e_a21 = |(f1 - f2)/f1|, the extrapolated relative error
+// e_ext21 = |(f_ext - f1)/f_ext| and GCI_fine = 1.25 e_a21 / (r21^p - 1).
+// Oscillatory convergence (e32/e21 < 0) is reported as such.
+#include <string>
+
+namespace freerun::cfd {
+
+struct GciResult {
+  double p = 0;          ///< apparent order
+  double f_ext = 0;      ///< Richardson-extrapolated value
+  double e_a21 = 0;      ///< approximate relative error, fine-medium
+  double e_ext21 = 0;    ///< extrapolated relative error
+  double gci_fine = 0;   ///< GCI of the fine solution (fraction)
+  double gci_medium = 0; ///< GCI of the medium solution (fraction), 1.25 e_a32 / (r32^p - 1)
+  bool oscillatory = false;
+  bool converged = true;  ///< fixed-point iteration converged
+  std::string note;
+};
+
+/// h: representative cell sizes (h = (V/N)^(1/dim)); f: solutions.
+GciResult grid_convergence_index(double h1, double h2, double h3, double f1, double f2, double f3);
+
+}  // namespace freerun::cfd

@@ -1,0 +1,142 @@
+// Turbulent flat plate of the NASA Turbulence Modeling Resource (2DZP, zero pressure
+// gradient; turbmodels.larc.nasa.gov/flatplate.html) with k-omega SST, low-Re wall
+// treatment (y+ < 1). Re = 5e6 per unit length, plate 0 <= x <= 2, inflow at x = -1/3.
+// Freestream k = 9e-9 a^2, omega = 1e-6 a^2/nu with a = U/0.2 (M = 0.2 of the resource),
+// i.e. nu_t/nu = 0.009.
+//
+// Reference: the resource's SST verification results give c_f = 0.00271 at x = 0.97
+// (Re_x = 4.85e6) on the finest grids (CFL3D/FUN3D). That value is quoted from memory of
+// the resource's 2DZP verification page and could not be re-read here [UNVERIFIED]; the
+// Schultz-Grunow correlation c_f = 0.37 (log10 Re_x)^-2.584 gives 0.00273 at the same
+// Re_x and agrees to within 1 %. The test asks for 3 % of 0.00271.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "cfd/mesh_builder.hpp"
+#include "cfd/revolution_mesher.hpp"
+#include "cfd/sst_model.hpp"
+#include "test_util.hpp"
+
+using namespace freerun::cfd;
+
+namespace {
+Mesh flat_plate_mesh(int nup, int npl, int ny, double h1) {
+  MeshBuilder b;
+  const int p_in = b.add_patch("inlet", PatchKind::patch);
+  const int p_out = b.add_patch("outlet", PatchKind::patch);
+  const int p_sym = b.add_patch("symmetry", PatchKind::symmetry);
+  const int p_wall = b.add_patch("plate", PatchKind::wall);
+  const int p_top = b.add_patch("top", PatchKind::patch);
+  const int p_back = b.add_patch("back", PatchKind::symmetry);
+  const int p_front = b.add_patch("front", PatchKind::symmetry);
+  std::vector<double> xs;
+  const auto up = vinokur_distribution(nup, 0, 0.002 / (1.0 / 3.0));
+  for (int i = 0; i < nup; ++i) xs.push_back(-1.0 / 3.0 + up[i] / 3.0);
+  const auto pl = vinokur_distribution(npl, 0.002 / 2.0, 0.1 / 2.0);
+  for (int i = 0; i <= npl; ++i) xs.push_back(2.0 * pl[i]);
+  const auto ys = vinokur_distribution(ny, h1, 0);
+  const int nx = static_cast<int>(xs.size()) - 1;
+  auto id = [&](int i, int j, int k) { return i + (nx + 1) * (j + (ny + 1) * k); };
+  for (int k = 0; k <= 1; ++k)
+    for (int j = 0; j <= ny; ++j)
+      for (int i = 0; i <= nx; ++i) b.add_point(Vec3(xs[i], ys[j], 0.01 * k));
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int v[8] = {id(i, j, 0), id(i + 1, j, 0), id(i + 1, j + 1, 0), id(i, j + 1, 0),
+                        id(i, j, 1), id(i + 1, j, 1), id(i + 1, j + 1, 1), id(i, j + 1, 1)};
+      const int tags[6] = {i == 0 ? p_in : -1, i == nx - 1 ? p_out : -1, j == 0 ? (i < nup ? p_sym : p_wall) : -1,
+                           j == ny - 1 ? p_top : -1, p_back, p_front};
+      b.add_hex(v, tags);
+    }
+  return b.build("flat plate");
+}
+}  // namespace
+
+TEST(FlatPlate, SstSkinFrictionAtRex5e6WithinThreePercentOfTheTmrReference) {
+  const double U = 1.0, nu = 2e-7;
+  Mesh m = flat_plate_mesh(12, 40, 40, 4e-6);
+  FvMesh fm(m);
+  FlowState st;
+  st.U = VectorField("U", m, Vec3(U, 0, 0));
+  st.p = ScalarField("p", m, 0.0);
+  const double a = U / 0.2, kinf = 9e-9 * a * a, winf = 1e-6 * a * a / nu;
+  ScalarField k("k", m, kinf), w("omega", m, winf);
+  for (std::size_t p = 0; p < m.patches.size(); ++p) {
+    const auto& nm = m.patches[p].name;
+    const bool sym = m.patches[p].kind == PatchKind::symmetry;
+    if (nm == "inlet") {
+      st.U.patch_bc[p] = k.patch_bc[p] = w.patch_bc[p] = BcKind::fixed_value;
+      st.p.patch_bc[p] = BcKind::zero_gradient;
+    } else if (nm == "outlet" || nm == "top") {
+      st.U.patch_bc[p] = k.patch_bc[p] = w.patch_bc[p] = BcKind::inlet_outlet;
+      st.p.patch_bc[p] = BcKind::fixed_value;
+    } else if (nm == "plate") {
+      st.U.patch_bc[p] = BcKind::fixed_value;
+      st.p.patch_bc[p] = k.patch_bc[p] = w.patch_bc[p] = BcKind::zero_gradient;
+    } else if (sym) {
+      st.U.patch_bc[p] = st.p.patch_bc[p] = k.patch_bc[p] = w.patch_bc[p] = BcKind::symmetry;
+    }
+  }
+  const int ni = m.n_internal_faces();
+  for (int f = ni; f < m.n_faces(); ++f) {
+    const auto& nm = m.patches[fm.face_patch()[f - ni]].name;
+    st.U.fixed[f - ni] = nm == "plate" ? Vec3::Zero() : Vec3(U, 0, 0);
+    st.p.fixed[f - ni] = 0.0;
+    k.fixed[f - ni] = kinf;
+    w.fixed[f - ni] = winf;
+  }
+  FlowSettings fs;
+  fs.grad_U = fs.grad_p = GradientSettings{GradScheme::least_squares, false};
+  fs.div_U = ConvectionScheme::linear_upwind;
+  fs.alpha_U = 0.7;
+  fs.alpha_p = 0.3;
+  fs.U_solver = test::solver("pbicgstab", 1e-14, 0.01, 100);
+  fs.p_solver = test::solver("pcg", 1e-14, 0.01, 1000);
+  SstSettings ss;
+  ss.nu = nu;
+  ss.div_scheme = ConvectionScheme::upwind;
+  ss.grad = GradientSettings{GradScheme::least_squares, false};
+  ss.alpha = 0.5;
+  ss.solver = test::solver("pbicgstab", 1e-14, 0.01, 100);
+  SstModel sst(fm, ss, k, w);
+  IncompressibleFlow flow(fm, fs, sst);
+  flow.initialise(st);
+  auto cf_at = [&](double x0) {
+    // wall shear on the plate faces: nu_eff (u_P / y_P); interpolate linearly in x
+    std::vector<std::pair<double, double>> cf;
+    const auto nueff = sst.nu_eff_faces();
+    const int pi = m.find_patch("plate");
+    for (int f = m.patches[pi].start; f < m.patches[pi].start + m.patches[pi].size; ++f) {
+      const double tau = nueff[f] * st.U.c[m.owner[f]].x() / fm.boundary_distance()[f - ni];
+      cf.push_back({m.Cf[f].x(), tau / (0.5 * U * U)});
+    }
+    std::sort(cf.begin(), cf.end());
+    for (std::size_t i = 1; i < cf.size(); ++i)
+      if (cf[i].first >= x0) {
+        const double t = (x0 - cf[i - 1].first) / (cf[i].first - cf[i - 1].first);
+        return cf[i - 1].second + t * (cf[i].second - cf[i - 1].second);
+      }
+    return 0.0;
+  };
+  double cf_prev = 0, cf = 0;
+  int it = 0;
+  for (; it < 20000; ++it) {
+    const auto r = flow.simple_iteration(st);
+    if (it % 100 == 0) {
+      cf = cf_at(0.97);
+      if (getenv("PLATE_DEBUG"))
+        std::printf("it %d U %.2e p %.2e k %.2e w %.2e cf(0.97) %.6f\n", it, r.U.x(), r.p, r.turbulence[1].second,
+                    r.turbulence[0].second, cf);
+      if (it > 500 && std::abs(cf - cf_prev) < 1e-4 * cf && std::max(r.U.maxCoeff(), r.p) < 1e-5) break;
+      cf_prev = cf;
+    }
+  }
+  double ypmax = 0;
+  for (double y : sst.wall_yplus()) ypmax = std::max(ypmax, y);
+  const double ref = 0.00271;
+  std::printf("flat plate SST: %d iterations, c_f(x = 0.97) = %.6f, reference %.5f, error %.2f %%, max wall y+ %.2f\n",
+              it, cf, ref, 100 * (cf / ref - 1), ypmax);
+  EXPECT_NEAR(cf, ref, 0.03 * ref);
+}
