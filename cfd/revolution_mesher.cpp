@@ -239,13 +239,13 @@ Mesh make_revolution_mesh(const RevolutionMeshSpec& s) {
     nr[i] = txv / m;
   }
   {
-    const double d0 = 0.02 * L;
+    const double d0 = 0.05 * L;
     std::vector<double> w(NI + 1);
     for (int i = 0; i <= NI; ++i) {
       const double dist = std::min(std::abs(sarc[i] - sarc[i_nose]), std::abs(sarc[i] - sarc[i_tail]));
       w[i] = 0.5 * std::exp(-(dist / d0) * (dist / d0));
     }
-    for (int pass = 0; pass < 200; ++pass) {
+    for (int pass = 0; pass < 3000; ++pass) {
       std::vector<double> ax = nx, ar = nr;
       for (int i = 1; i < NI; ++i) {
         ax[i] = (1 - w[i]) * nx[i] + w[i] * 0.5 * (nx[i - 1] + nx[i + 1]);
@@ -274,7 +274,11 @@ Mesh make_revolution_mesh(const RevolutionMeshSpec& s) {
     const auto t = vinokur_distribution(NJ, h1 / H, 0);
     for (int j = 0; j <= NJ; ++j) {
       const double sj = t[j];
-      const double f = sj * sj * (3 - 2 * sj);
+      // the wall-normal direction is followed within `blend` of the wall, then the line
+      // turns smoothly towards its far-field point
+      const double blend = (getenv("FR_BLEND") ? atof(getenv("FR_BLEND")) : 0.05) * hull->max_radius();
+      const double b = std::min(1.0, sj * H / blend);
+      const double f = b * b * (3 - 2 * b);
       gx[g(i, j)] = px[i] + sj * ((1 - f) * H * nx[i] + f * (qx - px[i]));
       gr[g(i, j)] = pr[i] + sj * ((1 - f) * H * nr[i] + f * (qr - pr[i]));
     }

@@ -1,6 +1,97 @@
 // `freerun mesh` and `freerun cfd ...`: owned by the cfd/ work (issue 4 onwards).
+//   freerun mesh MESH_SPEC --level L -o DIR      body-of-revolution mesh -> polyMesh + VTK + quality
+//   freerun cfd run CASE [--restart]             SIMPLE/PIMPLE run (exit 3 if it diverged)
+//   freerun cfd gci --h H1 H2 H3 --f F1 F2 F3     grid convergence index (Celik et al. 2008)
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
 #include "cli/commands.hpp"
+#include "freerun/input_error.hpp"
+#include "freerun/version.hpp"
+
+#ifdef FREERUN_HAVE_CFD
+#include "cfd/cfd_run.hpp"
+#include "cfd/gci.hpp"
+#include "cfd/mesh_io.hpp"
+#include "cfd/mesh_quality.hpp"
+#include "cfd/revolution_mesher.hpp"
+#endif
 
 namespace freerun::cli {
-void add_cfd_commands(CLI::App&) {}
+
+void add_cfd_commands(CLI::App& app) {
+#ifdef FREERUN_HAVE_CFD
+  {
+    auto* cmd = app.add_subcommand("mesh", "Generate a body-of-revolution mesh (polyMesh, VTK, quality report)");
+    auto spec = std::make_shared<std::string>();
+    auto level = std::make_shared<std::string>("medium");
+    auto out = std::make_shared<std::string>();
+    cmd->add_option("VEHICLE", *spec, "mesh specification file (\"freerun\": \"cfd_mesh\")")->required();
+    cmd->add_option("--level", *level, "coarse | medium | fine")->required();
+    cmd->add_option("-o,--output", *out, "output case directory (polyMesh in DIR/constant/polyMesh)")->required();
+    set_action(cmd, [spec, level, out] {
+      using namespace freerun::cfd;
+      const auto s = at_level(read_revolution_mesh_spec(*spec), mesh_level_from_string(*level, *spec));
+      Mesh m = make_revolution_mesh(s);
+      validate_mesh(m, *spec);
+      write_polymesh(m, *out + "/constant/polyMesh");
+      write_vtk(m, *out + "/mesh.vtk", {});
+      const auto q = mesh_quality(m);
+      std::ofstream(*out + "/mesh_quality.txt") << "freerun " << version() << "\n" << q.text();
+      std::cout << "mesh " << *spec << " level " << *level << ": first cell height " << s.first_cell_height
+                << " m\n" << q.text();
+    });
+  }
+  auto* cfd = app.add_subcommand("cfd", "URANS finite-volume solver");
+  cfd->require_subcommand(1);
+  {
+    auto* cmd = cfd->add_subcommand("run", "Run a CFD case (steady SIMPLE or transient PIMPLE)");
+    auto file = std::make_shared<std::string>();
+    auto restart = std::make_shared<bool>(false);
+    cmd->add_option("CASE", *file, "case file (\"freerun\": \"cfd_case\")")->required();
+    cmd->add_flag("--restart", *restart, "continue from OUTPUT/checkpoint.bin");
+    set_action(cmd, [file, restart] {
+      using namespace freerun::cfd;
+      const CfdCase c = read_cfd_case(*file);
+      RunOptions o;
+      o.restart = *restart;
+      const RunSummary s = run_case(c, o);
+      for (const auto& f : s.forces)
+        std::printf("%s: X %.6g N (pressure %.6g, viscous %.6g), body axes\n", f.patch.c_str(), f.total_N().x(),
+                    f.pressure_N.x(), f.viscous_N.x());
+      std::printf("%s after %d iterations, %.1f s, %d cells\n", s.message.c_str(), s.iterations, s.wall_time_s, s.n_cells);
+      if (s.status == RunStatus::diverged) throw RunFailure(s.message);
+    });
+  }
+  {
+    auto* cmd = cfd->add_subcommand("gci", "Grid convergence index from coarse-medium-fine solutions");
+    auto h = std::make_shared<std::vector<double>>();
+    auto f = std::make_shared<std::vector<double>>();
+    cmd->add_option("--h", *h, "representative cell sizes h1 (fine) h2 h3 (coarse), or cell counts with --cells")
+        ->expected(3)
+        ->required();
+    cmd->add_option("--f", *f, "solutions f1 (fine) f2 f3 (coarse)")->expected(3)->required();
+    auto cells = std::make_shared<bool>(false);
+    auto dim = std::make_shared<int>(3);
+    cmd->add_flag("--cells", *cells, "--h gives cell counts N; h = N^(-1/dim)");
+    cmd->add_option("--dim", *dim, "dimension for --cells (2 for a wedge, 3)");
+    set_action(cmd, [h, f, cells, dim] {
+      using namespace freerun::cfd;
+      std::vector<double> hh = *h;
+      if (*cells)
+        for (auto& x : hh) x = std::pow(x, -1.0 / *dim);
+      if (!(hh[0] < hh[1] && hh[1] < hh[2]))
+        throw InputError("", "--h", "h1 < h2 < h3 (fine to coarse)", "");
+      const auto g = grid_convergence_index(hh[0], hh[1], hh[2], (*f)[0], (*f)[1], (*f)[2]);
+      std::printf("apparent order p = %.4f\nextrapolated f = %.6g\ne_a21 = %.4f %%\ne_ext21 = %.4f %%\nGCI_fine = %.4f %%\nGCI_medium = %.4f %%\n%s\n",
+                  g.p, g.f_ext, 100 * g.e_a21, 100 * g.e_ext21, 100 * g.gci_fine, 100 * g.gci_medium, g.note.c_str());
+    });
+  }
+#else
+  (void)app;
+#endif
+}
+
 }  // namespace freerun::cli

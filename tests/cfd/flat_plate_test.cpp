@@ -56,7 +56,8 @@ Mesh flat_plate_mesh(int nup, int npl, int ny, double h1) {
 
 TEST(FlatPlate, SstSkinFrictionAtRex5e6WithinThreePercentOfTheTmrReference) {
   const double U = 1.0, nu = 2e-7;
-  Mesh m = flat_plate_mesh(12, 40, 40, 4e-6);
+  const int npl = getenv("PLATE_NX") ? atoi(getenv("PLATE_NX")) : 40, nyy = getenv("PLATE_NY") ? atoi(getenv("PLATE_NY")) : 40;
+  Mesh m = flat_plate_mesh(12, npl, nyy, 4e-6);
   FvMesh fm(m);
   FlowState st;
   st.U = VectorField("U", m, Vec3(U, 0, 0));
@@ -96,7 +97,7 @@ TEST(FlatPlate, SstSkinFrictionAtRex5e6WithinThreePercentOfTheTmrReference) {
   fs.p_solver = test::solver("pcg", 1e-14, 0.01, 1000);
   SstSettings ss;
   ss.nu = nu;
-  ss.div_scheme = ConvectionScheme::upwind;
+  ss.div_scheme = getenv("PLATE_LU") ? ConvectionScheme::linear_upwind : ConvectionScheme::upwind;
   ss.grad = GradientSettings{GradScheme::least_squares, false};
   ss.alpha = 0.5;
   ss.solver = test::solver("pbicgstab", 1e-14, 0.01, 100);
