@@ -229,7 +229,7 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
         std::ostringstream msg;
         msg << "diverged at iteration " << it << ": field " << bad << " in cell " << cc << " at (" << mesh.C[cc].x()
             << ", " << mesh.C[cc].y() << ", " << mesh.C[cc].z() << ") m; |U| = " << st.U.c[cc].norm()
-            << " m/s; last good checkpoint kept in " << ckp;
+            << " m/s; " << (fs::exists(ckp) ? "last good checkpoint kept in " + ckp : std::string("no checkpoint written yet"));
         sum.status = RunStatus::diverged;
         sum.message = msg.str();
         sum.iterations = it;

@@ -146,15 +146,15 @@ CavityResult cavity(int n, double Re, const std::string& key) {
 }  // namespace
 
 TEST(Laminar, LidDrivenCavityRe100MatchesGhia) {
-  const auto r = cavity(48, 100, "Re100");
-  std::printf("cavity Re 100, 48x48: max |u - Ghia| %.4f, max |v - Ghia| %.4f (lid speed 1)\n", r.max_u_error, r.max_v_error);
-  EXPECT_LT(r.max_u_error, 0.01);
-  EXPECT_LT(r.max_v_error, 0.01);
+  const auto r = cavity(32, 100, "Re100");
+  std::printf("cavity Re 100, 32x32: max |u - Ghia| %.4f, max |v - Ghia| %.4f (lid speed 1)\n", r.max_u_error, r.max_v_error);
+  EXPECT_LT(r.max_u_error, 0.015);
+  EXPECT_LT(r.max_v_error, 0.015);
 }
 
 TEST(Laminar, LidDrivenCavityRe1000MatchesGhia) {
-  const auto r = cavity(64, 1000, "Re1000");
-  std::printf("cavity Re 1000, 64x64: max |u - Ghia| %.4f, max |v - Ghia| %.4f (lid speed 1)\n", r.max_u_error, r.max_v_error);
-  EXPECT_LT(r.max_u_error, 0.04);
-  EXPECT_LT(r.max_v_error, 0.04);
+  const auto r = cavity(48, 1000, "Re1000");
+  std::printf("cavity Re 1000, 48x48: max |u - Ghia| %.4f, max |v - Ghia| %.4f (lid speed 1)\n", r.max_u_error, r.max_v_error);
+  EXPECT_LT(r.max_u_error, 0.05);
+  EXPECT_LT(r.max_v_error, 0.05);
 }

@@ -1,0 +1,109 @@
+// Mesh: geometry of a box, polyMesh write/read round trip identical, invalid meshes
+// rejected with a diagnostic, the body-of-revolution mesher's volumes, GCI arithmetic.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "cfd/gci.hpp"
+#include "cfd/mesh_builder.hpp"
+#include "cfd/mesh_io.hpp"
+#include "cfd/mesh_quality.hpp"
+#include "cfd/revolution_mesher.hpp"
+#include "test_util.hpp"
+
+using namespace freerun::cfd;
+
+TEST(Mesh, BoxGeometryIsExact) {
+  BoxSpec s;
+  s.hi = Vec3(2, 1, 0.5);
+  s.nx = 4, s.ny = 3, s.nz = 2;
+  Mesh m = make_box_mesh(s);
+  EXPECT_EQ(m.n_cells, 24);
+  EXPECT_NEAR(m.total_volume(), 1.0, 1e-14);
+  EXPECT_TRUE(check_mesh(m, "box").empty());
+  const auto q = mesh_quality(m);
+  EXPECT_NEAR(q.max_non_orthogonality_deg, 0.0, 1e-9);
+}
+
+TEST(Mesh, PolyMeshRoundTripIsIdentical) {
+  Mesh m = test::square_mesh(6, 5, 0.05);
+  const auto dir = std::filesystem::temp_directory_path() / "freerun_polymesh_rt";
+  write_polymesh(m, dir.string());
+  Mesh r = read_polymesh(dir.string());
+  EXPECT_EQ(r.points, m.points);
+  EXPECT_EQ(r.face_offsets, m.face_offsets);
+  EXPECT_EQ(r.face_points, m.face_points);
+  EXPECT_EQ(r.owner, m.owner);
+  EXPECT_EQ(r.neighbour, m.neighbour);
+  ASSERT_EQ(r.patches.size(), m.patches.size());
+  for (std::size_t i = 0; i < m.patches.size(); ++i) {
+    EXPECT_EQ(r.patches[i].name, m.patches[i].name);
+    EXPECT_EQ(r.patches[i].kind, m.patches[i].kind);
+    EXPECT_EQ(r.patches[i].start, m.patches[i].start);
+    EXPECT_EQ(r.patches[i].size, m.patches[i].size);
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Mesh, InvalidMeshesAreRejectedBeforeAnyIteration) {
+  Mesh m = test::square_mesh(3, 3);
+  {  // inconsistent owner/neighbour
+    Mesh b = m;
+    std::swap(b.owner[0], b.neighbour[0]);
+    b.update_geometry();
+    EXPECT_FALSE(check_mesh(b, "t").empty());
+  }
+  {  // patches not covering the boundary
+    Mesh b = m;
+    b.patches.back().size -= 1;
+    EXPECT_FALSE(check_mesh(b, "t").empty());
+  }
+  {  // open cell: drop a boundary face's points onto a line
+    Mesh b = m;
+    const int f = b.n_internal_faces();
+    b.face_points[b.face_offsets[f] + 2] = b.face_points[b.face_offsets[f] + 1];
+    b.update_geometry();
+    EXPECT_FALSE(check_mesh(b, "t").empty());
+  }
+  {  // negative volume: mirror the mesh (inverts every cell)
+    Mesh b = m;
+    for (auto& p : b.points) p.x() = -p.x();
+    b.update_geometry();
+    const auto d = check_mesh(b, "t");
+    ASSERT_FALSE(d.empty());
+    EXPECT_NE(d.items()[0].message().find("positive volume"), std::string::npos);
+  }
+}
+
+TEST(Mesh, RevolutionWedgeMeshEnclosesTheDomainMinusTheHull) {
+  RevolutionMeshSpec s;
+  s.hull = "spheroid6";
+  s.upstream = 1.5, s.downstream = 3.0, s.radius = 1.5;
+  s.cells_upstream = 10, s.cells_body = 40, s.cells_downstream = 12, s.cells_normal = 24;
+  s.nose_spacing = 0.01, s.tail_spacing = 0.01, s.first_cell_height = 1e-4;
+  Mesh m = make_revolution_mesh(s);
+  EXPECT_TRUE(check_mesh(m, "spheroid").empty());
+  // wedge volume: (angle / 2 pi) of the cylinder minus the spheroid (chord-polygon error
+  // of the 40 hull faces and of the wedge's flat faces O(1e-3))
+  const double cyl = 3.14159265358979 * 1.5 * 1.5 * 6.0, sph = 4.0 / 3.0 * 3.14159265358979 * 0.75 * 0.125 * 0.125;
+  const double frac = s.wedge_angle / (2 * 3.14159265358979);
+  EXPECT_NEAR(m.total_volume() / (frac * (cyl - sph)), 1.0, 2e-3);
+  EXPECT_GE(m.find_patch("hull"), 0);
+  EXPECT_GE(m.find_patch("wedge_neg"), 0);
+  // levels have a constant refinement ratio
+  const auto c = at_level(s, MeshLevel::coarse), f = at_level(s, MeshLevel::fine);
+  EXPECT_EQ(c.cells_body, 28);
+  EXPECT_EQ(f.cells_body, 57);
+}
+
+TEST(Gci, CelikExampleReproduced) {
+  // Celik et al. 2008 Table 1, column phi = dimensionless reattachment length:
+  // N 18000, 8000, 4500 -> h ratio r21 = 1.5, r32 = 1.333 (2-D); phi 6.063, 5.972, 5.863;
+  // published p = 1.53, phi_ext = 6.1685, e_a21 = 1.5 %, GCI_fine = 2.17 %
+  const double h1 = std::pow(18000.0, -0.5), h2 = std::pow(8000.0, -0.5), h3 = std::pow(4500.0, -0.5);
+  const auto g = grid_convergence_index(h1, h2, h3, 6.063, 5.972, 5.863);
+  EXPECT_NEAR(g.p, 1.53, 0.01);
+  EXPECT_NEAR(g.f_ext, 6.1685, 0.002);
+  EXPECT_NEAR(100 * g.gci_fine, 2.17, 0.02);
+}
