@@ -22,6 +22,7 @@ packages=(
   g++ cmake make pkg-config
   libeigen3-dev libceres-dev libsundials-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev libhypre-dev
+  chromium   # headless browser for the report test
 )
 if [[ "${FREERUN_WITH_OPENFOAM:-0}" == 1 ]]; then packages+=(openfoam); fi
 

@@ -19,8 +19,8 @@ std::vector<double> nice_ticks(double lo, double hi, int n) {
       step = m * mag;
       break;
     }
-  for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + 1e-9 * step; v += step)
-    t.push_back(std::abs(v) < 1e-12 * step ? 0.0 : v);
+  const long k0 = static_cast<long>(std::ceil(lo / step - 1e-9));
+  for (long k = k0; k * step <= hi + 1e-9 * step; ++k) t.push_back(k == 0 ? 0.0 : k * step);
   return t;
 }
 

@@ -124,3 +124,38 @@ TEST(Cli, HelpEverywhere) {
     EXPECT_NE(r.output.find("Usage"), std::string::npos) << c;
   }
 }
+
+// The comparison report opens in a real browser and every plot in it is drawn: the page
+// itself counts the SVG plots whose data elements have a non-empty bounding box.
+TEST(Cli, CompareReportRendersInHeadlessChromium) {
+  const char* browsers[] = {"/usr/bin/chromium", "/usr/bin/chromium-browser"};
+  std::string browser;
+  for (const char* b : browsers)
+    if (fs::exists(b)) browser = b;
+  if (browser.empty()) GTEST_SKIP() << "chromium is not installed (setup.sh installs it)";
+  const auto dir = fresh_dir("report");
+  const auto r1 = run("simulate " + src("cases/bb2/vehicle.json") + " " + src("cases/bb2/manoeuvres/turn-port-20.json") +
+                      " -o " + (dir / "a").string());
+  ASSERT_EQ(r1.status, 0) << r1.output;
+  const auto r2 = run("compare " + (dir / "a").string() + " --label fast --reference " +
+                      src("cases/bb2/marin-turning.json") + " -o " + (dir / "rep").string());
+  ASSERT_EQ(r2.status, 0) << r2.output;
+  EXPECT_TRUE(fs::exists(dir / "rep" / "report.md"));
+  const std::string cmd = browser +
+                          " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+                          "--disable-background-networking --disable-component-update --disable-sync "
+                          "--user-data-dir=" + (dir / "profile").string() +
+                          " --virtual-time-budget=5000 --dump-dom file://" + (dir / "rep" / "report.html").string() +
+                          " 2>/dev/null";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string dom;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) dom.append(buf, n);
+  pclose(p);
+  const auto pos = dom.find("plots drawn: ");
+  ASSERT_NE(pos, std::string::npos) << "the page's check did not run";
+  int drawn = 0, total = 0;
+  ASSERT_EQ(std::sscanf(dom.c_str() + pos, "plots drawn: %d of %d", &drawn, &total), 2);
+  EXPECT_GE(total, 10);
+  EXPECT_EQ(drawn, total);
+}

@@ -1,0 +1,64 @@
+// The report: metric differences against reference data, SVG plots with data, and the
+// markdown/HTML pair written next to each other.
+#include "freerun/report.hpp"
+
+#include <gtest/gtest.h>
+
+#include "freerun/svg_plot.hpp"
+
+using namespace freerun;
+
+namespace {
+ReportRun synthetic(const std::string& label, double R, double L) {
+  ReportRun r;
+  r.label = label;
+  for (double t = 0; t <= 60; t += 0.5) {
+    TrajectorySample s;
+    s.t = t;
+    const double a = t / R;
+    s.p_N = Vec3(R * std::sin(a), -R * (1 - std::cos(a)), 2.5);
+    s.euler.psi = -a;
+    s.nu(0) = 1.0;
+    s.nu(5) = -1.0 / R;
+    r.trajectory.samples.push_back(s);
+  }
+  r.sidecar = {{"producer", "test"}, {"freerun_version", "x"},
+               {"vehicle", {{"reference_length_m", L}}},
+               {"manoeuvre", {{"name", "turn-port-20"}, {"execute_time_s", 0.0}}}};
+  r.metrics = {{"advance_L", R / L}, {"transfer_L", R / L}, {"tactical_diameter_L", 2 * R / L}};
+  return r;
+}
+}  // namespace
+
+TEST(Report, MetricDifferencesAgainstTheReference) {
+  Report rep;
+  rep.title = "test";
+  rep.runs.push_back(synthetic("a", 5.5, 2.0));
+  ReferenceData ref;
+  ref.name = "EXP";
+  ref.metrics["turn-port-20"] = {{"advance_L", 2.5}, {"transfer_L", 2.75}};
+  rep.reference = ref;
+  const std::string md = report_markdown(rep, "r");
+  // 2.75 vs 2.5 is +10.0 %, 2.75 vs 2.75 is +0.0 %
+  EXPECT_NE(md.find("| advance_L | 2.500 | 2.750 | +10.0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| transfer_L | 2.750 | 2.750 | +0.0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("![Track"), std::string::npos);
+}
+
+TEST(Report, SvgHasOnePolylinePerSeriesWithAllPoints) {
+  Plot p;
+  p.title = "t";
+  p.series.push_back({"s1", {0, 1, 2}, {0, 1, 4}, {}, {}, false, false});
+  p.series.push_back({"s2", {0, 1, 2}, {1, 1, 1}, {}, {}, true, false});
+  const std::string svg = render_svg(p);
+  std::size_t n = 0;
+  for (auto pos = svg.find("<polyline"); pos != std::string::npos; pos = svg.find("<polyline", pos + 1)) ++n;
+  EXPECT_EQ(n, 2u);
+  const auto first = svg.find("points=\"", svg.find("<polyline")) + 8;
+  const auto end = svg.find('"', first);
+  const std::string pts = svg.substr(first, end - first);
+  EXPECT_EQ(std::count(pts.begin(), pts.end(), ','), 3);
+  const auto ticks = nice_ticks(0, 1, 6);
+  ASSERT_EQ(ticks.size(), 6u);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(ticks[i], 0.2 * i, 1e-15);
+}
