@@ -14,6 +14,7 @@
 #include "freerun/trajectory.hpp"
 #include "freerun/vehicle.hpp"
 #include "freerun/version.hpp"
+#include "rom/monte_carlo.hpp"
 #include "rom/simulator.hpp"
 #include "rom/sweep.hpp"
 
@@ -172,6 +173,52 @@ void sweep_action(const std::string& file, const std::string& out_dir, unsigned 
   }
 }
 
+void montecarlo_action(const std::string& vehicle_file, const std::string& manoeuvre_file,
+                       const std::string& coeff_file, const std::string& out_dir, int samples, unsigned seed,
+                       double coverage, const RomOptions& o) {
+  const Vehicle v = load_vehicle(vehicle_file);
+  const CoefficientSet c = coefficients_for(v, coeff_file);
+  Diagnostics diag;
+  const Manoeuvre m = parse_manoeuvre(load_json_file(manoeuvre_file), manoeuvre_file, diag);
+  check_manoeuvre_against_vehicle(m, v, diag);
+  rom::MonteCarloSettings mc;
+  mc.samples = samples;
+  mc.seed = seed;
+  mc.coverage = coverage;
+  std::string err;
+  if (!mc.IsValid(&err)) diag.add("", "--samples/--coverage", err, "");
+  std::vector<std::size_t> terms;
+  rom::coefficient_covariance(c, &terms);
+  if (terms.empty())
+    diag.add(c.provenance.value("file", ""), "/terms", "coefficients with standard errors (an identified set)",
+             "no term has a std_error");
+  diag.throw_if_any();
+  const auto r = rom::monte_carlo(v, c, m, o.settings(), mc);
+  if (r.nominal.summary.status != rom::RunStatus::completed)
+    throw RunFailure(m.name + ": " + r.nominal.summary.message + "; no output written");
+  write_run(out_dir, r.nominal, c);
+  Trajectory lo = r.nominal.trajectory, hi = r.nominal.trajectory;
+  lo.samples = r.band_low;
+  hi.samples = r.band_high;
+  write_trajectory_csv(out_dir + "/band-low.csv", lo);
+  write_trajectory_csv(out_dir + "/band-high.csv", hi);
+  nlohmann::json u = {{"freerun_version", version()}, {"samples", samples}, {"seed", seed},
+                      {"coverage", coverage}, {"failed_samples", r.failed},
+                      {"uncertain_terms", terms.size()}, {"metric_intervals", r.metric_intervals},
+                      {"metric_statistics", r.metric_statistics},
+                      {"note", "coefficients drawn from the multivariate normal of their values, standard errors "
+                               "and correlations; bands are pointwise quantiles of each channel"}};
+  write_json_atomic(out_dir + "/uncertainty.json", u);
+  std::vector<std::string> names{m.name};
+  std::vector<nlohmann::json> ms{r.nominal.metrics};
+  std::cout << metrics_table(names, ms) << "\n" << 100 * coverage << " % intervals over " << samples
+            << " samples (" << r.failed << " failed):\n";
+  for (auto it = r.metric_intervals.begin(); it != r.metric_intervals.end(); ++it)
+    std::cout << "  " << std::left << std::setw(28) << it.key() << "[" << (*it)[0].get<double>() << ", "
+              << (*it)[1].get<double>() << "]\n";
+  std::cout << "written to " << out_dir << "\n";
+}
+
 void check_action(const std::vector<std::string>& files) {
   Diagnostics all;
   for (const auto& f : files) {
@@ -248,6 +295,23 @@ void add_simulate_commands(CLI::App& app) {
     cmd->add_option("-j,--threads", threads, "threads (0: all cores)")->capture_default_str();
     add_rom_options(cmd, opt);
     set_action(cmd, [] { sweep_action(file, out, threads, opt); });
+  }
+  {
+    auto* cmd = app.add_subcommand("montecarlo", "Carry the coefficients' uncertainty through a manoeuvre");
+    static std::string vehicle, manoeuvre, coeff, out;
+    static int samples = 200;
+    static unsigned seed = 1;
+    static double coverage = 0.95;
+    static RomOptions opt;
+    cmd->add_option("vehicle", vehicle, "vehicle JSON")->required()->check(CLI::ExistingFile);
+    cmd->add_option("manoeuvre", manoeuvre, "manoeuvre JSON")->required()->check(CLI::ExistingFile);
+    cmd->add_option("--coefficients", coeff, "coefficient file with standard errors (default: the vehicle's)");
+    cmd->add_option("--samples", samples, "number of coefficient sets drawn")->capture_default_str();
+    cmd->add_option("--seed", seed, "random seed")->capture_default_str();
+    cmd->add_option("--coverage", coverage, "central interval, e.g. 0.95")->capture_default_str();
+    cmd->add_option("-o,--output", out, "output directory (the nominal run, uncertainty.json, band-low/high.csv)")->required();
+    add_rom_options(cmd, opt);
+    set_action(cmd, [] { montecarlo_action(vehicle, manoeuvre, coeff, out, samples, seed, coverage, opt); });
   }
   {
     auto* cmd = app.add_subcommand("check", "Validate case files; report every error at once");
