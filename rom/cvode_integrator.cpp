@@ -37,6 +37,7 @@ class CvodeIntegrator final : public Integrator {
     if (SUNContext_Create(nullptr, &ctx_) != 0) throw std::runtime_error("SUNContext_Create failed");
     y_ = N_VNew_Serial(static_cast<sunindextype>(sys.size()), ctx_);
     N_VConst(0.0, y_);
+
     bdf_ = s.method == "cvode-bdf" || s.method == "cvode-diag";
     mem_ = CVodeCreate(bdf_ ? CV_BDF : CV_ADAMS, ctx_);
     if (!mem_) throw std::runtime_error("CVodeCreate failed");
