@@ -1,0 +1,193 @@
+#include "cfd/actuator_surface.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace freerun::cfd {
+namespace {
+constexpr double pi = 3.14159265358979323846;
+
+// Deflected chord direction (leading to trailing edge) and normal of a plane.
+void section_axes(const LiftingPlane& p, double delta, const Eigen::Matrix3d& R, Vec3& chord, Vec3& normal, Vec3& span) {
+  const Vec3 s = p.span_axis.normalized();
+  const Vec3 x = Vec3::UnitX();
+  const Vec3 n = x.cross(s).normalized();
+  // rotate (-x) and n about s by +delta: the trailing edge moves along +n
+  chord = R * (-std::cos(delta) * x + std::sin(delta) * n);
+  normal = R * (std::cos(delta) * n + std::sin(delta) * x);
+  span = R * s;
+}
+}  // namespace
+
+double LiftingPlane::lift_slope() const {
+  const double A = effective_aspect_ratio();
+  return 2 * pi * A / (2 + std::sqrt(A * A + 4));
+}
+
+bool LiftingPlane::IsValid(std::string* e) const {
+  auto fail = [&](const char* m) {
+    if (e) *e = name + ": " + m;
+    return false;
+  };
+  if (!(span > 0 && root_chord > 0 && tip_chord > 0)) return fail("span and chords must be positive");
+  if (!(thickness > 0)) return fail("thickness of the force slab must be positive");
+  if (!(alpha_stall > 0 && alpha_width > 0)) return fail("stall angle and width must be positive");
+  if (!(cd0 >= 0 && oswald > 0 && strips >= 1)) return fail("cd0 >= 0, oswald > 0 and at least one strip");
+  if (std::abs(span_axis.x()) > 1e-9 * span_axis.norm()) return fail("span axis must be normal to the body x axis");
+  return true;
+}
+
+SectionCoefficients section_coefficients(const LiftingPlane& p, double alpha) {
+  const double sigma = 1.0 / (1.0 + std::exp(-(std::abs(alpha) - p.alpha_stall) / p.alpha_width));
+  const double cl_lin = p.lift_slope() * alpha;
+  SectionCoefficients c;
+  c.cl = (1 - sigma) * cl_lin + sigma * 2 * std::sin(alpha) * std::cos(alpha);
+  c.cd = p.cd0 + (1 - sigma) * cl_lin * cl_lin / (pi * p.oswald * p.effective_aspect_ratio()) +
+         sigma * 2 * std::sin(alpha) * std::sin(alpha);
+  return c;
+}
+
+ActuatorSurfaces::ActuatorSurfaces(std::vector<LiftingPlane> planes, double density)
+    : planes_(std::move(planes)), rho_(density), delta_(planes_.size(), 0.0), loads_(planes_.size()) {
+  for (const auto& p : planes_) {
+    std::string e;
+    if (!p.IsValid(&e)) throw std::invalid_argument("actuator surface " + e);
+  }
+}
+
+void ActuatorSurfaces::set_deflections(const std::vector<double>& d) {
+  if (d.size() != planes_.size()) throw std::invalid_argument("one deflection per plane");
+  delta_ = d;
+}
+
+void ActuatorSurfaces::locate(const Mesh& mesh, const BodyPose& pose) {
+  pose_ = pose;
+  strips_.clear();
+  for (std::size_t ip = 0; ip < planes_.size(); ++ip) {
+    const auto& p = planes_[ip];
+    const Vec3 s = p.span_axis.normalized();
+    for (int k = 0; k < p.strips; ++k) {
+      Strip st;
+      st.plane = static_cast<int>(ip);
+      const double eta = (k + 0.5) / p.strips;
+      st.width = p.span / p.strips;
+      st.chord = p.root_chord + eta * (p.tip_chord - p.root_chord);
+      const Vec3 hinge = p.root + eta * p.span * s;
+      st.le_body = hinge + p.hinge_fraction * st.chord * Vec3::UnitX();
+      strips_.push_back(st);
+    }
+  }
+  // candidate cells: the box that any deflection up to about +-30 deg sweeps; the slab of
+  // the deflected plane is chosen among them at every update
+  for (auto& st : strips_) {
+    const auto& p = planes_[st.plane];
+    const Vec3 s = p.span_axis.normalized(), n = Vec3::UnitX().cross(s).normalized();
+    const Vec3 hinge = st.le_body - p.hinge_fraction * st.chord * Vec3::UnitX();
+    const double reach = std::max(p.hinge_fraction, 1 - p.hinge_fraction) * st.chord;
+    const double half_t = 0.5 * p.thickness + 0.5 * reach;
+    double best = std::numeric_limits<double>::infinity();
+    const Vec3 sample = pose.R * (st.le_body + st.chord * Vec3::UnitX()) + pose.origin;  // one chord ahead
+    for (int c = 0; c < mesh.n_cells; ++c) {
+      const Vec3 d = pose.R.transpose() * (mesh.C[c] - pose.origin) - hinge;  // body axes
+      if (std::abs(d.dot(s)) <= 0.5 * st.width && std::abs(d.dot(n)) <= half_t && std::abs(d.x()) <= reach + 0.5 * p.thickness)
+        st.candidates.push_back(c);
+      const double dist = (mesh.C[c] - sample).squaredNorm();
+      if (dist < best) best = dist, st.sample_cell = c;
+    }
+  }
+  assign_cells(mesh);
+}
+
+void ActuatorSurfaces::assign_cells(const Mesh& mesh) {
+  for (auto& st : strips_) {
+    const auto& p = planes_[st.plane];
+    Vec3 chord, normal, span;
+    section_axes(p, delta_[st.plane], Eigen::Matrix3d::Identity(), chord, normal, span);
+    const Vec3 hinge = st.le_body - p.hinge_fraction * st.chord * Vec3::UnitX();
+    st.cells.clear();
+    st.volume = 0;
+    for (int c : st.candidates) {
+      const Vec3 d = pose_.R.transpose() * (mesh.C[c] - pose_.origin) - hinge;
+      const double along_chord = d.dot(chord);
+      if (std::abs(d.dot(normal)) <= 0.5 * p.thickness && along_chord >= -p.hinge_fraction * st.chord &&
+          along_chord <= (1 - p.hinge_fraction) * st.chord) {
+        st.cells.push_back(c);
+        st.volume += mesh.V[c];
+      }
+    }
+    if (st.cells.empty())
+      throw InputError("", "actuator surface " + p.name,
+                       "cells inside every strip of the plane (refine the mesh, thicken the slab or use fewer strips)",
+                       "a strip with no cell centre");
+  }
+}
+
+void ActuatorSurfaces::compute(std::size_t k, const Vec3& w) {
+  auto& st = strips_[k];
+  const auto& p = planes_[st.plane];
+  Vec3 chord, normal, span;
+  section_axes(p, delta_[st.plane], pose_.R, chord, normal, span);
+  const Vec3 w2 = w - w.dot(span) * span;  // in the section plane
+  const double V2 = w2.squaredNorm();
+  if (V2 <= 0) {
+    st.force_mesh.setZero();
+    return;
+  }
+  const double alpha = std::atan2(w2.dot(normal), w2.dot(chord));
+  const auto c = section_coefficients(p, alpha);
+  const Vec3 drag_dir = w2.normalized();
+  Vec3 lift_dir = span.cross(drag_dir);
+  if (lift_dir.dot(normal) < 0) lift_dir = -lift_dir;  // C_L > 0 pushes along +normal
+  const double q = 0.5 * rho_ * V2 * st.chord * st.width;
+  st.force_mesh = q * (c.cl * lift_dir + c.cd * drag_dir);
+}
+
+void ActuatorSurfaces::update(const Mesh& mesh, const std::vector<Vec3>& U,
+                              const std::function<Vec3(const Vec3&)>& frame) {
+  assign_cells(mesh);
+  for (std::size_t k = 0; k < strips_.size(); ++k) {
+    const int c = strips_[k].sample_cell;
+    compute(k, U[c] - (frame ? frame(mesh.C[c]) : Vec3::Zero()));
+  }
+  // loads on the vehicle, body axes
+  for (auto& l : loads_) l = PlaneLoad{};
+  std::vector<int> n(planes_.size(), 0);
+  for (auto& st : strips_) {
+    const auto& p = planes_[st.plane];
+    const Vec3 F = pose_.R.transpose() * st.force_mesh;
+    Vec3 chord, normal, span;
+    section_axes(p, delta_[st.plane], Eigen::Matrix3d::Identity(), chord, normal, span);
+    const Vec3 hinge = st.le_body - p.hinge_fraction * st.chord * Vec3::UnitX();
+    const Vec3 arm = hinge + (0.25 - p.hinge_fraction) * st.chord * chord;  // quarter chord
+    loads_[st.plane].force += F;
+    loads_[st.plane].moment += arm.cross(F);
+    ++n[st.plane];
+  }
+  (void)n;
+}
+
+void ActuatorSurfaces::update_uniform(const Vec3& w) {
+  for (std::size_t k = 0; k < strips_.size(); ++k) compute(k, w);
+  for (auto& l : loads_) l = PlaneLoad{};
+  for (auto& st : strips_) loads_[st.plane].force += pose_.R.transpose() * st.force_mesh;
+}
+
+void ActuatorSurfaces::add(const Mesh& mesh, const FlowState&, std::vector<Vec3>& su, std::vector<double>&) const {
+  for (const auto& st : strips_) {
+    const Vec3 f = -st.force_mesh / (rho_ * st.volume);  // the fluid receives the reaction
+    for (int c : st.cells) su[c] += f;
+  }
+  (void)mesh;
+}
+
+Vec3 ActuatorSurfaces::integrated_fluid_force(const Mesh& mesh) const {
+  std::vector<Vec3> su(mesh.n_cells, Vec3::Zero());
+  std::vector<double> sp(mesh.n_cells, 0.0);
+  add(mesh, FlowState{}, su, sp);
+  Vec3 F = Vec3::Zero();
+  for (int c = 0; c < mesh.n_cells; ++c) F += rho_ * su[c] * mesh.V[c];
+  return F;
+}
+
+}  // namespace freerun::cfd

@@ -1,0 +1,86 @@
+// Actuator-surface control planes: in a uniform stream the force is the lifting-surface
+// value (Helmbold slope for the effective aspect ratio), the sign follows freerun's plane
+// convention, the section model stalls, and the force applied to the fluid integrates
+// exactly to minus the force on the plane.
+#include "cfd/actuator_surface.hpp"
+
+#include <gtest/gtest.h>
+
+#include "cfd/mesh_builder.hpp"
+
+using namespace freerun;
+using namespace freerun::cfd;
+
+namespace {
+constexpr double deg = 3.14159265358979323846 / 180;
+LiftingPlane stbd_plane() {
+  LiftingPlane p;
+  p.name = "stbd";
+  p.root = Vec3(0.0, 0.05, 0.0);
+  p.span_axis = Vec3::UnitY();  // starboard plane: a positive angle moves the trailing edge down
+  p.span = 0.2;
+  p.root_chord = 0.2;
+  p.tip_chord = 0.15;
+  p.thickness = 0.03;
+  p.cd0 = 0.01;
+  p.alpha_stall = 20 * deg;
+  p.alpha_width = 2 * deg;
+  p.strips = 4;
+  return p;
+}
+Mesh box() {
+  BoxSpec s;
+  s.lo = Vec3(-0.3, -0.05, -0.15);
+  s.hi = Vec3(0.3, 0.35, 0.15);
+  s.nx = 30, s.ny = 20, s.nz = 30;
+  Mesh m = make_box_mesh(s);
+  m.update_geometry();
+  return m;
+}
+}  // namespace
+
+TEST(ActuatorSurface, UniformStreamGivesTheLiftingSurfaceForceAndConvention) {
+  const Mesh m = box();
+  ActuatorSurfaces a({stbd_plane()}, 1000.0);
+  a.locate(m, BodyPose{});
+  const double U = 1.5, delta = 5 * deg;
+  a.set_deflections({delta});
+  a.update(m, std::vector<Vec3>(m.n_cells, Vec3::Zero()), [&](const Vec3&) { return Vec3(U, 0, 0); });
+  const auto& p = a.planes()[0];
+  const Vec3 F = a.loads()[0].force;
+  // trailing edge down -> flow deflected down -> lift up (-z), bow-up moment for a stern plane
+  const double q = 0.5 * 1000 * U * U * p.area();
+  const auto c = section_coefficients(p, -delta);
+  const double lift = -q * c.cl;  // the stall blend is already 5e-4 at 5 deg
+  EXPECT_NEAR(lift, q * p.lift_slope() * delta, 1e-3 * lift);
+  EXPECT_LT(F.z(), 0);
+  // the lift is normal to the stream; the drag along it
+  EXPECT_NEAR(-F.z(), lift, 1e-9 * lift) << "CLa = " << p.lift_slope();
+  EXPECT_NEAR(-F.x(), q * c.cd, 1e-9 * lift);
+  EXPECT_NEAR(F.y(), 0.0, 1e-9 * lift);
+  // Helmbold for A_eff = 2 b^2/S
+  const double A = 2 * 0.04 / p.area();
+  EXPECT_NEAR(p.lift_slope(), 2 * 3.14159265358979323846 * A / (2 + std::sqrt(A * A + 4)), 1e-15);
+  // the fluid gets exactly the opposite force
+  EXPECT_LT((a.integrated_fluid_force(m) + F).norm(), 1e-9 * F.norm());
+}
+
+TEST(ActuatorSurface, SectionModelStalls) {
+  const auto p = stbd_plane();
+  const double cl15 = section_coefficients(p, 15 * deg).cl, cl30 = section_coefficients(p, 30 * deg).cl;
+  EXPECT_NEAR(cl15, p.lift_slope() * 15 * deg, 0.1 * cl15);
+  EXPECT_LT(cl30, p.lift_slope() * 30 * deg * 0.8);  // well below the linear value after stall
+  EXPECT_GT(section_coefficients(p, 30 * deg).cd, 0.3);
+  EXPECT_NEAR(section_coefficients(p, -12 * deg).cl, -section_coefficients(p, 12 * deg).cl, 1e-15);
+}
+
+TEST(ActuatorSurface, DeflectedPlaneOccupiesItsOwnSlab) {
+  const Mesh m = box();
+  ActuatorSurfaces a({stbd_plane()}, 1000.0);
+  a.locate(m, BodyPose{});
+  a.set_deflections({25 * deg});
+  a.update_uniform(Vec3(-1, 0, 0));
+  a.update(m, std::vector<Vec3>(m.n_cells, Vec3(-1, 0, 0)));
+  const Vec3 F = a.loads()[0].force;
+  EXPECT_LT((a.integrated_fluid_force(m) + F).norm(), 1e-9 * F.norm());
+}
