@@ -15,6 +15,7 @@
 #include "freerun/vehicle.hpp"
 #include "freerun/version.hpp"
 #include "rom/monte_carlo.hpp"
+#include "rom/output_error_fit.hpp"
 #include "rom/simulator.hpp"
 #include "rom/sweep.hpp"
 
@@ -219,6 +220,48 @@ void montecarlo_action(const std::string& vehicle_file, const std::string& manoe
   std::cout << "written to " << out_dir << "\n";
 }
 
+void refine_action(const std::string& vehicle_file, const std::string& coeff_file,
+                   const std::vector<std::string>& runs, const std::vector<std::string>& terms,
+                   const std::string& out_file, const RomOptions& o) {
+  const Vehicle v = load_vehicle(vehicle_file);
+  const CoefficientSet prior = coefficients_for(v, coeff_file);
+  std::vector<rom::RefinementTarget> targets;
+  Diagnostics diag;
+  for (const auto& r : runs) {
+    const std::string side = r + "/trajectory.json";
+    if (!std::filesystem::exists(side)) {
+      diag.add(r, "", "a run directory with trajectory.csv and trajectory.json (the manoeuvre it flew)", "no trajectory.json");
+      continue;
+    }
+    const auto j = load_json_file(side);
+    const std::string mf = j.value("manoeuvre", nlohmann::json::object()).value("file", std::string());
+    rom::RefinementTarget t;
+    t.manoeuvre = parse_manoeuvre(load_json_file(mf), mf, diag);
+    t.trajectory = read_trajectory_csv(r + "/trajectory.csv");
+    targets.push_back(std::move(t));
+  }
+  rom::RefinementOptions opt;
+  opt.terms = terms;
+  opt.simulation = o.settings();
+  std::string err;
+  if (!opt.IsValid(&err)) diag.add("", "--terms", "valid refinement options", err);
+  diag.throw_if_any();
+  const auto res = rom::refine_coefficients(v, prior, targets, opt);
+  std::cout << res.message << "\ntrajectory misfit (weighted RMS) " << res.initial_rms << " -> " << res.final_rms
+            << "\n\n" << std::left << std::setw(10) << "term" << std::setw(14) << "prior" << std::setw(14) << "refined"
+            << std::setw(14) << "posterior SE" << "shift (prior SE)\n";
+  for (const auto& t : res.terms)
+    std::cout << std::setw(10) << t.name << std::setw(14) << t.prior << std::setw(14) << t.refined << std::setw(14)
+              << t.posterior_std_error << t.shift_in_prior_sigmas() << "\n";
+  if (!res.converged) throw RunFailure("refinement did not converge: " + res.message + "; no file written");
+  CoefficientSet out = res.refined;
+  out.provenance["refinement"]["freerun_version"] = version();
+  out.provenance["refinement"]["runs"] = runs;
+  out.provenance["refinement"]["prior"] = prior.provenance.value("file", "");
+  write_json_atomic(out_file, to_json(out));
+  std::cout << "\nwritten to " << out_file << "\n";
+}
+
 void check_action(const std::vector<std::string>& files) {
   Diagnostics all;
   for (const auto& f : files) {
@@ -312,6 +355,19 @@ void add_simulate_commands(CLI::App& app) {
     cmd->add_option("-o,--output", out, "output directory (the nominal run, uncertainty.json, band-low/high.csv)")->required();
     add_rom_options(cmd, opt);
     set_action(cmd, [] { montecarlo_action(vehicle, manoeuvre, coeff, out, samples, seed, coverage, opt); });
+  }
+  {
+    auto* cmd = app.add_subcommand("refine", "Refine coefficients by an output-error fit to free-running trajectories");
+    static std::string vehicle, coeff, out;
+    static std::vector<std::string> runs, terms;
+    static RomOptions opt;
+    cmd->add_option("vehicle", vehicle, "vehicle JSON")->required()->check(CLI::ExistingFile);
+    cmd->add_option("runs", runs, "run directories (trajectory.csv + trajectory.json) to fit")->required();
+    cmd->add_option("--coefficients", coeff, "prior coefficient file (default: the vehicle's)");
+    cmd->add_option("--terms", terms, "terms to refine, e.g. --terms Yv Nv Yr Nr Ndr")->required();
+    cmd->add_option("-o,--output", out, "refined coefficient file")->required();
+    add_rom_options(cmd, opt);
+    set_action(cmd, [] { refine_action(vehicle, coeff, runs, terms, out, opt); });
   }
   {
     auto* cmd = app.add_subcommand("check", "Validate case files; report every error at once");
