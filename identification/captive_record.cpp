@@ -307,7 +307,7 @@ CsvData read_csv(const std::string& path, Diagnostics& diag) {
 
 void append_number(std::string& s, double v) {
   char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  const auto r = std::to_chars(buf, buf + sizeof buf, v + 0.0);  // + 0.0: no "-0"
   s.append(buf, r.ptr);
 }
 

@@ -89,6 +89,13 @@ double median(std::vector<double> x) {
   return *mid;
 }
 
+std::string short_number(double v) {
+  if (std::abs(v) < 1e-14) return "0";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2g", v);
+  return b;
+}
+
 std::string issue_list(const std::vector<IdentifiabilityIssue>& issues) {
   std::string s;
   for (const auto& i : issues) s += (s.empty() ? "" : "; ") + i.message;
@@ -191,8 +198,11 @@ FitResult fit_coefficients(const std::vector<CaptiveRecord>& records, const FitO
   std::vector<std::string> advice_order;
   for (std::size_t j = 0; j < n_terms; ++j) {
     if (dropped.count(j)) continue;
-    const bool wanted = !excited_by[j].empty() || is_core_term(table[j], o.sail_planes) || added.count(j);
-    if (!wanted) continue;
+    const bool wanted = !excited_by[j].empty() || is_core_term(table[j], o.planes) || added.count(j);
+    if (!wanted) {
+      if (o.base && o.base->entries[j]) out.from_base.push_back(j);  // keeps the output complete
+      continue;
+    }
     if (!excited_by[j].empty()) {
       structure.push_back(j);
       continue;
@@ -308,11 +318,11 @@ FitResult fit_coefficients(const std::vector<CaptiveRecord>& records, const FitO
         is.advice = advice;
         is.message = join_prime_names(involved) +
                      " are collinear in these records (they cannot be told apart; normalised "
-                     "eigenvalue " + format_number(lambda) + "): add " + advice;
+                     "eigenvalue " + short_number(lambda) + "): add " + advice;
         out.issues.push_back(is);
       } else {
         out.warnings.push_back(join_prime_names(involved) + " are weakly separated (normalised eigenvalue " +
-                               format_number(lambda) + "): their estimates are strongly correlated; " +
+                               short_number(lambda) + "): their estimates are strongly correlated; " +
                                advice + " would separate them");
       }
     }
@@ -327,7 +337,8 @@ FitResult fit_coefficients(const std::vector<CaptiveRecord>& records, const FitO
   // ---- the Ceres problem, solved in passes with re-estimated block noise levels
   const bool robust = o.loss != Loss::none;
   std::array<std::vector<CompressedBlock>, 6> compressed;
-  if (!robust)
+  const bool compressed_blocks = !robust && o.compress_blocks;
+  if (compressed_blocks)
     for (int a = 0; a < 6; ++a)
       if (!design[a].terms.empty()) {
         compressed[a].reserve(K);
@@ -360,7 +371,11 @@ FitResult fit_coefficients(const std::vector<CaptiveRecord>& records, const FitO
         const int n = static_cast<int>(d.rows(k));
         if (n == 0) continue;
         const double w = 1.0 / sigma[a][k];
-        if (!robust) {
+        if (!robust && !compressed_blocks) {
+          costs.push_back(std::make_unique<LinearBlockCost>(d.A.row(static_cast<Eigen::Index>(d.offset[k])).data(),
+                                                            d.b.data() + d.offset[k], n, p, w));
+          problem->AddResidualBlock(costs.back().get(), nullptr, c[a].data());
+        } else if (!robust) {
           const auto& cb = compressed[a][k];
           costs.push_back(std::make_unique<LinearBlockCost>(cb.R.data(), cb.qtb.data(),
                                                             static_cast<int>(cb.R.rows()), p, w));
@@ -438,14 +453,33 @@ FitResult fit_coefficients(const std::vector<CaptiveRecord>& records, const FitO
     }
     const Eigen::Map<const Eigen::VectorXd> ca(c[a].data(), static_cast<Eigen::Index>(c[a].size()));
     residual[a] = d.A * ca - d.b;
-    double chi2 = 0.0;
+    // chi^2 of the weighted residuals; with a robust loss the Huber (1981) scale
+    // sum psi(r)^2 / (m - p) / mean(psi'(r))^2 instead, so that outliers do not inflate it
+    double chi2 = 0.0, dpsi = 0.0;
     for (std::size_t k = 0; k < K; ++k) {
       const auto n = static_cast<Eigen::Index>(d.rows(k));
-      chi2 += residual[a].segment(static_cast<Eigen::Index>(d.offset[k]), n).squaredNorm() /
-              (sigma[a][k] * sigma[a][k]);
+      const auto rk = residual[a].segment(static_cast<Eigen::Index>(d.offset[k]), n);
+      if (!robust) {
+        chi2 += rk.squaredNorm() / (sigma[a][k] * sigma[a][k]);
+        continue;
+      }
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const double r = rk(i) / sigma[a][k], c2 = loss_scale * loss_scale;
+        if (o.loss == Loss::huber) {
+          const double psi = std::clamp(r, -loss_scale, loss_scale);
+          chi2 += psi * psi;
+          dpsi += std::abs(r) < loss_scale ? 1.0 : 0.0;
+        } else {
+          const double q = 1.0 + r * r / c2;
+          chi2 += r * r / (q * q);
+          dpsi += (1.0 - r * r / c2) / (q * q);
+        }
+      }
     }
-    const double dof = static_cast<double>(d.b.size()) - static_cast<double>(d.terms.size());
+    const double m = static_cast<double>(d.b.size());
+    const double dof = m - static_cast<double>(d.terms.size());
     out.residual_variance[a] = dof > 0 ? chi2 / dof : 0.0;
+    if (robust && dpsi > 0) out.residual_variance[a] /= std::pow(dpsi / m, 2);
     out.residual_count += static_cast<std::size_t>(d.b.size());
   }
 

@@ -33,6 +33,7 @@
 #include "freerun/coefficients.hpp"
 #include "identification/captive_record.hpp"
 #include "identification/prime_record.hpp"
+#include "identification/term_selection.hpp"
 
 namespace freerun::identification {
 
@@ -46,7 +47,7 @@ struct FitOptions {
   /// Cauchy 2.385 give 95 % efficiency on Gaussian noise).
   double loss_scale = 0.0;              ///< 0: the default of the loss
   int reweight_passes = 2;              ///< FGLS passes after the first
-  bool sail_planes = true;              ///< core terms include the delta_b ones
+  PlaneSet planes;                      ///< the vehicle's planes: core plane terms
   /// Terms the records do not excite are taken from this set, if it has them, instead of
   /// failing (marked "not identified" in the output); nullptr: none.
   const CoefficientSet* base = nullptr;
@@ -57,6 +58,11 @@ struct FitOptions {
   double collinearity_threshold = 1e-9;
   double weak_threshold = 1e-5;
   int max_iterations = 50;
+  /// Without a robust loss, hand each record-axis block to Ceres QR-compressed (R c - Q^T b,
+  /// p residuals instead of n: the same cost up to a constant, the same gradient and
+  /// Gauss-Newton matrix, so the same solution and covariance); false gives Ceres every
+  /// sample (the benchmark compares the two).
+  bool compress_blocks = true;
 
   bool IsValid(std::string* error) const;
 };

@@ -76,7 +76,17 @@ std::string join_prime_names(const std::vector<std::size_t>& terms) {
   return s;
 }
 
-bool is_core_term(const HydroTerm& t, bool sail_planes) {
+PlaneSet plane_set(const ControlPlanes& planes) {
+  PlaneSet s{false, false, false};
+  for (const auto& p : planes.planes) {
+    s.rudder = s.rudder || p.a_r != 0.0;
+    s.sternplanes = s.sternplanes || p.a_s != 0.0;
+    s.sail_planes = s.sail_planes || p.a_b != 0.0;
+  }
+  return s;
+}
+
+bool is_core_term(const HydroTerm& t, const PlaneSet& planes) {
   if (t.axis == Axis::X) {
     const bool resistance = t.n_factors == 2 && t.factors[0] == Factor::u && t.factors[1] == Factor::abs_u;
     return resistance || t.acceleration() == 0;
@@ -93,9 +103,10 @@ bool is_core_term(const HydroTerm& t, bool sail_planes) {
   const std::uint32_t v = factor_variable(x, t.axis);
   if (lateral(t.axis)) {
     const std::uint32_t ok = var_v | var_p | var_r | var_vdot | var_pdot | var_rdot;
-    return (v & ok) || (v == var_dr && t.axis != Axis::K);
+    return (v & ok) || (v == var_dr && t.axis != Axis::K && planes.rudder);
   }
-  const std::uint32_t ok = var_w | var_q | var_wdot | var_qdot | var_ds | (sail_planes ? var_db : 0u);
+  const std::uint32_t ok = var_w | var_q | var_wdot | var_qdot | (planes.sternplanes ? var_ds : 0u) |
+                           (planes.sail_planes ? var_db : 0u);
   return (v & ok) != 0;
 }
 

@@ -11,7 +11,8 @@
 // where the core terms are the linear derivatives every manoeuvring model needs: the
 // resistance X'u|u| and surge added mass X'udot; on Y, K, N the terms linear in one of v,
 // p, r, v_dot, p_dot, r_dot and, on Y and N, delta_r; on Z and M the terms linear in one
-// of w, q, w_dot, q_dot, delta_s and (with sail planes) delta_b. A core or added term that
+// of w, q, w_dot, q_dot, delta_s and delta_b (plane terms only for the planes the vehicle
+// has). A core or added term that
 // no record excites is an identifiability failure, reported with the test that would
 // excite it, instead of a number. (The rule is applied to the table, so a term added to
 // the table is classified without a second list.)
@@ -19,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "freerun/control_planes.hpp"
 #include "freerun/hydrodynamic_terms.hpp"
 
 namespace freerun::identification {
@@ -39,8 +41,16 @@ std::string prime_name(const HydroTerm& t);
 /// "Y'r", "Y'r and N'r", "Y'r, K'r and N'r".
 std::string join_prime_names(const std::vector<std::size_t>& terms);
 
-/// A core term (see above). `sail_planes`: the vehicle has bow or sail planes.
-bool is_core_term(const HydroTerm& t, bool sail_planes);
+/// Which effective plane angles the vehicle has (a bare hull has none).
+struct PlaneSet {
+  bool rudder = true;       ///< delta_r
+  bool sternplanes = true;  ///< delta_s
+  bool sail_planes = true;  ///< delta_b
+};
+PlaneSet plane_set(const ControlPlanes& planes);
+
+/// A core term (see above) for a vehicle with these planes.
+bool is_core_term(const HydroTerm& t, const PlaneSet& planes);
 
 /// The captive test that excites every variable of `vars` together, as advice:
 /// "a rotating-arm or PMM pure-yaw test", "a rotating-arm test with drift", ...

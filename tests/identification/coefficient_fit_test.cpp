@@ -1,0 +1,298 @@
+// The Ceres fit: exact recovery without noise, calibrated uncertainty with noise, turning
+// circles from a noisy fit, identifiability failures named with the test that fixes them.
+#include "identification/coefficient_fit.hpp"
+
+#include <ceres/jet.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+
+#include "freerun/manoeuvre.hpp"
+#include "freerun/vehicle.hpp"
+#include "rom/simulator.hpp"
+#include "test_support.hpp"
+
+namespace freerun::identification {
+namespace {
+
+using testing::bb2_programme;
+using testing::bb2_truth;
+using testing::source;
+using testing::virtual_records;
+
+double relative_error(double value, double truth) {
+  return truth != 0 ? std::abs(value - truth) / std::abs(truth) : std::abs(value);
+}
+
+TEST(CoefficientFit, NoiseFreeStandardProgrammeRecoversEveryExcitedCoefficient) {
+  const auto records = virtual_records(bb2_programme(10.0));
+  ASSERT_GE(records.size(), 50u);
+  const auto fit = fit_coefficients(records);
+  ASSERT_TRUE(fit.ok()) << fit.message;
+  const auto table = hydrodynamic_terms();
+  const auto truth = bb2_truth().values();
+  double worst = 0;
+  std::string worst_term;
+  for (const auto& e : fit.estimates) {
+    // terms absent from the true set are zero: there the error is absolute (prime values
+    // of the set are 1e-5 .. 1e-1)
+    const double err = relative_error(e.value, truth[e.term]);
+    if (truth[e.term] != 0 && err > worst) worst = err, worst_term = std::string(table[e.term].name);
+    EXPECT_LT(err, truth[e.term] != 0 ? 1e-6 : 1e-10) << table[e.term].name << " fitted " << e.value
+                                                      << " true " << truth[e.term];
+  }
+  // every non-zero term of the true set is fitted, except the four roll couplings that
+  // need roll combined with another motion, which no standard test gives
+  std::vector<std::string> missing;
+  for (std::size_t j = 0; j < table.size(); ++j)
+    if (truth[j] != 0 && !fit.estimate(table[j].name)) missing.push_back(std::string(table[j].name));
+  EXPECT_EQ(missing, (std::vector<std::string>{"Ywp", "Zvp", "Mrp", "Npq"}));
+  std::cout << "[noise-free] " << fit.estimates.size() << " terms fitted from " << records.size()
+            << " records, " << fit.samples << " samples; worst relative error of the non-zero true terms "
+            << worst << " (" << worst_term << ")\n";
+}
+
+TEST(CoefficientFit, JacobianIsTheDerivativeOfTheTermWrench) {
+  // the fit hands Ceres the regressors as the Jacobian; they must be exactly the derivative
+  // of the term table's wrench, which ceres::Jet differentiates automatically
+  const auto records = virtual_records(bb2_programme(10.0, {}), 0.0);
+  const auto& rec = records[40];
+  const auto prime = to_prime(rec);
+  const auto table = hydrodynamic_terms();
+  constexpr int N = 4;
+  using Jet = ceres::Jet<double, N>;
+  const std::size_t probe[N] = {*term_index("Yv"), *term_index("Nrabsr"), *term_index("Xudot"),
+                                *term_index("Mwabsw")};
+  const auto truth = bb2_truth().values();
+  for (std::size_t i = 0; i < prime.size(); i += 7) {
+    std::vector<Jet> c(table.size());
+    for (std::size_t j = 0; j < table.size(); ++j) c[j] = Jet(truth[j]);
+    for (int k = 0; k < N; ++k) c[probe[k]] = Jet(truth[probe[k]], k);
+    MotionVariables<Jet> m;
+    const auto& x = prime.motion[i];
+    m.u = Jet(x.u); m.v = Jet(x.v); m.w = Jet(x.w); m.p = Jet(x.p); m.q = Jet(x.q); m.r = Jet(x.r);
+    m.udot = Jet(x.udot); m.vdot = Jet(x.vdot); m.wdot = Jet(x.wdot);
+    m.pdot = Jet(x.pdot); m.qdot = Jet(x.qdot); m.rdot = Jet(x.rdot);
+    m.dr = Jet(x.dr); m.ds = Jet(x.ds); m.db = Jet(x.db); m.eta = Jet(x.eta);
+    const auto tau = term_wrench(c.data(), m);
+    const auto f = factor_values(x);
+    for (int k = 0; k < N; ++k) {
+      const auto& t = table[probe[k]];
+      EXPECT_EQ(tau[static_cast<int>(t.axis)].v[k], regressor(t, f)) << t.name;
+    }
+    // and the record's prime force is the wrench of the true set (the -M_A nu_dot included)
+    const auto tau0 = term_wrench(truth.data(), x);
+    for (int a = 0; a < 6; ++a)
+      EXPECT_NEAR(tau[a].a, prime.force[i][a], 1e-12 * (1 + std::abs(tau0[a])));
+  }
+}
+
+TEST(CoefficientFit, ProgrammeWithoutRotatingArmOrPureYawNamesNrAndYr) {
+  const auto records = virtual_records(bb2_programme(5.0, {"arm", "arm-rudder", "yaw"}));
+  const auto fit = fit_coefficients(records);
+  ASSERT_EQ(fit.status, FitStatus::not_identifiable);
+  EXPECT_TRUE(fit.estimates.empty());
+  const IdentifiabilityIssue* yaw = nullptr;
+  for (const auto& i : fit.issues)
+    if (i.message.find("N'r ") != std::string::npos) yaw = &i;
+  ASSERT_NE(yaw, nullptr) << fit.message;
+  EXPECT_NE(yaw->message.find("Y'r"), std::string::npos);
+  EXPECT_NE(yaw->message.find("not excited"), std::string::npos);
+  EXPECT_NE(yaw->message.find("rotating-arm or PMM pure-yaw test"), std::string::npos);
+  EXPECT_NE(fit.message.find("Y'rdot, K'rdot and N'rdot are not excited by any record: add a PMM pure-yaw test"),
+            std::string::npos)
+      << fit.message;
+  std::cout << "[no arm, no yaw] " << fit.message << "\n";
+}
+
+TEST(CoefficientFit, CollinearTermsAreNamedWithTheTestThatSeparatesThem) {
+  // one rotating-arm rate and no pure yaw: u r and r |r| are constant in the only record
+  // that has r, so Y'r and Y'r|r| (and N'r, N'r|r|) cannot be told apart
+  const std::string file = source("cases/bb2/programme-standard.json");
+  nlohmann::json j = load_json_file(file);
+  j["sample_rate_Hz"] = 5.0;
+  nlohmann::json tests = nlohmann::json::array();
+  for (auto t : j["tests"]) {
+    const std::string name = t["name"];
+    if (name == "yaw" || name == "arm-rudder") continue;
+    if (name == "arm") {
+      t["r_prime"] = 0.3;
+      t.erase("drift_deg");
+    }
+    tests.push_back(t);
+  }
+  j["tests"] = tests;
+  Diagnostics d;
+  const auto prog = parse_programme(j, file, d);
+  ASSERT_TRUE(d.empty());
+  FitOptions o;
+  o.drop_terms = {"Yrdot", "Krdot", "Nrdot", "Xrr", "Zrr", "Mrr"};
+  const auto fit = fit_coefficients(virtual_records(prog), o);
+  ASSERT_EQ(fit.status, FitStatus::not_identifiable);
+  bool y = false, n = false;
+  for (const auto& i : fit.issues) {
+    if (i.kind != IdentifiabilityIssue::Kind::collinear) continue;
+    const bool col = i.message.find("are collinear") != std::string::npos;
+    y = y || (col && i.terms == std::vector<std::size_t>{*term_index("Yrabsr"), *term_index("Yr")} &&
+              i.message.find("Y'rabsr and Y'r are collinear") != std::string::npos);
+    n = n || (col && i.terms == std::vector<std::size_t>{*term_index("Nrabsr"), *term_index("Nr")} &&
+              i.message.find("N'rabsr and N'r are collinear") != std::string::npos);
+    EXPECT_NE(i.message.find("rotating-arm or PMM pure-yaw test at more amplitudes"), std::string::npos)
+        << i.message;
+  }
+  EXPECT_TRUE(y && n) << fit.message;
+  std::cout << "[one arm rate] " << fit.message << "\n";
+}
+
+TEST(CoefficientFit, AddedTermsAreCheckedAndUnknownNamesRejected) {
+  const auto records = virtual_records(bb2_programme(5.0));
+  FitOptions o;
+  o.add_terms = {"Yvw"};
+  const auto fit = fit_coefficients(records, o);
+  ASSERT_EQ(fit.status, FitStatus::not_identifiable);
+  EXPECT_NE(fit.message.find("Y'vw is not excited by any record: add a combined drift and incidence test"),
+            std::string::npos)
+      << fit.message;
+  o.add_terms = {"Yvv_typo"};
+  EXPECT_THROW(fit_coefficients(records, o), InputError);
+  // a base set fills terms nobody excites instead of failing
+  o.add_terms = {"Yvw"};
+  CoefficientSet base = bb2_truth();
+  base.set("Yvw", 0.001, "test");
+  o.base = &base;
+  const auto fit2 = fit_coefficients(records, o);
+  ASSERT_TRUE(fit2.ok()) << fit2.message;
+  ASSERT_EQ(fit2.from_base.size(), 5u);  // Ywp, Yvw, Zvp, Mrp, Npq
+  const auto c = fitted_coefficients(fit2, records, o);
+  EXPECT_EQ(c.value("Yvw"), 0.001);
+  EXPECT_FALSE(c.entries[*term_index("Yvw")]->std_error);
+  EXPECT_NE(c.entries[*term_index("Ywp")]->source.find("not identified"), std::string::npos);
+}
+
+TEST(CoefficientFit, RecordsOfDifferentVehiclesAreRejected) {
+  auto records = virtual_records(bb2_programme(5.0));
+  records[3].vehicle = "another boat";
+  records[3].file = "records/another.json";
+  try {
+    fit_coefficients(records);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("records/another.json: /vehicle"), std::string::npos) << e.what();
+  }
+}
+
+/// 2 % noise, 50 seeded repeats: the reported standard errors against the scatter of the
+/// estimates, and the coverage of +-2 standard errors.
+TEST(CoefficientFit, StandardErrorsMatchTheScatterOverFiftyNoisyRepeats) {
+  const auto prog = bb2_programme(5.0);
+  const auto truth = bb2_truth().values();
+  const auto table = hydrodynamic_terms();
+  constexpr int repeats = 50;
+  std::vector<std::vector<double>> value, se;
+  for (int k = 0; k < repeats; ++k) {
+    const auto fit = fit_coefficients(virtual_records(prog, 0.02, 1000 + k));
+    ASSERT_TRUE(fit.ok()) << fit.message;
+    if (value.empty()) value.resize(fit.estimates.size()), se.resize(fit.estimates.size());
+    ASSERT_EQ(fit.estimates.size(), value.size());
+    for (std::size_t i = 0; i < fit.estimates.size(); ++i) {
+      value[i].push_back(fit.estimates[i].value);
+      se[i].push_back(fit.estimates[i].std_error);
+    }
+  }
+  const auto fit0 = fit_coefficients(virtual_records(prog, 0.02, 1000));
+  double lo = 1e9, hi = 0, inside = 0, total = 0;
+  std::string lo_term, hi_term;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const std::size_t term = fit0.estimates[i].term;
+    double mean = 0, ms_se = 0;
+    for (int k = 0; k < repeats; ++k) mean += value[i][k] / repeats, ms_se += se[i][k] * se[i][k] / repeats;
+    double var = 0;
+    for (int k = 0; k < repeats; ++k) var += std::pow(value[i][k] - mean, 2) / (repeats - 1);
+    const double ratio = std::sqrt(var) / std::sqrt(ms_se);  // scatter / reported SE
+    if (ratio < lo) lo = ratio, lo_term = std::string(table[term].name);
+    if (ratio > hi) hi = ratio, hi_term = std::string(table[term].name);
+    EXPECT_GT(ratio, 1 / 1.5) << table[term].name;
+    EXPECT_LT(ratio, 1.5) << table[term].name;
+    for (int k = 0; k < repeats; ++k, ++total) inside += std::abs(value[i][k] - truth[term]) <= 2 * se[i][k];
+  }
+  const double coverage = inside / total;
+  EXPECT_GE(coverage, 0.90);
+  std::cout << "[2 % noise, " << repeats << " repeats, " << value.size() << " terms, " << fit0.samples
+            << " samples] scatter / reported SE from " << lo << " (" << lo_term << ") to " << hi << " ("
+            << hi_term << "); " << 100 * coverage << " % of the estimates within 2 SE of the truth\n";
+}
+
+TEST(CoefficientFit, TurningCirclesFromANoisyFitMatchTheTrueSet) {
+  const Vehicle v = load_vehicle(source("cases/bb2/vehicle.json"));
+  const auto records = virtual_records(bb2_programme(10.0), 0.02, 77);
+  FitOptions o;
+  o.base = &bb2_truth();  // the four roll couplings no test excites: kept at their true values
+  o.planes = plane_set(v.planes);
+  const auto fit = fit_coefficients(records, o);
+  ASSERT_TRUE(fit.ok()) << fit.message;
+  const CoefficientSet fitted = fitted_coefficients(fit, records, o);
+  double worst = 0;
+  for (const char* name : {"turn-port-20", "turn-port-30", "turn-starboard-20"}) {
+    const Manoeuvre m = load_manoeuvre(source(std::string("cases/bb2/manoeuvres/") + name + ".json"));
+    const auto a = rom::simulate(v, bb2_truth(), m);
+    const auto b = rom::simulate(v, fitted, m);
+    ASSERT_EQ(a.summary.status, rom::RunStatus::completed);
+    ASSERT_EQ(b.summary.status, rom::RunStatus::completed);
+    for (const char* k : {"advance_L", "transfer_L", "tactical_diameter_L", "turning_radius_L"}) {
+      ASSERT_TRUE(a.metrics[k].is_number() && b.metrics[k].is_number()) << name << " " << k;
+      const double x = a.metrics[k], y = b.metrics[k];
+      const double d = std::abs(y - x) / std::abs(x);
+      worst = std::max(worst, d);
+      EXPECT_LT(d, 0.02) << name << " " << k << ": true set " << x << ", fitted " << y;
+    }
+  }
+  std::cout << "[turning circles, 2 % noise] largest metric difference fitted vs true set: " << 100 * worst
+            << " %\n";
+}
+
+TEST(CoefficientFit, HuberLossResistsOutliers) {
+  auto records = virtual_records(bb2_programme(5.0), 0.02, 5);
+  // every 50th sample of the drift and sway records carries a spike of 3 times of the record's
+  // force level on Y and N (gross errors)
+  std::mt19937 rng(3);
+  for (auto& r : records) {
+    if (r.run.type != TestType::static_drift && r.run.type != TestType::pmm_pure_sway) continue;
+    double y2 = 0, n2 = 0;
+    for (const auto& s : r.samples) y2 += s.tau(1) * s.tau(1), n2 += s.tau(5) * s.tau(5);
+    const double ny = std::sqrt(y2 / static_cast<double>(r.samples.size()));
+    const double nn = std::sqrt(n2 / static_cast<double>(r.samples.size()));
+    for (std::size_t i = 0; i < r.samples.size(); i += 50) {
+      r.samples[i].tau(1) += 3.0 * ny;
+      r.samples[i].tau(5) -= 3.0 * nn;
+    }
+  }
+  const auto truth = bb2_truth().values();
+  FitOptions plain, huber;
+  huber.loss = Loss::huber;
+  const auto a = fit_coefficients(records, plain);
+  const auto b = fit_coefficients(records, huber);
+  ASSERT_TRUE(a.ok() && b.ok());
+  const auto table = hydrodynamic_terms();
+  double za = 0, zb = 0;
+  for (std::size_t i = 0; i < a.estimates.size(); ++i) {
+    const auto& ta = a.estimates[i];
+    const auto& tb = b.estimates[i];
+    ASSERT_EQ(ta.term, tb.term);
+    const auto axis = table[ta.term].axis;
+    if (axis != Axis::Y && axis != Axis::N) continue;
+    za = std::max(za, std::abs(ta.value - truth[ta.term]) / ta.std_error);
+    zb = std::max(zb, std::abs(tb.value - truth[tb.term]) / tb.std_error);
+  }
+  EXPECT_GT(za, 4.0);  // plain least squares is pulled away by the spikes
+  EXPECT_LT(zb, 3.0);  // the Huber fit is not, and its standard errors still hold
+  for (const char* t : {"Yv", "Yvabsv", "Nv", "Nvabsv"})
+    EXPECT_LT(std::abs(b.estimate(t)->value - truth[*term_index(t)]),
+              0.2 * std::abs(a.estimate(t)->value - truth[*term_index(t)]))
+        << t;
+  std::cout << "[outliers] largest |error| / SE on Y and N: least squares " << za << ", Huber " << zb << "\n";
+}
+
+}  // namespace
+}  // namespace freerun::identification
