@@ -101,7 +101,7 @@ void parse_test(JsonObjectReader& t, double reference_length, double default_rat
     add("amplitude",
         quantity_values(t, "amplitude", angular ? Dimension::angle : Dimension::length, true),
         [](CaptiveRun& r, double v) { r.amplitude = v; },
-        angular ? std::function<std::string(double)>(angle_label("a"))
+        angular ? std::function<std::string(double)>([](double v) { return tag("a", to_deg(v)) + "deg"; })
                 : std::function<std::string(double)>([](double v) { return tag("a", v) + "m"; }));
     add("frequency_Hz", number_values(t, "frequency_Hz", true),
         [](CaptiveRun& r, double v) { r.frequency = v; },
@@ -152,12 +152,12 @@ void parse_test(JsonObjectReader& t, double reference_length, double default_rat
     for (double x : incidence)
       t.require(std::abs(x) < 80 * deg, "incidence_deg", "|incidence| < 80 deg",
                 format_number(to_deg(x)));
-    add("drift", drift, [](CaptiveRun& r, double v) { r.drift = v; }, angle_label("b"));
-    add("incidence", incidence, [](CaptiveRun& r, double v) { r.incidence = v; }, angle_label("al"));
     add("r_prime", rp, [](CaptiveRun& r, double v) { r.r_prime = v; },
         [](double v) { return tag("r", v); });
     add("q_prime", qp, [](CaptiveRun& r, double v) { r.q_prime = v; },
         [](double v) { return tag("q", v); });
+    add("drift", drift, [](CaptiveRun& r, double v) { r.drift = v; }, angle_label("b"));
+    add("incidence", incidence, [](CaptiveRun& r, double v) { r.incidence = v; }, angle_label("al"));
     add("rudder", dr, [](CaptiveRun& r, double v) { r.delta_r = v; }, angle_label("dr"));
     add("sternplane", ds, [](CaptiveRun& r, double v) { r.delta_s = v; }, angle_label("ds"));
     add("sailplane", db, [](CaptiveRun& r, double v) { r.delta_b = v; }, angle_label("db"));

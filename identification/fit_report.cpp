@@ -133,7 +133,7 @@ std::string fit_report_markdown(const ReportInputs& in) {
   if (in.comparison && in.harmonic) {
     md << "## Harmonic analysis of the PMM runs beside the time-domain fit\n\n";
     md << "First-harmonic in-phase and quadrature components of each PMM run, classical reduction "
-          "(identification/harmonic_analysis.hpp). Tolerance: 2 sqrt(SE_h^2 + SE_t^2) + 1e-4 |value|.\n\n";
+          "(identification/harmonic_analysis.hpp). Tolerance: 2 sqrt(SE_h^2 + SE_t^2) + 1e-4 |value| + 1e-9.\n\n";
     if (in.comparison->empty()) md << "No PMM runs.\n";
     else {
       md << "| quantity | harmonic | SE | time domain | SE | difference | tolerance | |\n";

@@ -300,7 +300,7 @@ std::vector<RouteComparison> compare_routes(const HarmonicRoute& h, const FitRes
     }
     c.time_domain_se = std::sqrt(std::max(0.0, var));
     c.difference = c.harmonic - c.time_domain;
-    c.tolerance = 2.0 * std::hypot(c.harmonic_se, c.time_domain_se) + relative_floor * std::abs(c.time_domain);
+    c.tolerance = 2.0 * std::hypot(c.harmonic_se, c.time_domain_se) + relative_floor * std::abs(c.time_domain) + 1e-9;
     c.agree = std::abs(c.difference) <= c.tolerance;
     out.push_back(c);
   }

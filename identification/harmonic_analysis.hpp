@@ -81,14 +81,15 @@ struct RouteComparison {
   double harmonic = 0.0, harmonic_se = 0.0;
   double time_domain = 0.0, time_domain_se = 0.0;
   double difference = 0.0;   ///< harmonic - time domain
-  double tolerance = 0.0;    ///< 2 sqrt(se_h^2 + se_t^2) + relative_floor |time domain|
+  double tolerance = 0.0;    ///< 2 sqrt(se_h^2 + se_t^2) + relative_floor |time domain| + 1e-9
   bool agree = true;
 };
 
 /// Compare each harmonic estimate with the time-domain fit's value of the same
 /// combination (standard error from the fit's covariance). Disagreement beyond the
 /// tolerance is flagged (agree = false). `relative_floor` covers the harmonic route's own
-/// numerical error (finite samples per period), 1e-4 by default.
+/// numerical error (finite samples per period), 1e-4 by default; an absolute 1e-9 (prime)
+/// covers quantities that are zero.
 std::vector<RouteComparison> compare_routes(const HarmonicRoute& h, const FitResult& fit,
                                             double relative_floor = 1e-4);
 
