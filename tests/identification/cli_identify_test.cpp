@@ -1,0 +1,121 @@
+// `freerun captive --model rom` and `freerun identify` end to end: files written, exit
+// codes 0 / 2 (bad input, nothing written) / 3 (not identifiable, nothing written).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "freerun/coefficients.hpp"
+#include "freerun/json_input.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+struct Result {
+  int status;
+  std::string output;
+};
+Result run(const std::string& args) {
+  const std::string cmd = std::string(FREERUN_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int rc = pclose(p);
+  return {WEXITSTATUS(rc), out};
+}
+std::string src(const std::string& p) { return std::string(FREERUN_SOURCE_DIR) + "/" + p; }
+
+class CliIdentify : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir = fs::path(testing::TempDir()) / ("freerun-cli-identify-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    // the standard programme at a test-sized sample rate
+    nlohmann::json j = freerun::load_json_file(src("cases/bb2/programme-standard.json"));
+    j["sample_rate_Hz"] = 5.0;
+    std::ofstream(dir / "programme.json") << j.dump(1);
+    captive = run("captive --model rom " + (dir / "programme.json").string() + " --coefficients " +
+                  src("cases/bb2/coefficients-provisional.json") + " -o " + (dir / "records").string() +
+                  " --noise 0.02 --seed 3");
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir); }
+  static inline fs::path dir;
+  static inline Result captive;
+};
+
+TEST_F(CliIdentify, CaptiveWritesOneRecordPerRun) {
+  ASSERT_EQ(captive.status, 0) << captive.output;
+  std::size_t n = 0;
+  for (const auto& e : fs::directory_iterator(dir / "records")) n += e.path().extension() == ".csv";
+  EXPECT_EQ(n, 110u);
+  const auto side = freerun::load_json_file((dir / "records" / "sway_a0.1m_f0.2Hz.json").string());
+  EXPECT_EQ(side["producer"]["noise"]["fraction"].get<double>(), 0.02);
+  EXPECT_TRUE(side.contains("freerun_version"));
+  EXPECT_TRUE(fs::exists(dir / "records" / "campaign.json"));
+}
+
+TEST_F(CliIdentify, IdentifyWritesCoefficientsTheSimulatorReadsAndAReport) {
+  ASSERT_EQ(captive.status, 0) << captive.output;
+  const auto out = dir / "fit" / "coefficients.json";
+  const auto report = dir / "fit" / "report.md";
+  const auto r = run("identify " + (dir / "records").string() + " --vehicle " + src("cases/bb2/vehicle.json") +
+                     " -o " + out.string() + " --report " + report.string() + " --base " +
+                     src("cases/bb2/coefficients-provisional.json"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto c = freerun::load_coefficients(out.string());
+  EXPECT_EQ(c.vehicle, "BB2 model scale (1:18.348)");
+  const auto& yv = *c.entries[*freerun::term_index("Yv")];
+  EXPECT_NEAR(yv.value, -0.0557, 0.001);
+  ASSERT_TRUE(yv.std_error.has_value());
+  EXPECT_GT(*yv.std_error, 0.0);
+  EXPECT_GE(yv.records.size(), 20u);
+  EXPECT_NE(c.entries[*freerun::term_index("Npq")]->source.find("not identified"), std::string::npos);
+  EXPECT_TRUE(c.provenance.contains("correlation"));
+  std::ifstream md(report);
+  const std::string text((std::istreambuf_iterator<char>(md)), {});
+  EXPECT_NE(text.find("## Coefficients (prime)"), std::string::npos);
+  EXPECT_NE(text.find("## Harmonic analysis of the PMM runs"), std::string::npos);
+  std::ifstream svg(dir / "fit" / "report.svg");
+  std::string head;
+  std::getline(svg, head);
+  EXPECT_EQ(head.rfind("<svg", 0), 0u);
+  // the fitted set runs in the simulator
+  const auto s = run("simulate " + src("cases/bb2/vehicle.json") + " " + src("cases/bb2/manoeuvres/turn-port-20.json") +
+                     " --coefficients " + out.string());
+  EXPECT_EQ(s.status, 0) << s.output;
+}
+
+TEST_F(CliIdentify, ProgrammeWithoutArmOrYawExits3NamingTheTerms) {
+  ASSERT_EQ(captive.status, 0) << captive.output;
+  const auto part = dir / "no-yaw";
+  fs::create_directories(part);
+  for (const auto& e : fs::directory_iterator(dir / "records")) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind("arm_", 0) == 0 || n.rfind("arm-rudder", 0) == 0 || n.rfind("yaw", 0) == 0 || n == "campaign.json")
+      continue;
+    fs::copy_file(e.path(), part / n, fs::copy_options::overwrite_existing);
+  }
+  const auto out = dir / "no-yaw.json";
+  const auto r = run("identify " + part.string() + " --vehicle " + src("cases/bb2/vehicle.json") + " -o " + out.string());
+  EXPECT_EQ(r.status, 3) << r.output;
+  EXPECT_NE(r.output.find("Y'r, K'r and N'r are not excited by any record: add a rotating-arm or PMM pure-yaw test"),
+            std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(CliIdentify, RecordsOfAnotherVehicleExit2AndWriteNothing) {
+  ASSERT_EQ(captive.status, 0) << captive.output;
+  const auto out = dir / "wrong.json";
+  const std::string rec = (dir / "records" / "drift_b4.json").string();
+  const auto r = run("identify " + rec + " --vehicle " + src("cases/suboff/vehicle.json") + " -o " + out.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find(rec + ": /vehicle: expected a record of the vehicle 'DARPA SUBOFF"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find(rec + ": /reference_point_aft_of_nose_m"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+}  // namespace
