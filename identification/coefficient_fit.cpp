@@ -412,7 +412,7 @@ FitResult fit_coefficients(const std::vector<CaptiveRecord>& records, const FitO
     if (pass + 1 == passes) break;
     // re-estimate each block's noise level from its residuals, shrunk towards the axis'
     // pooled level so that short blocks do not get extreme weights
-    constexpr double n0 = 10.0;
+    constexpr double n0 = 10.0;  // pseudo-samples of the pooled level
     for (int a = 0; a < 6; ++a) {
       const auto& d = design[a];
       if (d.terms.empty()) continue;

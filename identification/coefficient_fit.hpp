@@ -11,14 +11,17 @@
 // record k on axis a are weighted by 1/sigma_ka, the noise level of that block, estimated
 // from the residuals themselves (feasible generalised least squares: a first pass weighted
 // by the blocks' force levels, then `reweight_passes` passes weighted by the residual RMS,
-// shrunk towards the axis' pooled level for short blocks). One Ceres residual block per
-// record and axis (per sample with a robust loss, which Ceres applies per block); one
-// parameter block per axis. The problem is linear in c, so the Jacobian is the regressor
-// matrix itself, given to Ceres analytically; identification_test checks it against
-// term_wrench() differentiated with ceres::Jet.
+// shrunk towards the axis' pooled level for short blocks). One parameter block per axis;
+// one Ceres residual block per record and axis, QR-compressed (R c - Q^T b: the same cost
+// up to a constant, gradient and Gauss-Newton matrix as its samples, so the same solution
+// and covariance at a fraction of the work), or one per sample with a robust loss (Ceres
+// applies a loss per residual block). The problem is linear in c, so the Jacobian is the
+// regressor matrix itself, given to Ceres analytically; coefficient_fit_test checks it
+// against term_wrench() differentiated with ceres::Jet.
 //
 // Uncertainty: ceres::Covariance of the weighted problem at the solution, scaled by the
-// residual variance of each axis, chi^2_a / (m_a - p_a); standard errors and
+// residual variance of each axis, chi^2_a / (m_a - p_a) (with a robust loss Huber's
+// sum psi^2 / (m_a - p_a) / mean(psi')^2, an approximation); standard errors and
 // correlations follow. Identifiability is checked BEFORE the solve: a term of the
 // structure that no record excites, or a set of terms whose weighted, column-normalised
 // regressors are (nearly) linearly dependent in the given records, is reported by name

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <iomanip>
 #include <sstream>
 
 #include "freerun/version.hpp"
@@ -172,8 +173,9 @@ std::string residual_plot_svg(const FitResult& fit, const std::vector<CaptiveRec
   const double width = W - left - right;
   std::size_t total = 0;
   for (const auto& s : fit.series) total += s.t.size();
-  const std::size_t stride = std::max<std::size_t>(1, total / 2500);
+  const std::size_t stride = std::max<std::size_t>(1, total / 1500);
   std::ostringstream svg;
+  svg << std::fixed << std::setprecision(1);
   const double H = top + 6 * (ph + rh + gap) + 10;
   svg << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
       << "' font-family='sans-serif' font-size='11'>\n<rect width='100%' height='100%' fill='white'/>\n";
@@ -203,6 +205,7 @@ std::string residual_plot_svg(const FitResult& fit, const std::vector<CaptiveRec
     svg << "<text x='" << left - 4 << "' y='" << y0 + ph + 18 << "' text-anchor='end' fill='#c00'>+" << num(rmax, 2)
         << "</text>\n";
     std::ostringstream pm, pf, pr, sep;
+    for (auto* o : {&pm, &pf, &pr, &sep}) *o << std::fixed << std::setprecision(1);
     std::size_t base = 0;
     for (std::size_t k = 0; k < fit.series.size(); ++k) {
       const auto& s = fit.series[k];

@@ -183,46 +183,57 @@ TEST(CoefficientFit, RecordsOfDifferentVehiclesAreRejected) {
   }
 }
 
-/// 2 % noise, 50 seeded repeats: the reported standard errors against the scatter of the
-/// estimates, and the coverage of +-2 standard errors.
-TEST(CoefficientFit, StandardErrorsMatchTheScatterOverFiftyNoisyRepeats) {
-  const auto prog = bb2_programme(5.0);
+/// 2 % noise, 50 seeded repeats of the standard programme at `rate`: the reported
+/// standard errors against the scatter of the estimates, and the coverage of +-2 SE.
+void calibration_study(double rate) {
+  const auto prog = bb2_programme(rate);
   const auto truth = bb2_truth().values();
   const auto table = hydrodynamic_terms();
   constexpr int repeats = 50;
   std::vector<std::vector<double>> value, se;
+  std::vector<std::size_t> terms;
+  std::size_t samples = 0;
   for (int k = 0; k < repeats; ++k) {
     const auto fit = fit_coefficients(virtual_records(prog, 0.02, 1000 + k));
     ASSERT_TRUE(fit.ok()) << fit.message;
-    if (value.empty()) value.resize(fit.estimates.size()), se.resize(fit.estimates.size());
+    if (value.empty()) {
+      value.resize(fit.estimates.size());
+      se.resize(fit.estimates.size());
+      for (const auto& e : fit.estimates) terms.push_back(e.term);
+      samples = fit.samples;
+    }
     ASSERT_EQ(fit.estimates.size(), value.size());
     for (std::size_t i = 0; i < fit.estimates.size(); ++i) {
       value[i].push_back(fit.estimates[i].value);
       se[i].push_back(fit.estimates[i].std_error);
     }
   }
-  const auto fit0 = fit_coefficients(virtual_records(prog, 0.02, 1000));
   double lo = 1e9, hi = 0, inside = 0, total = 0;
   std::string lo_term, hi_term;
   for (std::size_t i = 0; i < value.size(); ++i) {
-    const std::size_t term = fit0.estimates[i].term;
     double mean = 0, ms_se = 0;
     for (int k = 0; k < repeats; ++k) mean += value[i][k] / repeats, ms_se += se[i][k] * se[i][k] / repeats;
     double var = 0;
     for (int k = 0; k < repeats; ++k) var += std::pow(value[i][k] - mean, 2) / (repeats - 1);
     const double ratio = std::sqrt(var) / std::sqrt(ms_se);  // scatter / reported SE
-    if (ratio < lo) lo = ratio, lo_term = std::string(table[term].name);
-    if (ratio > hi) hi = ratio, hi_term = std::string(table[term].name);
-    EXPECT_GT(ratio, 1 / 1.5) << table[term].name;
-    EXPECT_LT(ratio, 1.5) << table[term].name;
-    for (int k = 0; k < repeats; ++k, ++total) inside += std::abs(value[i][k] - truth[term]) <= 2 * se[i][k];
+    if (ratio < lo) lo = ratio, lo_term = std::string(table[terms[i]].name);
+    if (ratio > hi) hi = ratio, hi_term = std::string(table[terms[i]].name);
+    EXPECT_GT(ratio, 1 / 1.5) << table[terms[i]].name;
+    EXPECT_LT(ratio, 1.5) << table[terms[i]].name;
+    for (int k = 0; k < repeats; ++k, ++total) inside += std::abs(value[i][k] - truth[terms[i]]) <= 2 * se[i][k];
   }
   const double coverage = inside / total;
   EXPECT_GE(coverage, 0.90);
-  std::cout << "[2 % noise, " << repeats << " repeats, " << value.size() << " terms, " << fit0.samples
+  std::cout << "[2 % noise, " << repeats << " repeats, " << value.size() << " terms, " << samples
             << " samples] scatter / reported SE from " << lo << " (" << lo_term << ") to " << hi << " ("
             << hi_term << "); " << 100 * coverage << " % of the estimates within 2 SE of the truth\n";
 }
+
+TEST(CoefficientFit, StandardErrorsMatchTheScatterOverFiftyNoisyRepeats) { calibration_study(5.0); }
+
+// The same at the programme's own 100 Hz (122 080 samples per repeat, about 30 s): run with
+// --gtest_also_run_disabled_tests --gtest_filter='*FullResolution*'.
+TEST(CoefficientFit, DISABLED_StandardErrorsMatchTheScatterFullResolution) { calibration_study(100.0); }
 
 TEST(CoefficientFit, TurningCirclesFromANoisyFitMatchTheTrueSet) {
   const Vehicle v = load_vehicle(source("cases/bb2/vehicle.json"));
