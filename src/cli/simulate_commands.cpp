@@ -14,6 +14,7 @@
 #include "freerun/trajectory.hpp"
 #include "freerun/vehicle.hpp"
 #include "freerun/version.hpp"
+#include "rom/monte_carlo.hpp"
 #include "rom/simulator.hpp"
 #include "rom/sweep.hpp"
 
@@ -127,14 +128,10 @@ void simulate_action(const std::string& vehicle_file, const std::vector<std::str
 void sweep_action(const std::string& file, const std::string& out_dir, unsigned threads,
                   const RomOptions& o) {
   const auto def = rom::load_sweep(file);
-  const Vehicle v = load_vehicle(def.vehicle_file);
-  const CoefficientSet c = coefficients_for(v, def.coefficients_file);
-  std::vector<std::vector<double>> values;
-  const auto cases = rom::sweep_cases(def, &values);
-  Diagnostics diag;
-  for (const auto& m : cases) check_manoeuvre_against_vehicle(m, v, diag);
-  diag.throw_if_any();
-  const auto results = rom::run_parallel(v, c, cases, o.settings(), threads);
+  const Vehicle base = load_vehicle(def.vehicle_file);
+  const CoefficientSet c = coefficients_for(base, def.coefficients_file);
+  const auto cases = rom::sweep_cases(def);
+  const auto results = rom::run_parallel(cases, c, o.settings(), threads);
   std::vector<std::string> keys;
   for (const auto& r : results)
     for (auto it = r.metrics.begin(); it != r.metrics.end(); ++it)
@@ -142,14 +139,14 @@ void sweep_action(const std::string& file, const std::string& out_dir, unsigned 
         keys.push_back(it.key());
   std::ostringstream csv;
   csv.precision(10);
-  for (const auto& p : def.parameters) csv << p.pointer << ",";
+  for (const auto& p : def.parameters) csv << p.key << ",";
   csv << "status";
   for (const auto& k : keys) csv << "," << k;
   csv << "\n";
   std::vector<std::string> names;
   std::vector<nlohmann::json> ms;
   for (std::size_t i = 0; i < results.size(); ++i) {
-    for (double x : values[i]) csv << x << ",";
+    for (double x : cases[i].values) csv << x << ",";
     const bool ok = results[i].summary.status == rom::RunStatus::completed;
     csv << (ok ? "completed" : "failed");
     for (const auto& k : keys) {
@@ -158,19 +155,68 @@ void sweep_action(const std::string& file, const std::string& out_dir, unsigned 
         csv << results[i].metrics[k].get<double>();
     }
     csv << "\n";
-    names.push_back(cases[i].name);
+    names.push_back(cases[i].manoeuvre.name);
     ms.push_back(ok ? results[i].metrics : nlohmann::json{{"failed", results[i].summary.message}});
   }
   std::cout << metrics_table(names, ms);
   if (!out_dir.empty()) {
     write_text_atomic(out_dir + "/sweep.csv", csv.str());
     nlohmann::json side = {{"freerun_version", version()}, {"sweep", file},
-                           {"vehicle", v.resolved}, {"coefficients", c.provenance.value("file", "")},
+                           {"vehicle", base.resolved}, {"coefficients", c.provenance.value("file", "")},
                            {"base_manoeuvre", def.base_manoeuvre}, {"settings", rom::to_json(o.settings())}};
-    for (const auto& p : def.parameters) side["parameters"][p.pointer] = p.values;
+    for (const auto& p : def.parameters) side["parameters"][p.key] = p.values;
+    for (std::size_t i = 0; i < results.size(); ++i)
+      if (results[i].summary.status != rom::RunStatus::completed)
+        side["failed"].push_back({{"case", cases[i].manoeuvre.name}, {"message", results[i].summary.message}});
     write_json_atomic(out_dir + "/sweep.json", side);
     std::cout << "\nwritten to " << out_dir << "/sweep.csv\n";
   }
+}
+
+void montecarlo_action(const std::string& vehicle_file, const std::string& manoeuvre_file,
+                       const std::string& coeff_file, const std::string& out_dir, int samples, unsigned seed,
+                       double coverage, const RomOptions& o) {
+  const Vehicle v = load_vehicle(vehicle_file);
+  const CoefficientSet c = coefficients_for(v, coeff_file);
+  Diagnostics diag;
+  const Manoeuvre m = parse_manoeuvre(load_json_file(manoeuvre_file), manoeuvre_file, diag);
+  check_manoeuvre_against_vehicle(m, v, diag);
+  rom::MonteCarloSettings mc;
+  mc.samples = samples;
+  mc.seed = seed;
+  mc.coverage = coverage;
+  std::string err;
+  if (!mc.IsValid(&err)) diag.add("", "--samples/--coverage", err, "");
+  std::vector<std::size_t> terms;
+  rom::coefficient_covariance(c, &terms);
+  if (terms.empty())
+    diag.add(c.provenance.value("file", ""), "/terms", "coefficients with standard errors (an identified set)",
+             "no term has a std_error");
+  diag.throw_if_any();
+  const auto r = rom::monte_carlo(v, c, m, o.settings(), mc);
+  if (r.nominal.summary.status != rom::RunStatus::completed)
+    throw RunFailure(m.name + ": " + r.nominal.summary.message + "; no output written");
+  write_run(out_dir, r.nominal, c);
+  Trajectory lo = r.nominal.trajectory, hi = r.nominal.trajectory;
+  lo.samples = r.band_low;
+  hi.samples = r.band_high;
+  write_trajectory_csv(out_dir + "/band-low.csv", lo);
+  write_trajectory_csv(out_dir + "/band-high.csv", hi);
+  nlohmann::json u = {{"freerun_version", version()}, {"samples", samples}, {"seed", seed},
+                      {"coverage", coverage}, {"failed_samples", r.failed},
+                      {"uncertain_terms", terms.size()}, {"metric_intervals", r.metric_intervals},
+                      {"metric_statistics", r.metric_statistics},
+                      {"note", "coefficients drawn from the multivariate normal of their values, standard errors "
+                               "and correlations; bands are pointwise quantiles of each channel"}};
+  write_json_atomic(out_dir + "/uncertainty.json", u);
+  std::vector<std::string> names{m.name};
+  std::vector<nlohmann::json> ms{r.nominal.metrics};
+  std::cout << metrics_table(names, ms) << "\n" << 100 * coverage << " % intervals over " << samples
+            << " samples (" << r.failed << " failed):\n";
+  for (auto it = r.metric_intervals.begin(); it != r.metric_intervals.end(); ++it)
+    std::cout << "  " << std::left << std::setw(28) << it.key() << "[" << (*it)[0].get<double>() << ", "
+              << (*it)[1].get<double>() << "]\n";
+  std::cout << "written to " << out_dir << "\n";
 }
 
 void check_action(const std::vector<std::string>& files) {
@@ -249,6 +295,23 @@ void add_simulate_commands(CLI::App& app) {
     cmd->add_option("-j,--threads", threads, "threads (0: all cores)")->capture_default_str();
     add_rom_options(cmd, opt);
     set_action(cmd, [] { sweep_action(file, out, threads, opt); });
+  }
+  {
+    auto* cmd = app.add_subcommand("montecarlo", "Carry the coefficients' uncertainty through a manoeuvre");
+    static std::string vehicle, manoeuvre, coeff, out;
+    static int samples = 200;
+    static unsigned seed = 1;
+    static double coverage = 0.95;
+    static RomOptions opt;
+    cmd->add_option("vehicle", vehicle, "vehicle JSON")->required()->check(CLI::ExistingFile);
+    cmd->add_option("manoeuvre", manoeuvre, "manoeuvre JSON")->required()->check(CLI::ExistingFile);
+    cmd->add_option("--coefficients", coeff, "coefficient file with standard errors (default: the vehicle's)");
+    cmd->add_option("--samples", samples, "number of coefficient sets drawn")->capture_default_str();
+    cmd->add_option("--seed", seed, "random seed")->capture_default_str();
+    cmd->add_option("--coverage", coverage, "central interval, e.g. 0.95")->capture_default_str();
+    cmd->add_option("-o,--output", out, "output directory (the nominal run, uncertainty.json, band-low/high.csv)")->required();
+    add_rom_options(cmd, opt);
+    set_action(cmd, [] { montecarlo_action(vehicle, manoeuvre, coeff, out, samples, seed, coverage, opt); });
   }
   {
     auto* cmd = app.add_subcommand("check", "Validate case files; report every error at once");

@@ -272,3 +272,26 @@ TEST(Simulator, StabilityIndexAgreesInSignWithTheSimulation) {
     EXPECT_EQ(grows, Gh < 0) << v->name << ": G_h = " << Gh << ", |r| " << r0 << " -> " << r_end;
   }
 }
+
+// A jammed plane runs to its angle and stays; the autopilot holds depth and course with
+// the other three (what-if support for issue 7).
+TEST(Simulator, JammedPlaneStaysAndTheAutopilotCompensates) {
+  const Manoeuvre m = load_manoeuvre(src("cases/bb2/manoeuvres/jam-up-port.json"));
+  const auto r = simulate(bb2(), bb2c(), m);
+  ASSERT_EQ(r.summary.status, RunStatus::completed) << r.summary.message;
+  const int i = bb2().plane_index("up_port");
+  const auto& end = r.trajectory.samples.back();
+  EXPECT_NEAR(to_deg(end.planes[i]), 10.0, 1e-6);
+  // the boat is trimmed straight again: the four planes' effective rudder is zero ...
+  EXPECT_NEAR(to_deg(end.actual.delta_r), 0.0, 0.01);
+  // ... which a PD loop reaches with a steady error: Ppsi e_psi = delta_r command
+  // (three planes must cancel the fourth's 10/4 deg, so the command is about -5 deg)
+  const auto& g = bb2().autopilot;
+  EXPECT_NEAR(to_deg(end.commanded.delta_r), -5.0, 0.1);
+  EXPECT_NEAR(g.Ppsi * (0.0 - end.euler.psi), end.commanded.delta_r, 1e-3 * deg);
+  EXPECT_NEAR(g.Pz * (2.5 - end.p_N.z()) + g.Ptheta * (0.0 - end.euler.theta), end.commanded.delta_s, 1e-3 * deg);
+  bool found = false;
+  for (const auto& e : r.trajectory.events) found = found || (e.kind == "jam of up_port" && std::abs(e.t - 5.0) < 1e-9);
+  EXPECT_TRUE(found);
+  EXPECT_GT(r.metrics["max_depth_change_m"].get<double>(), 0.05);  // it did disturb the boat
+}
