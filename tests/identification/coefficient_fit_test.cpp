@@ -11,6 +11,7 @@
 
 #include "freerun/manoeuvre.hpp"
 #include "freerun/vehicle.hpp"
+#include "identification/term_selection.hpp"
 #include "rom/simulator.hpp"
 #include "test_support.hpp"
 
@@ -52,6 +53,41 @@ TEST(CoefficientFit, NoiseFreeStandardProgrammeRecoversEveryExcitedCoefficient) 
   std::cout << "[noise-free] " << fit.estimates.size() << " terms fitted from " << records.size()
             << " records, " << fit.samples << " samples; worst relative error of the non-zero true terms "
             << worst << " (" << worst_term << ")\n";
+}
+
+TEST(CoefficientFit, SuboffProgrammeIdentifiesEveryCoreTermOfABareHull) {
+  // no SUBOFF coefficients exist yet (the CFD will give them): a stand-in set, the BB2 one
+  // without its plane terms on SUBOFF's reference length, checks that the programme
+  // excites and separates every core term of a hull without planes, with the settling
+  // times of its CFD runs cut off
+  const auto prog = load_programme(source("cases/suboff/programme-standard.json"));
+  CoefficientSet c = bb2_truth();
+  c.reference_length = prog.reference_length;
+  for (std::size_t j = 0; j < c.entries.size(); ++j)
+    if (term_variables(hydrodynamic_terms()[j]) & (var_dr | var_ds | var_db)) c.entries[j].reset();
+  const auto records = rom::run_virtual_captive(prog, c);
+  const Vehicle v = load_vehicle(source("cases/suboff/vehicle.json"));
+  FitOptions o;
+  o.planes = plane_set(v.planes);
+  EXPECT_FALSE(o.planes.rudder || o.planes.sternplanes || o.planes.sail_planes);
+  Diagnostics d;
+  for (const auto& r : records) check_record_against_vehicle(r, v, d);
+  EXPECT_TRUE(d.empty()) << (d.empty() ? "" : d.items().front().message());
+  const auto fit = fit_coefficients(records, o);
+  ASSERT_TRUE(fit.ok()) << fit.message;
+  const auto truth = c.values();
+  for (const auto& e : fit.estimates)
+    EXPECT_LT(relative_error(e.value, truth[e.term]), truth[e.term] != 0 ? 1e-6 : 1e-10)
+        << hydrodynamic_terms()[e.term].name;
+  std::size_t fitted = 0;
+  for (const auto& r : records) {
+    fitted += r.samples.size() - r.first_fitted();
+    ASSERT_GT(r.run.settle, 0.0);
+    EXPECT_NEAR(r.samples[r.first_fitted()].t, r.run.settle, 1e-9) << r.name;  // the transient is cut off
+    if (is_pmm(r.run.type))  // and whole periods remain
+      EXPECT_NEAR((r.samples.size() - r.first_fitted()) * r.run.sample_interval, r.run.cycles * r.run.period(), 1e-9);
+  }
+  EXPECT_EQ(fit.samples, fitted);
 }
 
 TEST(CoefficientFit, JacobianIsTheDerivativeOfTheTermWrench) {
