@@ -525,8 +525,6 @@ FitResult fit_coefficients(const std::vector<CaptiveRecord>& records, const FitO
       for (std::size_t j = 0; j < P; ++j)
         cov(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = out.covariance(order[i].second, order[j].second);
     out.covariance = cov;
-    std::array<std::size_t, 6> next{};
-    (void)next;
     for (const auto& [term, idx] : order) {
       TermEstimate e;
       e.term = term;
