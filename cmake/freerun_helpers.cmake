@@ -29,6 +29,9 @@ function(freerun_add_test)
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${T_NAME} PRIVATE FREERUN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   freerun_warnings(${T_NAME})
+  # one OpenMP thread per test: ctest runs tests side by side on the cores, and OpenMP
+  # threads on top of that oversubscribe the machine (5x slower CFD tests were seen)
   gtest_discover_tests(${T_NAME} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                       PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+                       PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "OMP_NUM_THREADS=1"
+                       DISCOVERY_TIMEOUT 60)
 endfunction()
