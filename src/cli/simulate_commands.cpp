@@ -13,7 +13,10 @@
 #include "freerun/metrics.hpp"
 #include "freerun/trajectory.hpp"
 #include "freerun/vehicle.hpp"
+#include "freerun/report.hpp"
 #include "freerun/version.hpp"
+#include "identification/captive_programme.hpp"
+#include "identification/captive_record.hpp"
 #include "rom/monte_carlo.hpp"
 #include "rom/output_error_fit.hpp"
 #include "rom/simulator.hpp"
@@ -284,8 +287,16 @@ void check_action(const std::vector<std::string>& files) {
         parse_coefficients(j, f, d);
       } else if (tag == "sweep") {
         rom::load_sweep(f);
+      } else if (tag == "captive_programme") {
+        identification::parse_programme(j, f, d);
+      } else if (tag == "captive_record") {
+        identification::read_record(f);
+      } else if (tag == "reference_metrics") {
+        load_reference_data(f);
       } else {
-        d.add(f, "/freerun", "a file type: \"vehicle\", \"manoeuvre\", \"coefficients\" or \"sweep\"",
+        d.add(f, "/freerun",
+              "a file type: \"vehicle\", \"manoeuvre\", \"coefficients\", \"sweep\", \"captive_programme\", "
+              "\"captive_record\" or \"reference_metrics\"",
               tag.empty() ? "no 'freerun' key" : "\"" + tag + "\"");
       }
       if (d.empty()) std::cout << "ok      " << f << " (" << tag << ")\n";
