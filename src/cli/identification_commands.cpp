@@ -15,6 +15,7 @@
 #include "identification/coefficient_fit.hpp"
 #include "identification/fit_report.hpp"
 #include "identification/harmonic_analysis.hpp"
+#include "identification/identify.hpp"
 #include "identification/term_selection.hpp"
 #include "rom/virtual_captive.hpp"
 
@@ -81,62 +82,21 @@ std::string format_value(double v) {
 }
 
 void identify_action(const IdentifyOptions& o, const std::string& command) {
-  // read and check every input before any fitting
-  const Vehicle v = load_vehicle(o.vehicle);
-  std::vector<CaptiveRecord> records;
-  Diagnostics diag;
-  for (const auto& p : expand_record_paths(o.records)) {
-    try {
-      records.push_back(read_record(p));
-      check_record_against_vehicle(records.back(), v, diag);
-    } catch (const InputError& e) {
-      for (const auto& d : e.diagnostics()) diag.add(d);
-    }
-  }
-  std::optional<CoefficientSet> base;
-  if (!o.base.empty()) {
-    try {
-      base = load_coefficients(o.base);
-      base->provenance["file"] = o.base;
-      if (std::abs(base->reference_length - v.reference_length) > 1e-9 * v.reference_length)
-        diag.add(o.base, "/reference_length_m",
-                 "the reference length of " + v.file + " (" + format_number(v.reference_length) + " m)",
-                 format_number(base->reference_length) + " m");
-    } catch (const InputError& e) {
-      for (const auto& d : e.diagnostics()) diag.add(d);
-    }
-  }
-  diag.throw_if_any();
-
-  FitOptions fo;
-  fo.add_terms = o.add;
-  fo.drop_terms = o.drop;
-  fo.loss = o.loss == "huber" ? Loss::huber : (o.loss == "cauchy" ? Loss::cauchy : Loss::none);
-  fo.loss_scale = o.loss_scale;
-  fo.planes = plane_set(v.planes);
-  fo.base = base ? &*base : nullptr;
-  const FitResult fit = fit_coefficients(records, fo);
-
-  HarmonicRoute harmonic;
-  std::vector<RouteComparison> comparison;
-  if (fit.ok() && !o.no_harmonic) {
-    harmonic = harmonic_route(records);
-    comparison = compare_routes(harmonic, fit);
-  }
-  const std::string svg = o.report.empty() ? "" : fs::path(o.report).replace_extension(".svg").string();
-  if (!o.report.empty()) {
-    ReportInputs in;
-    in.records = &records;
-    in.fit = &fit;
-    in.harmonic = fit.ok() && !o.no_harmonic ? &harmonic : nullptr;
-    in.comparison = fit.ok() && !o.no_harmonic ? &comparison : nullptr;
-    in.vehicle_file = o.vehicle;
-    in.coefficients_file = fit.ok() ? o.out : "";
-    in.svg_file = fit.ok() ? fs::path(svg).filename().string() : "";
-    in.command = command;
-    write_text_atomic(o.report, fit_report_markdown(in));
-    if (fit.ok()) write_text_atomic(svg, residual_plot_svg(fit, records));
-  }
+  IdentifyRequest rq;
+  rq.records = o.records;
+  rq.vehicle = o.vehicle;
+  rq.out = o.out;
+  rq.report = o.report;
+  rq.base = o.base;
+  rq.add = o.add;
+  rq.drop = o.drop;
+  rq.loss = o.loss == "huber" ? Loss::huber : (o.loss == "cauchy" ? Loss::cauchy : Loss::none);
+  rq.loss_scale = o.loss_scale;
+  rq.harmonic = !o.no_harmonic;
+  rq.command = command;
+  const IdentifyOutcome res = identify(rq);
+  const FitResult& fit = res.fit;
+  const auto& comparison = res.comparison;
   if (!fit.ok()) {
     std::string msg = std::string(fit_status_name(fit.status)) + ": ";
     for (const auto& i : fit.issues) msg += "\n  " + i.message;
@@ -144,20 +104,11 @@ void identify_action(const IdentifyOptions& o, const std::string& command) {
     msg += "\nno coefficient file written" + (o.report.empty() ? std::string() : "; report: " + o.report);
     throw RunFailure(msg);
   }
-  CoefficientSet c = fitted_coefficients(fit, records, fo);
-  if (!comparison.empty()) {
-    nlohmann::json h = nlohmann::json::array();
-    for (const auto& x : comparison)
-      h.push_back({{"quantity", x.label}, {"harmonic", x.harmonic}, {"harmonic_std_error", x.harmonic_se},
-                   {"time_domain", x.time_domain}, {"time_domain_std_error", x.time_domain_se},
-                   {"agree", x.agree}});
-    c.provenance["harmonic_route"] = h;
-  }
-  if (!o.report.empty()) c.provenance["report"] = o.report;
-  write_json_atomic(o.out, to_json(c));
-
+  const std::string svg = res.svg;
+  const std::size_t n_records = res.records;
+  const std::string vehicle_name = res.vehicle_name;
   const auto table = hydrodynamic_terms();
-  std::cout << v.name << ": " << fit.estimates.size() << " terms from " << records.size() << " records ("
+  std::cout << vehicle_name << ": " << fit.estimates.size() << " terms from " << n_records << " records ("
             << fit.samples << " samples) in " << std::setprecision(3) << fit.total_seconds << " s\n"
             << std::left << std::setw(12) << "term" << std::setw(16) << "value" << "std error\n";
   for (const auto& e : fit.estimates)

@@ -1,0 +1,89 @@
+#include "identification/identify.hpp"
+
+#include <filesystem>
+
+#include "freerun/json_input.hpp"
+#include "freerun/trajectory.hpp"
+#include "freerun/vehicle.hpp"
+#include "identification/captive_record.hpp"
+#include "identification/fit_report.hpp"
+#include "identification/term_selection.hpp"
+
+namespace freerun::identification {
+namespace fs = std::filesystem;
+
+IdentifyOutcome identify(const IdentifyRequest& o) {
+  const Vehicle v = load_vehicle(o.vehicle);
+  std::vector<CaptiveRecord> records;
+  Diagnostics diag;
+  for (const auto& p : expand_record_paths(o.records)) {
+    try {
+      records.push_back(read_record(p));
+      check_record_against_vehicle(records.back(), v, diag);
+    } catch (const InputError& e) {
+      for (const auto& d : e.diagnostics()) diag.add(d);
+    }
+  }
+  std::optional<CoefficientSet> base;
+  if (!o.base.empty()) {
+    try {
+      base = load_coefficients(o.base);
+      base->provenance["file"] = o.base;
+      if (std::abs(base->reference_length - v.reference_length) > 1e-9 * v.reference_length)
+        diag.add(o.base, "/reference_length_m",
+                 "the reference length of " + v.file + " (" + format_number(v.reference_length) + " m)",
+                 format_number(base->reference_length) + " m");
+    } catch (const InputError& e) {
+      for (const auto& d : e.diagnostics()) diag.add(d);
+    }
+  }
+  diag.throw_if_any();
+
+  IdentifyOutcome out;
+  out.records = records.size();
+  out.vehicle_name = v.name;
+  FitOptions fo;
+  fo.add_terms = o.add;
+  fo.drop_terms = o.drop;
+  fo.loss = o.loss;
+  fo.loss_scale = o.loss_scale;
+  fo.planes = plane_set(v.planes);
+  fo.base = base ? &*base : nullptr;
+  out.fit = fit_coefficients(records, fo);
+
+  HarmonicRoute harmonic;
+  if (out.fit.ok() && o.harmonic) {
+    harmonic = harmonic_route(records);
+    out.comparison = compare_routes(harmonic, out.fit);
+  }
+  if (!o.report.empty()) {
+    out.svg = out.fit.ok() ? fs::path(o.report).replace_extension(".svg").string() : "";
+    ReportInputs in;
+    in.records = &records;
+    in.fit = &out.fit;
+    in.harmonic = out.fit.ok() && o.harmonic ? &harmonic : nullptr;
+    in.comparison = out.fit.ok() && o.harmonic ? &out.comparison : nullptr;
+    in.vehicle_file = o.vehicle;
+    in.coefficients_file = out.fit.ok() ? o.out : "";
+    in.svg_file = out.fit.ok() ? fs::path(out.svg).filename().string() : "";
+    in.command = o.command;
+    write_text_atomic(o.report, fit_report_markdown(in));
+    if (out.fit.ok()) write_text_atomic(out.svg, residual_plot_svg(out.fit, records));
+  }
+  if (!out.fit.ok()) return out;
+  CoefficientSet c = fitted_coefficients(out.fit, records, fo);
+  if (!out.comparison.empty()) {
+    nlohmann::json h = nlohmann::json::array();
+    for (const auto& x : out.comparison)
+      h.push_back({{"quantity", x.label}, {"harmonic", x.harmonic}, {"harmonic_std_error", x.harmonic_se},
+                   {"time_domain", x.time_domain}, {"time_domain_std_error", x.time_domain_se},
+                   {"agree", x.agree}});
+    c.provenance["harmonic_route"] = h;
+  }
+  if (!o.report.empty()) c.provenance["report"] = o.report;
+  write_json_atomic(o.out, to_json(c));
+  out.coefficients = c;
+  return out;
+}
+
+}  // namespace freerun::identification

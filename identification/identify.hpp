@@ -1,0 +1,40 @@
+#pragma once
+// The identification step as one call, shared by `freerun identify` and the pipeline:
+// read and check the records against the vehicle, fit (coefficient_fit.hpp), run the
+// harmonic route on the PMM records and compare, write the coefficient file and the fit
+// report. Bad input throws InputError before any fitting; a fit that cannot identify or
+// converge is a status of the outcome, and then no coefficient file is written.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "identification/coefficient_fit.hpp"
+#include "identification/harmonic_analysis.hpp"
+
+namespace freerun::identification {
+
+struct IdentifyRequest {
+  std::vector<std::string> records;  ///< sidecars, CSVs or directories
+  std::string vehicle;               ///< vehicle file
+  std::string out;                   ///< coefficient file to write
+  std::string report;                ///< markdown report ("" none); the plot goes beside it as .svg
+  std::string base;                  ///< coefficients for unexcited terms ("" none)
+  std::vector<std::string> add, drop;
+  Loss loss = Loss::none;
+  double loss_scale = 0.0;
+  bool harmonic = true;
+  std::string command;               ///< for the report
+};
+
+struct IdentifyOutcome {
+  FitResult fit;
+  std::vector<RouteComparison> comparison;
+  std::optional<CoefficientSet> coefficients;  ///< written when the fit succeeded
+  std::size_t records = 0;
+  std::string vehicle_name;
+  std::string svg;                             ///< residual plot written ("" none)
+};
+
+IdentifyOutcome identify(const IdentifyRequest& r);
+
+}  // namespace freerun::identification
