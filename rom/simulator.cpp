@@ -1,6 +1,7 @@
 #include "rom/simulator.hpp"
 
 #include <Eigen/LU>
+#include <filesystem>
 #include <cmath>
 #include <sstream>
 
@@ -160,6 +161,28 @@ bool state_ok(const BodyState& s, double limit) {
 }
 
 }  // namespace
+
+void write_simulation(const std::string& dir, const SimulationResult& r, const CoefficientSet& c) {
+  std::filesystem::create_directories(dir);
+  write_trajectory_csv(dir + "/trajectory.csv", r.trajectory);
+  nlohmann::json side = r.trajectory.metadata;
+  side["coefficients"]["file"] = c.provenance.value("file", "");
+  side["columns"] = trajectory_columns(r.trajectory.plane_names);
+  nlohmann::json ev = nlohmann::json::array();
+  for (const auto& e : r.trajectory.events)
+    ev.push_back({{"t_s", e.t}, {"kind", e.kind}, {"x_m", e.state.p_N.x()}, {"y_m", e.state.p_N.y()},
+                  {"z_m", e.state.p_N.z()}, {"psi_deg", to_deg(e.state.euler.psi)},
+                  {"theta_deg", to_deg(e.state.euler.theta)}});
+  side["events"] = ev;
+  side["integrator_steps"] = r.summary.steps;
+  side["rhs_evaluations"] = r.summary.rhs_evaluations;
+  write_json_atomic(dir + "/trajectory.json", side);
+  nlohmann::json m = r.metrics;
+  m["freerun_version"] = version();
+  m["manoeuvre"] = r.trajectory.metadata["manoeuvre"].value("name", "");
+  m["vehicle"] = r.trajectory.metadata["vehicle"].value("name", "");
+  write_json_atomic(dir + "/metrics.json", m);
+}
 
 nlohmann::json to_json(const SimulationSettings& s) {
   return {{"integrator", s.integrator.method},

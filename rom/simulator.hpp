@@ -47,6 +47,10 @@ struct SimulationResult {
 SimulationResult simulate(const Vehicle& v, const CoefficientSet& c, const Manoeuvre& m,
                           const SimulationSettings& s = {});
 
+/// Write a run: `<dir>/trajectory.csv`, `trajectory.json` (sidecar: resolved vehicle,
+/// manoeuvre, coefficient file, settings, events, version) and `metrics.json`.
+void write_simulation(const std::string& dir, const SimulationResult& r, const CoefficientSet& c);
+
 /// JSON of the settings, for sidecars.
 nlohmann::json to_json(const SimulationSettings& s);
 

@@ -24,5 +24,6 @@ void add_simulate_commands(CLI::App& app);  // simulate, sweep, check, main-job
 void add_identification_commands(CLI::App& app);  // captive --model rom, identify
 void add_cfd_commands(CLI::App& app);       // mesh, cfd ...
 void add_compare_commands(CLI::App& app);   // compare
+void add_pipeline_commands(CLI::App& app);  // pipeline
 
 }  // namespace freerun::cli

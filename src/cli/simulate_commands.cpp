@@ -68,29 +68,6 @@ CoefficientSet coefficients_for(const Vehicle& v, const std::string& option) {
   return c;
 }
 
-void write_run(const std::string& dir, const rom::SimulationResult& r, const CoefficientSet& c) {
-  namespace fs = std::filesystem;
-  fs::create_directories(dir);
-  write_trajectory_csv(dir + "/trajectory.csv", r.trajectory);
-  nlohmann::json side = r.trajectory.metadata;
-  side["coefficients"]["file"] = c.provenance.value("file", "");
-  side["columns"] = trajectory_columns(r.trajectory.plane_names);
-  nlohmann::json ev = nlohmann::json::array();
-  for (const auto& e : r.trajectory.events)
-    ev.push_back({{"t_s", e.t}, {"kind", e.kind}, {"x_m", e.state.p_N.x()}, {"y_m", e.state.p_N.y()},
-                  {"z_m", e.state.p_N.z()}, {"psi_deg", to_deg(e.state.euler.psi)},
-                  {"theta_deg", to_deg(e.state.euler.theta)}});
-  side["events"] = ev;
-  side["integrator_steps"] = r.summary.steps;
-  side["rhs_evaluations"] = r.summary.rhs_evaluations;
-  write_json_atomic(dir + "/trajectory.json", side);
-  nlohmann::json m = r.metrics;
-  m["freerun_version"] = version();
-  m["manoeuvre"] = r.trajectory.metadata["manoeuvre"].value("name", "");
-  m["vehicle"] = r.trajectory.metadata["vehicle"].value("name", "");
-  write_json_atomic(dir + "/metrics.json", m);
-}
-
 void simulate_action(const std::string& vehicle_file, const std::vector<std::string>& manoeuvre_files,
                      const std::string& coeff_file, const std::string& out_dir, const RomOptions& o) {
   // read and check everything before any run
@@ -121,7 +98,7 @@ void simulate_action(const std::string& vehicle_file, const std::vector<std::str
     names.push_back(ms[i].name);
     metrics.push_back(results[i].metrics);
     if (!out_dir.empty())
-      write_run(results.size() == 1 ? out_dir : out_dir + "/" + ms[i].name, results[i], c);
+      rom::write_simulation(results.size() == 1 ? out_dir : out_dir + "/" + ms[i].name, results[i], c);
   }
   std::cout << v.name << ", coefficients " << c.provenance.value("file", "") << "\n"
             << "freerun " << version() << ", fast model (" << o.integrator << ")\n\n"
@@ -200,7 +177,7 @@ void montecarlo_action(const std::string& vehicle_file, const std::string& manoe
   const auto r = rom::monte_carlo(v, c, m, o.settings(), mc);
   if (r.nominal.summary.status != rom::RunStatus::completed)
     throw RunFailure(m.name + ": " + r.nominal.summary.message + "; no output written");
-  write_run(out_dir, r.nominal, c);
+  rom::write_simulation(out_dir, r.nominal, c);
   Trajectory lo = r.nominal.trajectory, hi = r.nominal.trajectory;
   lo.samples = r.band_low;
   hi.samples = r.band_high;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "freerun/json_input.hpp"
@@ -158,4 +159,71 @@ TEST(Cli, CompareReportRendersInHeadlessChromium) {
   ASSERT_EQ(std::sscanf(dom.c_str() + pos, "plots drawn: %d of %d", &drawn, &total), 2);
   EXPECT_GE(total, 10);
   EXPECT_EQ(drawn, total);
+}
+
+// The pipeline skips up-to-date stages and redoes exactly the stages a change reaches.
+TEST(Cli, PipelineRedoesOnlyWhatAChangeTouches) {
+  const auto dir = fresh_dir("pipeline");
+  fs::create_directories(dir / "manoeuvres");
+  for (const char* f : {"vehicle.json", "coefficients-provisional.json", "programme-standard.json", "marin-turning.json"})
+    fs::copy_file(src(std::string("cases/bb2/") + f), dir / f);
+  auto man = freerun::load_json_file(src("cases/bb2/manoeuvres/turn-port-20.json"));
+  man["duration_s"] = 60.0;
+  std::ofstream(dir / "manoeuvres" / "turn.json") << man.dump(2);
+  auto zz = freerun::load_json_file(src("cases/bb2/manoeuvres/zigzag-20-20.json"));
+  zz["duration_s"] = 60.0;
+  std::ofstream(dir / "manoeuvres" / "zigzag.json") << zz.dump(2);
+  nlohmann::json p = {{"freerun", "pipeline"}, {"name", "t"}, {"vehicle", "vehicle.json"}, {"reference", "marin-turning.json"},
+                      {"levels", {{"dry-run", {{"description", "test"},
+                                               {"captive", {{"engine", "rom"}, {"programme", "programme-standard.json"},
+                                                            {"coefficients", "coefficients-provisional.json"},
+                                                            {"noise", 0.02}, {"seed", 1}}},
+                                               {"identify", {{"base", "coefficients-provisional.json"}}},
+                                               {"manoeuvres", {"manoeuvres/turn.json", "manoeuvres/zigzag.json"}},
+                                               {"montecarlo", {{"samples", 12}, {"seed", 1}}}}}}}};
+  auto write_pipeline = [&] { std::ofstream(dir / "p.json") << p.dump(2); };
+  write_pipeline();
+  auto stages = [&](const std::string& out) {
+    std::map<std::string, bool> ran;
+    std::istringstream in(out);
+    std::string line;
+    while (std::getline(in, line)) {
+      std::istringstream l(line);
+      std::string name, what;
+      l >> name >> what;
+      if (what == "ran" || what == "up") ran[name] = what == "ran";
+    }
+    return ran;
+  };
+  const std::string cmd = "pipeline " + (dir / "p.json").string() + " --level dry-run -o " + (dir / "work").string();
+  auto r = run(cmd);
+  ASSERT_EQ(r.status, 0) << r.output;
+  auto s = stages(r.output);
+  ASSERT_EQ(s.size(), 8u) << r.output;
+  for (auto& [k, v] : s) EXPECT_TRUE(v) << k;
+  EXPECT_TRUE(fs::exists(dir / "work" / "report" / "turn-port-20" / "report.html"));
+  // nothing changed: nothing runs
+  r = run(cmd);
+  for (auto& [k, v] : stages(r.output)) EXPECT_FALSE(v) << k;
+  // a manoeuvre changes: only its own stages
+  man["duration_s"] = 65.0;
+  std::ofstream(dir / "manoeuvres" / "turn.json") << man.dump(2);
+  s = stages(run(cmd).output);
+  EXPECT_FALSE(s["captive"]);
+  EXPECT_FALSE(s["identify"]);
+  EXPECT_TRUE(s["fast-turn-port-20"]);
+  EXPECT_TRUE(s["montecarlo-turn-port-20"]);
+  EXPECT_TRUE(s["compare-turn-port-20"]);
+  EXPECT_FALSE(s["fast-zigzag-20-20"]);
+  EXPECT_FALSE(s["compare-zigzag-20-20"]);
+  // the captive campaign changes (another noise seed): everything downstream
+  p["levels"]["dry-run"]["captive"]["seed"] = 2;
+  write_pipeline();
+  s = stages(run(cmd).output);
+  for (auto& [k, v] : s) EXPECT_TRUE(v) << k;
+  // an interrupted stage (its record missing) runs again, the rest is kept
+  fs::remove(dir / "work" / "stages" / "compare-zigzag-20-20.json");
+  s = stages(run(cmd).output);
+  EXPECT_TRUE(s["compare-zigzag-20-20"]);
+  EXPECT_FALSE(s["identify"]);
 }
