@@ -1,5 +1,6 @@
 // `freerun simulate`, `freerun sweep`, `freerun check`, `freerun terms`.
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <iostream>
 #include <iomanip>
@@ -14,6 +15,7 @@
 #include "freerun/trajectory.hpp"
 #include "freerun/vehicle.hpp"
 #include "freerun/report.hpp"
+#include "freerun/svg_plot.hpp"
 #include "freerun/version.hpp"
 #include "identification/captive_programme.hpp"
 #include "identification/captive_record.hpp"
@@ -150,7 +152,37 @@ void sweep_action(const std::string& file, const std::string& out_dir, unsigned 
       if (results[i].summary.status != rom::RunStatus::completed)
         side["failed"].push_back({{"case", cases[i].manoeuvre.name}, {"message", results[i].summary.message}});
     write_json_atomic(out_dir + "/sweep.json", side);
-    std::cout << "\nwritten to " << out_dir << "/sweep.csv\n";
+    // what-if plots: each headline metric against the parameter with the most values,
+    // one line per value of the other (sweeps of one or two parameters)
+    const std::vector<std::string> plotted = {"advance_L", "transfer_L", "tactical_diameter_L", "turning_radius_L",
+                                              "overshoot1_deg", "overshoot2_deg", "max_depth_change_m",
+                                              "max_pitch_change_deg", "max_roll_deg", "steady_speed_ratio"};
+    int n_plots = 0;
+    const std::size_t np = def.parameters.size();
+    const std::size_t xi = (np == 2 && def.parameters[1].values.size() > def.parameters[0].values.size()) ? 1 : 0;
+    const std::size_t si = 1 - xi;
+    for (const auto& k : np <= 2 ? plotted : std::vector<std::string>{}) {
+      Plot plot;
+      plot.title = k + " against " + def.parameters[xi].key;
+      plot.x_label = def.parameters[xi].key;
+      plot.y_label = k;
+      std::map<double, PlotSeries> lines;
+      for (std::size_t i = 0; i < results.size(); ++i) {
+        if (results[i].summary.status != rom::RunStatus::completed || !results[i].metrics.contains(k) ||
+            !results[i].metrics[k].is_number())
+          continue;
+        const double key2 = np == 2 ? cases[i].values[si] : 0.0;
+        auto& ser = lines[key2];
+        ser.label = np == 2 ? def.parameters[si].key + " = " + format_number(key2) : k;
+        ser.x.push_back(cases[i].values[xi]);
+        ser.y.push_back(results[i].metrics[k].get<double>());
+      }
+      if (lines.empty()) continue;
+      for (auto& [key2, ser] : lines) plot.series.push_back(ser);
+      write_text_atomic(out_dir + "/sweep-" + k + ".svg", render_svg(plot));
+      ++n_plots;
+    }
+    std::cout << "\nwritten to " << out_dir << "/sweep.csv, sweep.json and " << n_plots << " plots\n";
   }
 }
 
