@@ -270,11 +270,7 @@ nlohmann::json test_entry(const CaptiveRun& run) {
 }
 
 CaptiveProgramme load_programme(const std::string& path) {
-  const auto j = load_json_file(path);
-  Diagnostics diag;
-  auto p = parse_programme(j, path, diag);
-  diag.throw_if_any();
-  return p;
+  return load_checked(path, parse_programme);
 }
 
 }  // namespace freerun::identification

@@ -117,11 +117,7 @@ CoefficientSet parse_coefficients(const nlohmann::json& j, const std::string& fi
 }
 
 CoefficientSet load_coefficients(const std::string& path) {
-  const auto j = load_json_file(path);
-  Diagnostics diag;
-  auto c = parse_coefficients(j, path, diag);
-  diag.throw_if_any();
-  return c;
+  return load_checked(path, parse_coefficients);
 }
 
 nlohmann::json to_json(const CoefficientSet& c) {

@@ -168,11 +168,7 @@ Manoeuvre parse_manoeuvre(const nlohmann::json& j, const std::string& file, Diag
 }
 
 Manoeuvre load_manoeuvre(const std::string& path) {
-  const auto j = load_json_file(path);
-  Diagnostics diag;
-  auto m = parse_manoeuvre(j, path, diag);
-  diag.throw_if_any();
-  return m;
+  return load_checked(path, parse_manoeuvre);
 }
 
 void check_manoeuvre_against_vehicle(const Manoeuvre& m, const Vehicle& v, Diagnostics& diag) {

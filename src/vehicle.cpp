@@ -260,11 +260,7 @@ Vehicle parse_vehicle(const nlohmann::json& j, const std::string& file, Diagnost
 }
 
 Vehicle load_vehicle(const std::string& path) {
-  const auto j = load_json_file(path);
-  Diagnostics diag;
-  Vehicle v = parse_vehicle(j, path, diag);
-  diag.throw_if_any();
-  return v;
+  return load_checked(path, parse_vehicle);
 }
 
 }  // namespace freerun

@@ -98,6 +98,17 @@ class JsonObjectReader {
   std::set<std::string, std::less<>> requested_;  ///< every key asked for, for hints
 };
 
+/// Load a file and parse it with `parse(json, file, diagnostics)`; throws InputError with
+/// every problem found. The one place the loaders' read-check-throw sequence lives.
+template <class Parse>
+auto load_checked(const std::string& path, Parse parse) {
+  const auto j = load_json_file(path);
+  Diagnostics diag;
+  auto result = parse(j, path, diag);
+  diag.throw_if_any();
+  return result;
+}
+
 /// Format a double compactly for messages.
 std::string format_number(double v);
 
