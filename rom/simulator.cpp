@@ -45,7 +45,8 @@ class FreeRunningOde final : public OdeSystem {
       s.q_NB = Eigen::Quaterniond(y[3], y[4], y[5], y[6]).normalized();
       s.psi = y[L_.psi];
     } else {
-      s.q_NB = quaternion_from_euler({y[3], y[4], y[5]});
+      s.euler_state = {y[3], y[4], y[5]};
+      s.q_NB = quaternion_from_euler(s.euler_state);
       s.psi = y[5];
     }
     for (int i = 0; i < 6; ++i) s.nu(i) = y[L_.nu + i];
@@ -85,9 +86,10 @@ class FreeRunningOde final : public OdeSystem {
     if (L_.quat) {
       e.rates = body_rates(s);
     } else {
-      const EulerAngles eu = s.euler();
-      e.rates.p_dot_N = rotation_NB(eu) * s.nu.head<3>();
-      e.rates.euler_dot = euler_rates(eu, s.nu.tail<3>());
+      e.rates.euler = s.euler_state;
+      e.rates.R_NB = rotation_NB(s.euler_state);
+      e.rates.p_dot_N = e.rates.R_NB * s.nu.head<3>();
+      e.rates.euler_dot = euler_rates(s.euler_state, s.nu.tail<3>());
     }
     e.commands = logic_.commands(s, e.rates, phase);
     e.plane_rates = PlaneAngles(s.planes.size());
@@ -98,7 +100,7 @@ class FreeRunningOde final : public OdeSystem {
     mv.dr = d.delta_r, mv.ds = d.delta_s, mv.db = d.delta_b;
     mv.eta = prop_.eta(v_, s.nu);
     const Vec6 f = model_.velocity_wrench(mv);
-    const Vec6 hs = hs_.wrench(s.q_NB.toRotationMatrix());
+    const Vec6 hs = hs_.wrench(e.rates.R_NB);
     const Vec6 pr = prop_.wrench(v_, s.nu, &e.propeller);
     e.nu_dot = body_acceleration(lu_, v_.mass, s.nu, f + hs + pr);
   }

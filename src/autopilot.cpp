@@ -13,6 +13,7 @@ AutopilotErrors autopilot_errors(const AutopilotTargets& t, const Vec3& p_N, con
   err.de_theta = -euler_dot.y();
   err.e_psi = wrap_angle(t.heading - e.psi);
   err.de_psi = -euler_dot.z();
+  if (!t.hold_track) return err;
   // cross-track distance, positive to starboard of the track line
   const double c = std::cos(t.heading), s = std::sin(t.heading);
   const Vec3 d = p_N - t.track_origin;

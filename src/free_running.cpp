@@ -13,10 +13,23 @@ EulerAngles BodyState::euler() const {
 
 BodyRates body_rates(const BodyState& s) {
   BodyRates r;
-  const Mat3 R = s.q_NB.normalized().toRotationMatrix();
+  r.R_NB = s.q_NB.normalized().toRotationMatrix();
+  const Mat3& R = r.R_NB;
   r.p_dot_N = R * s.nu.head<3>();
-  const EulerAngles e = euler_from_quaternion(s.q_NB);
-  r.euler_dot = euler_rates(e, s.nu.tail<3>());
+  // Z-Y-X angles from R with one asin and one atan2; their sines and cosines from R
+  const double sth = std::clamp(-R(2, 0), -1.0, 1.0), cth = std::sqrt(1.0 - sth * sth);
+  r.euler.theta = std::asin(sth);
+  r.euler.psi = s.psi;
+  if (cth > 1e-12) {
+    r.euler.phi = std::atan2(R(2, 1), R(2, 2));
+    const double sphi = R(2, 1) / cth, cphi = R(2, 2) / cth;
+    const double p = s.nu(3), q = s.nu(4), rr = s.nu(5);
+    const double a = q * sphi + rr * cphi;
+    r.euler_dot = Vec3(p + a * sth / cth, q * cphi - rr * sphi, a / cth);
+  } else {  // pitch +-90 deg: the Euler rates are undefined; keep the roll at zero
+    r.euler.phi = 0.0;
+    r.euler_dot = Vec3(s.nu(3), s.nu(4), 0.0);
+  }
   return r;
 }
 
@@ -66,8 +79,7 @@ double ManoeuvreLogic::scripted_value(const std::vector<double>& ch, double t,
 
 ControlCommands ManoeuvreLogic::commands(const BodyState& s, const BodyRates& rates,
                                          const ManoeuvrePhase& ph) const {
-  const EulerAngles e = s.euler();
-  const AutopilotErrors err = autopilot_errors(targets_, s.p_N, rates.p_dot_N, e, rates.euler_dot);
+  const AutopilotErrors err = autopilot_errors(targets_, s.p_N, rates.p_dot_N, rates.euler, rates.euler_dot);
   const double auto_r = rudder_command(v_.autopilot, targets_, err);
   const double auto_s = sternplane_command(v_.autopilot, targets_, err);
   ControlCommands c;

@@ -28,13 +28,17 @@ struct BodyState {
   double psi = 0.0;                                         ///< heading, not wrapped
   Vec6 nu = Vec6::Zero();                                   ///< body velocities
   PlaneAngles planes;                                       ///< plane angles, rad
+  EulerAngles euler_state;   ///< the integrated Euler angles when the attitude is Euler's
 
   /// Euler angles with the unwrapped heading.
   EulerAngles euler() const;
 };
 
-/// Earth-frame velocity and Euler-angle rates of a state (kinematic equations).
+/// Attitude and rates of a state, computed once per evaluation: the rotation R_NB, the
+/// Euler angles (unwrapped heading), the earth-frame velocity and the Euler-angle rates.
 struct BodyRates {
+  Mat3 R_NB = Mat3::Identity();
+  EulerAngles euler;
   Vec3 p_dot_N = Vec3::Zero();
   Vec3 euler_dot = Vec3::Zero();
 };
