@@ -7,6 +7,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -237,17 +238,37 @@ bool IntegratorSettings::IsValid(std::string* error) const {
     if (error) *error = m;
     return false;
   };
-  if (method != "cvode-bdf" && method != "cvode-diag" && method != "cvode-adams" && method != "rk4")
-    return fail("integrator method must be cvode-bdf, cvode-diag, cvode-adams or rk4, not '" + method + "'");
+  if (!is_integrator_method(method))
+    return fail("integrator method must be one of " + integrator_method_list() + ", not '" + method + "'");
   if (!(rtol > 0 && atol > 0)) return fail("tolerances must be positive");
   if (method == "rk4" && !(rk4_step > 0)) return fail("rk4 step must be positive");
   return true;
 }
 
+const std::vector<std::string>& integrator_methods() {
+  static const std::vector<std::string> m{"cvode-bdf", "cvode-diag", "cvode-adams", "arkode-dp5",
+                                          "arkode-bs3", "rk4"};
+  return m;
+}
+
+bool is_integrator_method(const std::string& method) {
+  const auto& m = integrator_methods();
+  return std::find(m.begin(), m.end(), method) != m.end();
+}
+
+std::string integrator_method_list() {
+  std::string out;
+  for (const auto& m : integrator_methods()) out += (out.empty() ? "" : ", ") + m;
+  return out;
+}
+
+std::unique_ptr<Integrator> make_arkode_integrator(OdeSystem& system, const IntegratorSettings& s);
+
 std::unique_ptr<Integrator> make_integrator(OdeSystem& system, const IntegratorSettings& s) {
   std::string err;
   if (!s.IsValid(&err)) throw std::invalid_argument(err);
   if (s.method == "rk4") return std::make_unique<Rk4Integrator>(system, s);
+  if (s.method.rfind("arkode-", 0) == 0) return make_arkode_integrator(system, s);
   return std::make_unique<CvodeIntegrator>(system, s);
 }
 

@@ -3,7 +3,9 @@
 // (Hindmarsh et al. 2005; BDF with a dense direct solver, or Adams-Moulton with
 // fixed-point iteration) is the production integrator, with its root finding locating
 // events to round-off; a classical fixed-step RK4 with Hermite-interpolated root location
-// is the reference implementation the tests compare against.
+// is the reference implementation the tests compare against. ARKODE's explicit embedded
+// Runge-Kutta pairs (ERKStep, same root finding) are the fast choice for the non-stiff
+// free-running equations.
 //
 // Events: root functions g_i(t, y) that cross zero upwards. advance() stops at the first
 // root (or at t_out); after the caller changes the equations at an event it calls
@@ -24,7 +26,7 @@ class OdeSystem {
 };
 
 struct IntegratorSettings {
-  std::string method = "cvode-bdf";  ///< "cvode-bdf", "cvode-adams", "rk4"
+  std::string method = "cvode-bdf";  ///< one of integrator_methods()
   double rtol = 1e-8;
   double atol = 1e-10;
   double rk4_step = 1e-3;            ///< s, rk4 only
@@ -54,7 +56,14 @@ class Integrator {
   virtual std::string name() const = 0;
 };
 
-/// "cvode-bdf", "cvode-adams" or "rk4"; throws std::invalid_argument for another name.
+/// The methods: "cvode-bdf" (BDF, dense Newton), "cvode-diag" (BDF, diagonal Jacobian),
+/// "cvode-adams" (Adams-Moulton, fixed point), "arkode-dp5" / "arkode-bs3" (ARKODE explicit
+/// embedded pairs: Dormand-Prince 5(4), Bogacki-Shampine 3(2)), "rk4" (fixed-step reference).
+const std::vector<std::string>& integrator_methods();
+bool is_integrator_method(const std::string& method);
+std::string integrator_method_list();  ///< "cvode-bdf, cvode-diag, ..." for messages
+
+/// One of integrator_methods(); throws std::invalid_argument for another name.
 std::unique_ptr<Integrator> make_integrator(OdeSystem& system, const IntegratorSettings& s);
 
 }  // namespace freerun::rom

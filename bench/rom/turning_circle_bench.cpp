@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
   out["case"] = "BB2 turn-port-20, 200 s, output every 0.1 s";
   std::cout << "freerun " << version() << ": " << out["case"].get<std::string>() << "\n";
   for (const auto& [method, rtol] : std::vector<std::pair<std::string, double>>{
-           {"cvode-bdf", 1e-8}, {"cvode-bdf", 1e-6}, {"cvode-diag", 1e-8}, {"cvode-diag", 1e-6}, {"cvode-adams", 1e-8}, {"cvode-adams", 1e-6}, {"rk4", 0}}) {
+           {"cvode-bdf", 1e-8}, {"cvode-bdf", 1e-6}, {"cvode-diag", 1e-8}, {"cvode-diag", 1e-6}, {"cvode-adams", 1e-8}, {"cvode-adams", 1e-6},
+           {"arkode-dp5", 1e-8}, {"arkode-dp5", 1e-6}, {"arkode-bs3", 1e-6}, {"rk4", 0}}) {
     SimulationSettings s;
     s.integrator.method = method;
     s.integrator.rtol = rtol > 0 ? rtol : 1e-8;
@@ -45,6 +46,11 @@ int main(int argc, char** argv) {
     const auto t0 = clock_type::now();
     for (int i = 0; i < n; ++i) r = simulate(v, c, m, s);
     const double dt = std::chrono::duration<double>(clock_type::now() - t0).count() / n;
+    if (r.summary.status != RunStatus::completed) {
+      std::cout << "  " << method << " rtol=" << format_number(rtol) << ": failed: " << r.summary.message << "\n";
+      out["integrators"].push_back({{"method", method}, {"rtol", rtol}, {"failed", r.summary.message}});
+      continue;
+    }
     std::cout << "  " << method << (method == "rk4" ? " h=2ms" : " rtol=" + format_number(rtol))
               << ": " << dt * 1e3 << " ms per turn, " << 1.0 / dt << " turns/s/core, "
               << r.summary.steps << " steps, " << r.summary.rhs_evaluations << " rhs evaluations, TD "

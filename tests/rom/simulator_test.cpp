@@ -123,6 +123,33 @@ TEST(Simulator, Rk4AndCvodeAgreeOnATurn) {
   EXPECT_NEAR(a.metrics["tactical_diameter_L"].get<double>(), b.metrics["tactical_diameter_L"].get<double>(), 1e-6);
 }
 
+// The ARKODE explicit pairs reach the same turn (events located by ARKODE's root finder).
+TEST(Simulator, ArkodeExplicitPairsAgreeWithCvodeOnAZigZag) {
+  const Manoeuvre m = load_manoeuvre(src("cases/bb2/manoeuvres/zigzag-20-20.json"));
+  SimulationSettings cv;
+  cv.integrator.rtol = 1e-10;
+  cv.integrator.atol = 1e-12;
+  const auto a = simulate(bb2(), bb2c(), m, cv);
+  ASSERT_EQ(a.summary.status, RunStatus::completed) << a.summary.message;
+  for (const char* method : {"arkode-dp5", "arkode-bs3"}) {
+    SimulationSettings ar;
+    ar.integrator.method = method;
+    ar.integrator.rtol = 1e-9;
+    ar.integrator.atol = 1e-12;
+    const auto b = simulate(bb2(), bb2c(), m, ar);
+    ASSERT_EQ(b.summary.status, RunStatus::completed) << method << ": " << b.summary.message;
+    ASSERT_EQ(a.trajectory.samples.size(), b.trajectory.samples.size());
+    ASSERT_EQ(a.trajectory.events.size(), b.trajectory.events.size()) << method;
+    double worst = 0;
+    for (std::size_t i = 0; i < a.trajectory.samples.size(); ++i)
+      worst = std::max(worst, (a.trajectory.samples[i].p_N - b.trajectory.samples[i].p_N).norm());
+    EXPECT_LT(worst / bb2().reference_length, 1e-5) << method;
+    for (std::size_t i = 0; i < a.trajectory.events.size(); ++i)
+      EXPECT_NEAR(a.trajectory.events[i].t, b.trajectory.events[i].t, 1e-5) << method << " event " << i;
+    EXPECT_NEAR(a.metrics["overshoot1_deg"].get<double>(), b.metrics["overshoot1_deg"].get<double>(), 1e-4) << method;
+  }
+}
+
 // Seed section 5.3.2: depth and pitch held by the sternplanes through the turn.
 TEST(Simulator, AutopilotHoldsBB2DepthAndPitchThroughThe30DegTurn) {
   const auto r = simulate(bb2(), bb2c(), manoeuvre(bb2_turn(30, "port")));
