@@ -3,7 +3,7 @@
 namespace freerun::cfd {
 
 PatchForces patch_forces(const FvMesh& fm, const FlowState& s, const std::vector<double>& nu_eff, int patch,
-                         const ForceReference& ref) {
+                         const ForceReference& ref, const FrameState* frame) {
   const Mesh& m = fm.mesh();
   const Patch& p = m.patches[patch];
   const int ni = m.n_internal_faces();
@@ -14,6 +14,7 @@ PatchForces patch_forces(const FvMesh& fm, const FlowState& s, const std::vector
     const Vec3 n = m.Sf[f] / m.magSf[f];
     const Vec3 Fp = ref.rho * s.p.b[k] * m.Sf[f];
     Vec3 du = s.U.c[P] - s.U.b[k];
+    if (frame) du -= frame->w_NM_M.cross(m.C[P] - m.Cf[f]);
     du -= du.dot(n) * n;
     const Vec3 Fv = ref.rho * nu_eff[f] * du * m.magSf[f] / fm.boundary_distance()[k];
     const Vec3 r = m.Cf[f] - ref.point;

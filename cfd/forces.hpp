@@ -9,6 +9,7 @@
 
 #include "cfd/fv_operators.hpp"
 #include "cfd/incompressible_flow.hpp"
+#include "cfd/moving_frame.hpp"
 
 namespace freerun::cfd {
 
@@ -31,7 +32,11 @@ struct ForceReference {
   double scale = 1;
 };
 
+/// `frame` (may be null): the flow is solved in this moving frame (moving_frame.hpp, U the
+/// earth-frame velocity) and the patch is a wall moving with it (the vehicle); the wall shear
+/// then uses the velocity relative to the wall, U - u_frame(x), so that the wall's rigid
+/// rotation adds no stress. Leave it null for a wall at rest in the earth frame.
 PatchForces patch_forces(const FvMesh& fm, const FlowState& s, const std::vector<double>& nu_eff_faces, int patch,
-                         const ForceReference& ref);
+                         const ForceReference& ref, const FrameState* frame = nullptr);
 
 }  // namespace freerun::cfd

@@ -42,16 +42,43 @@ void IncompressibleFlow::update_velocity_boundaries(FlowState& s) const {
   update_boundary(fm_.mesh(), fm_.face_patch(), s.U, s.phi);
 }
 
-void IncompressibleFlow::initialise(FlowState& s) const {
+void IncompressibleFlow::set_frame(const FrameMotion* frame, std::vector<int> moving_walls) {
+  frame_ = frame;
+  moving_walls_ = std::move(moving_walls);
+  if (frame_ && !frame_geometry_) frame_geometry_ = std::make_unique<FrameFluxGeometry>(fm_.mesh());
+}
+
+std::vector<double> IncompressibleFlow::frame_flux(double t) const {
+  if (!frame_) return std::vector<double>(fm_.mesh().n_faces(), 0.0);
+  return frame_geometry_->face_flux(fm_.mesh(), frame_->at(t));
+}
+
+void IncompressibleFlow::move_frame(FlowState& s) {
+  if (!frame_) return;
+  const Mesh& m = fm_.mesh();
+  frame_now_ = frame_->at(s.time);
+  phi_frame_ = frame_geometry_->face_flux(m, frame_now_);
+  if (s_.ddt != DdtScheme::steady) {
+    phi_frame_old_ = frame_flux(s.time - s_.dt);
+    phi_frame_old_old_ = frame_flux(s.time - 2 * s_.dt);
+  }
+  const int ni = m.n_internal_faces();
+  for (int p : moving_walls_)
+    for (int f = m.patches[p].start; f < m.patches[p].start + m.patches[p].size; ++f)
+      s.U.fixed[f - ni] = frame_now_.velocity_at(m.Cf[f]);
+}
+
+void IncompressibleFlow::initialise(FlowState& s) {
   const Mesh& m = fm_.mesh();
   bool fixed_p = false;
   for (auto bc : s.p.patch_bc) fixed_p = fixed_p || bc == BcKind::fixed_value;
-  const_cast<IncompressibleFlow*>(this)->p_ref_cell_ = fixed_p ? -1 : 0;
+  p_ref_cell_ = fixed_p ? -1 : 0;
+  move_frame(s);
   if (s.phi.size() != static_cast<std::size_t>(m.n_faces())) {
     s.phi.assign(m.n_faces(), 0.0);
     update_velocity_boundaries(s);
     const auto Uf = fvc::interpolate(m, s.U);
-    for (int f = 0; f < m.n_faces(); ++f) s.phi[f] = Uf[f].dot(m.Sf[f]);
+    for (int f = 0; f < m.n_faces(); ++f) s.phi[f] = Uf[f].dot(m.Sf[f]) - (frame_ ? phi_frame_[f] : 0.0);
   }
   update_velocity_boundaries(s);
   update_boundary(m, fm_.face_patch(), s.p, s.phi);
@@ -94,6 +121,12 @@ FvMatrix<Vec3> IncompressibleFlow::momentum_predictor(FlowState& s, double alpha
       UEqn.source[c] += su[c] * m.V[c];
       UEqn.diag[c] -= sp[c] * m.V[c];
     }
+  }
+  if (frame_) {
+    // -w x U of the rotating basis (explicit, with the latest U)
+    const Vec3 w = frame_now_.w_NM_M;
+    if (w.squaredNorm() > 0)
+      for (int c = 0; c < m.n_cells; ++c) UEqn.source[c] -= w.cross(s.U.c[c]) * m.V[c];
   }
   UEqn.relax(m, alpha_U, s.U.c);
   // solve(UEqn == -grad(p))
@@ -154,6 +187,13 @@ void IncompressibleFlow::pressure_corrector(FlowState& s, const FvMatrix<Vec3>& 
     const bool prescribed = bc == BcKind::fixed_value || (bc == BcKind::inlet_outlet && s.phi[f] < 0);
     phiHbyA[f] = prescribed ? s.U.b[k].dot(m.Sf[f]) : HbyA.b[k].dot(m.Sf[f]);
   }
+  // fluxes relative to the moving mesh (OpenFOAM MRF makeRelative); a moving wall is
+  // impermeable exactly (u_frame(x_f) . S_f differs from the face integral on warped faces)
+  if (frame_) {
+    for (int f = 0; f < m.n_faces(); ++f) phiHbyA[f] -= phi_frame_[f];
+    for (int p : moving_walls_)
+      for (int f = m.patches[p].start; f < m.patches[p].start + m.patches[p].size; ++f) phiHbyA[f] = 0.0;
+  }
   if (s_.ddt != DdtScheme::steady && !s.phi_old.empty()) {
     // ddtCorr (OpenFOAM ddtPhiCorr with coupling coefficient 1): keeps the flux
     // consistent with the time derivative so results do not depend on the time step
@@ -162,9 +202,12 @@ void IncompressibleFlow::pressure_corrector(FlowState& s, const FvMatrix<Vec3>& 
       return Vec3(w * u[m.owner[f]] + (1 - w) * u[m.neighbour[f]]);
     };
     const bool bdf2 = s_.ddt == DdtScheme::bdf2 && !s.U_old_old.empty();
+    // with a frame: absolute old fluxes, phi_old + phi_frame(t_old)
+    const bool fr = frame_ != nullptr;
     for (int f = 0; f < ni; ++f) {
-      double c = (s.phi_old[f] - Uold(s.U_old, f).dot(m.Sf[f]));
-      if (bdf2) c = 2.0 * c - 0.5 * (s.phi_old_old[f] - Uold(s.U_old_old, f).dot(m.Sf[f]));
+      double c = (s.phi_old[f] + (fr ? phi_frame_old_[f] : 0.0) - Uold(s.U_old, f).dot(m.Sf[f]));
+      if (bdf2)
+        c = 2.0 * c - 0.5 * (s.phi_old_old[f] + (fr ? phi_frame_old_old_[f] : 0.0) - Uold(s.U_old_old, f).dot(m.Sf[f]));
       phiHbyA[f] += rAUf[f] / s_.dt * c;
     }
   }
@@ -209,6 +252,7 @@ void IncompressibleFlow::pressure_corrector(FlowState& s, const FvMatrix<Vec3>& 
 
 IterationResiduals IncompressibleFlow::simple_iteration(FlowState& s) {
   IterationResiduals r;
+  move_frame(s);
   const FvMatrix<Vec3> UEqn = momentum_predictor(s, s_.alpha_U, r);
   pressure_corrector(s, UEqn, s_.alpha_p, r, true);
   const auto gradU = fvc::grad(fm_, s.U, s_.grad_U);
@@ -225,6 +269,7 @@ IterationResiduals IncompressibleFlow::pimple_step(FlowState& s) {
   s.U_old = s.U.c;
   s.phi_old = s.phi;
   s.time += s_.dt;
+  move_frame(s);
   for (int outer = 0; outer < s_.outer_correctors; ++outer) {
     const bool final = outer == s_.outer_correctors - 1;
     IterationResiduals ro;

@@ -11,9 +11,14 @@
 //       == -fvc::grad(p) + momentum sources
 //   fvm::laplacian(rAU, p) == fvc::div(phiHbyA)
 //
-// Hooks for later issues: MomentumSource (actuator disks, lifting surfaces, MMS forcing)
-// adds explicit and implicit per-cell momentum sources; MeshMotion moves the mesh rigidly
-// before each time step (grid fluxes follow from the face swept volumes; issue 5).
+// Hooks: MomentumSource (actuator disks, lifting surfaces, MMS forcing) adds explicit and
+// implicit per-cell momentum sources. A moving vehicle (issue 5) is solved in its body-fixed
+// frame (cfd/moving_frame.hpp, set_frame): U is then the earth-relative velocity in mesh
+// axes, phi the flux relative to the mesh (phi = U_f . S - phi_frame, OpenFOAM's
+// makeRelative), the momentum equation gains the explicit source -w x U, and the walls of
+// the moving patches take U = u_frame(x_f, t). Without a frame everything reduces to the
+// fixed-mesh equations above. The MeshMotion hook (points moved between steps) is not used:
+// the rigid motion is carried by the frame instead.
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,6 +26,7 @@
 #include "cfd/field.hpp"
 #include "cfd/fv_operators.hpp"
 #include "cfd/linear_solver.hpp"
+#include "cfd/moving_frame.hpp"
 
 namespace freerun::cfd {
 
@@ -105,11 +111,19 @@ class IncompressibleFlow {
   IncompressibleFlow(const FvMesh& fm, FlowSettings s, TurbulenceModel& turbulence);
   const FlowSettings& settings() const { return s_; }
   void add_source(const MomentumSource* s) { sources_.push_back(s); }
+  /// Solve in the moving frame `frame` (not owned; nullptr: fixed frame). The fixed-value
+  /// velocity of the patches `moving_walls` follows the frame, U_b = u_frame(x_f, t); every
+  /// other fixed value is an earth-frame velocity (0 for a far field at rest). Call before
+  /// initialise().
+  void set_frame(const FrameMotion* frame, std::vector<int> moving_walls);
+  const FrameMotion* frame() const { return frame_; }
+  /// The frame's volume flux through every face at time t (zeros without a frame).
+  std::vector<double> frame_flux(double t) const;
   /// Fixed-pressure patches exist? If not, p is pinned in cell 0.
   bool pressure_reference_needed() const { return p_ref_cell_ >= 0; }
 
   /// Boundary values and face fluxes consistent with the initial fields.
-  void initialise(FlowState& s) const;
+  void initialise(FlowState& s);
   /// One SIMPLE iteration: momentumPredictor(); pressureCorrector(); turbulence->correct().
   IterationResiduals simple_iteration(FlowState& s);
   /// One PIMPLE time step of size settings().dt.
@@ -120,6 +134,9 @@ class IncompressibleFlow {
   void pressure_corrector(FlowState& s, const FvMatrix<Vec3>& UEqn, double alpha_p, IterationResiduals& r,
                           bool first);
   void update_velocity_boundaries(FlowState& s) const;
+  /// moveMesh() of the algorithm: the frame at the state's time, its grid fluxes at the
+  /// current and old time levels, and the moving-wall velocities.
+  void move_frame(FlowState& s);
 
   const FvMesh& fm_;
   FlowSettings s_;
@@ -127,6 +144,11 @@ class IncompressibleFlow {
   std::vector<const MomentumSource*> sources_;
   std::unique_ptr<LinearSolver> U_solver_, p_solver_;
   int p_ref_cell_ = -1;
+  const FrameMotion* frame_ = nullptr;
+  std::unique_ptr<FrameFluxGeometry> frame_geometry_;
+  std::vector<int> moving_walls_;
+  FrameState frame_now_;
+  std::vector<double> phi_frame_, phi_frame_old_, phi_frame_old_old_;  ///< empty without a frame
 };
 
 /// Face fluxes of the Laplacian term gamma grad(phi) . S for a solved field (internal
