@@ -10,7 +10,6 @@
 #include <sstream>
 
 #include "cfd/mesh_io.hpp"
-#include "cfd/sst_model.hpp"
 #include "freerun/version.hpp"
 
 namespace freerun::cfd {
@@ -39,26 +38,14 @@ bool get(std::istream& in, std::vector<T>& v, std::size_t expect) {
   return static_cast<bool>(in);
 }
 
-double wedge_scale(const Mesh& m) {
-  std::vector<Vec3> n;
-  for (const auto& p : m.patches)
-    if (p.kind == PatchKind::wedge && p.size > 0) n.push_back(m.Sf[p.start] / m.magSf[p.start]);
-  if (n.size() != 2) return 1.0;
-  const double ang = 3.14159265358979323846 - std::acos(std::clamp(n[0].dot(n[1]), -1.0, 1.0));
-  return 2 * 3.14159265358979323846 / ang;
-}
-
 }  // namespace
 
-RunSummary run_case(const CfdCase& c, const RunOptions& o) {
-  const auto t0 = std::chrono::steady_clock::now();
-  Mesh mesh = load_case_mesh(c);
-  check_case_against_mesh(c, mesh);
-  FvMesh fm(mesh);
+CaseFields make_case_fields(const CfdCase& c, const FvMesh& fm, bool earth_frame) {
+  const Mesh& mesh = fm.mesh();
   const int ni = mesh.n_internal_faces();
-  const Vec3 Uinf = c.speed * c.flow_direction;
-  // fields and boundary conditions
-  FlowState st;
+  const Vec3 Uinf = earth_frame ? Vec3::Zero() : Vec3(c.speed * c.flow_direction);
+  CaseFields out;
+  FlowState& st = out.state;
   st.U = VectorField("U", mesh, Uinf);
   st.p = ScalarField("p", mesh, 0.0);
   const double kinf = 1.5 * std::pow(c.turbulence_intensity * c.speed, 2);
@@ -76,6 +63,7 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
       case PhysicalBc::no_slip_wall: u = BcKind::fixed_value, pp = BcKind::zero_gradient, t = BcKind::zero_gradient; break;
       default: break;
     }
+    if (bc == PhysicalBc::no_slip_wall) out.walls.push_back(static_cast<int>(p));
     st.U.patch_bc[p] = u;
     st.p.patch_bc[p] = pp;
     k.patch_bc[p] = w.patch_bc[p] = t;
@@ -86,8 +74,6 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
       w.fixed[f - ni] = winf;
     }
   }
-  std::unique_ptr<TurbulenceModel> turb;
-  SstModel* sst = nullptr;
   if (c.turbulence == "kOmegaSST") {
     SstSettings ss;
     ss.nu = c.nu;
@@ -97,11 +83,33 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
     ss.solver = c.turbulence_solver;
     ss.nonorthogonal_correction = c.flow.nonorthogonal_correction;
     auto m = std::make_unique<SstModel>(fm, ss, k, w);
-    sst = m.get();
-    turb = std::move(m);
+    out.sst = m.get();
+    out.turbulence = std::move(m);
   } else {
-    turb = std::make_unique<LaminarModel>(mesh, c.nu);
+    out.turbulence = std::make_unique<LaminarModel>(mesh, c.nu);
   }
+  return out;
+}
+
+double wedge_scale(const Mesh& m) {
+  std::vector<Vec3> n;
+  for (const auto& p : m.patches)
+    if (p.kind == PatchKind::wedge && p.size > 0) n.push_back(m.Sf[p.start] / m.magSf[p.start]);
+  if (n.size() != 2) return 1.0;
+  const double ang = 3.14159265358979323846 - std::acos(std::clamp(n[0].dot(n[1]), -1.0, 1.0));
+  return 2 * 3.14159265358979323846 / ang;
+}
+
+
+RunSummary run_case(const CfdCase& c, const RunOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Mesh mesh = load_case_mesh(c);
+  check_case_against_mesh(c, mesh);
+  FvMesh fm(mesh);
+  CaseFields fields = make_case_fields(c, fm, false);
+  FlowState& st = fields.state;
+  std::unique_ptr<TurbulenceModel>& turb = fields.turbulence;
+  SstModel* sst = fields.sst;
   IncompressibleFlow flow(fm, c.flow, *turb);
   flow.initialise(st);
   fs::create_directories(c.output_dir);

@@ -13,8 +13,11 @@
 // with the iteration, cell, position and field, and keeps the last good checkpoint.
 #include <string>
 
+#include <memory>
+
 #include "cfd/cfd_case.hpp"
 #include "cfd/forces.hpp"
+#include "cfd/sst_model.hpp"
 
 namespace freerun::cfd {
 
@@ -36,5 +39,22 @@ struct RunOptions {
 };
 
 RunSummary run_case(const CfdCase& c, const RunOptions& o);
+
+/// The initial fields, boundary conditions and turbulence model of a case on its mesh.
+/// earth_frame = false: U_inf = speed x direction past a fixed mesh. earth_frame = true (a
+/// vehicle moving through water at rest, moving_frame.hpp): U is the earth-frame velocity,
+/// 0 initially and on inflow faces; the no-slip walls (`walls`) are to be handed to
+/// IncompressibleFlow::set_frame as moving walls. k and omega inflow values from the
+/// case's speed either way.
+struct CaseFields {
+  FlowState state;
+  std::unique_ptr<TurbulenceModel> turbulence;
+  SstModel* sst = nullptr;  ///< the turbulence model if it is k-omega SST
+  std::vector<int> walls;   ///< no-slip wall patches
+};
+CaseFields make_case_fields(const CfdCase& c, const FvMesh& fm, bool earth_frame);
+
+/// 2 pi / wedge angle for a wedge mesh (two wedge patches), else 1.
+double wedge_scale(const Mesh& m);
 
 }  // namespace freerun::cfd

@@ -1,0 +1,121 @@
+#pragma once
+// Captive CFD campaign, native engine (issue 5): every run of a captive programme
+// (identification/captive_programme.hpp, the programme file of `freerun captive --model
+// rom`) solved by the URANS solver around the vehicle in its prescribed motion
+// (identification::prescribed_motion, the one definition of each test's motion, and
+// cfd/moving_frame.hpp), one identification-ready record per run
+// (identification/captive_record.hpp, the format of rom/virtual_captive.hpp).
+//
+// The wrench of a record is the pressure and viscous force and moment on the case's force
+// patches about the programme's reference point, in body axes: hydrodynamic only, as the
+// records require (no gravity in the solver, no rigid-body inertia), including the
+// hydrodynamic inertia of accelerated runs.
+//
+//  static tests (straight tow, drift, incidence, rotating arm, plane sweeps): the motion is
+//    constant in the body frame, so the run is a steady SIMPLE solution in the moving frame
+//    to the case's convergence criteria (residuals or force change over a window); every
+//    sample of the record holds that wrench (the settled value of a tank run). A run that
+//    reaches the iteration limit unconverged, or diverges, writes no record.
+//  PMM tests: PIMPLE from the fluid at rest (an impulsive start at t = 0) through the
+//    record's settling time and duration with dt = period / steps_per_period; the wrench
+//    after every step, record samples by linear interpolation in time (exact when
+//    steps_per_period is a multiple of the samples per period; the t = 0 sample takes the
+//    first step's value). The first-harmonic amplitude of every channel over each recorded
+//    cycle is in the sidecar (producer.cycles), with the relative change between the last
+//    two cycles, to show whether the last cycles repeat.
+//
+// Campaign bookkeeping in the output directory:
+//   <name>.csv, <name>.json  the record, written (atomically) once the run is complete;
+//   runs/<name>/checkpoint.bin  complete solver state plus the wrench history so far,
+//                            every checkpoint_interval iterations or steps (written to a
+//                            temporary file and renamed); removed when the record is written;
+//   runs/<name>/history.csv  wrench (and residuals) of every iteration or step;
+//   campaign.json            resolved settings, freerun version, per-run status and times.
+// Each run has a key (content hash of the resolved case, the mesh input, the PMM numerics
+// and the run's programme entry): a run whose record carries the same key is skipped, a run
+// with a checkpoint of the same key resumes from it (bit for bit the run that was
+// interrupted), anything else starts afresh. Runs go side by side on `parallel_runs`
+// threads, each with `threads_per_run` OpenMP threads; progress of the whole campaign
+// (runs done, time per run, time left) is printed as runs finish.
+//
+// Settings file ("freerun": "cfd_captive"):
+//   {"freerun": "cfd_captive",
+//    "case": "cfd-captive-case.json",          a cfd_case (cfd_case.hpp): mesh, fluid,
+//                                              turbulence, boundaries, schemes (ddt
+//                                              steady), solvers, simple controls, forces;
+//                                              its flow speed and direction and its output
+//                                              block are not used (each run has its own)
+//    "pmm": {"ddt": "bdf2", "steps_per_period": 96, "outer_correctors": 3,
+//            "pressure_correctors": 2, "relaxation_U": 0.9, "relaxation_p": 0.5,
+//            "relaxation_turbulence": 0.9}}   (relaxation of the non-final outer iterations)
+// The case's force reference point must be the programme's (for mesh_axes x_aft, a mesh
+// with the nose at x = 0: x = aft of nose, y = offset y, z = -offset z); its density must
+// be the programme's water density; the mesh must be a full 3-D mesh (no wedge).
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "cfd/cfd_case.hpp"
+#include "cfd/moving_frame.hpp"
+#include "identification/captive_programme.hpp"
+#include "identification/captive_test.hpp"
+
+namespace freerun::cfd {
+
+struct CaptivePmmNumerics {
+  DdtScheme ddt = DdtScheme::bdf2;
+  int steps_per_period = 0;
+  int outer_correctors = 0, pressure_correctors = 0;
+  double alpha_U = 0, alpha_p = 0, alpha_turbulence = 0;  ///< non-final outer iterations
+};
+
+struct CaptiveCfdSettings {
+  std::string file;        ///< the settings file ("" when built in memory)
+  CfdCase flow_case;       ///< mesh and numerics
+  CaptivePmmNumerics pmm;
+  nlohmann::json resolved; ///< the settings as read, with the case resolved
+};
+
+/// Read a "cfd_captive" settings file and its case; InputError naming file and key.
+CaptiveCfdSettings read_captive_cfd_settings(const std::string& file);
+
+struct CaptiveRunOptions {
+  std::string output_dir;
+  int parallel_runs = 1;             ///< runs side by side
+  int threads_per_run = 1;           ///< OpenMP threads of each run
+  std::vector<std::string> only;     ///< run names to run (empty: every run)
+  bool quiet = false;                ///< no progress lines
+  int stop_after = -1;               ///< stop each run after this many iterations/steps, checkpointed (interruption tests)
+  bool IsValid(std::string* error) const;
+};
+
+enum class CaptiveRunStatus { done, skipped, stopped, failed };
+std::string to_string(CaptiveRunStatus s);
+
+struct CaptiveRunReport {
+  std::string name;
+  CaptiveRunStatus status = CaptiveRunStatus::failed;
+  std::string message;
+  double wall_time_s = 0;  ///< this session's wall time for the run
+  int iterations = 0;      ///< SIMPLE iterations or PIMPLE steps at the end
+  bool resumed = false;    ///< continued from a checkpoint
+  std::string record;      ///< sidecar path (done or skipped)
+};
+
+struct CaptiveCampaignSummary {
+  std::vector<CaptiveRunReport> runs;
+  double wall_time_s = 0;
+  int count(CaptiveRunStatus s) const;
+};
+
+/// The mesh-frame motion of a prescribed body motion: nu = (u, v, w, p, q, r) of the
+/// reference point in body axes, R_BM mesh -> body axes, x_ref_M the reference point in
+/// mesh coordinates.
+FrameState frame_of_motion(const identification::PrescribedMotion& m, const Eigen::Matrix3d& R_BM, const Vec3& x_ref_M);
+
+/// Run the programme (every run, or `only`). Throws InputError for settings that do not fit
+/// the programme; a run that fails is reported in the summary and the campaign goes on.
+CaptiveCampaignSummary run_captive_programme(const identification::CaptiveProgramme& programme,
+                                             const CaptiveCfdSettings& settings, const CaptiveRunOptions& options);
+
+}  // namespace freerun::cfd
