@@ -29,6 +29,7 @@ add_subdirectory(rom)
 add_subdirectory(identification)
 if(FREERUN_BUILD_CFD)
   add_subdirectory(cfd)
+  add_subdirectory(cfd/openfoam)
 endif()
 add_subdirectory(src/cli)
 

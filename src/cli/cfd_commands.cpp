@@ -46,6 +46,7 @@ void add_cfd_commands(CLI::App& app) {
   }
   auto* cfd = app.add_subcommand("cfd", "URANS finite-volume solver");
   cfd->require_subcommand(1);
+  add_cfd_captive_command(*cfd);
   {
     auto* cmd = cfd->add_subcommand("run", "Run a CFD case (steady SIMPLE or transient PIMPLE)");
     auto file = std::make_shared<std::string>();

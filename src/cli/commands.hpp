@@ -23,6 +23,7 @@ void set_action(CLI::App* cmd, std::function<void()> action);
 void add_simulate_commands(CLI::App& app);  // simulate, sweep, check, main-job
 void add_identification_commands(CLI::App& app);  // captive --model rom, identify
 void add_cfd_commands(CLI::App& app);       // mesh, cfd ...
+void add_cfd_captive_command(CLI::App& cfd_group);  // cfd captive (cfd_captive_command.cpp)
 void add_compare_commands(CLI::App& app);   // compare
 void add_pipeline_commands(CLI::App& app);  // pipeline
 

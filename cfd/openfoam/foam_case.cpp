@@ -1,0 +1,318 @@
+#include "cfd/openfoam/foam_case.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "cfd/openfoam/captive_path.hpp"
+#include "freerun/content_hash.hpp"
+#include "identification/captive_programme.hpp"
+#include "freerun/trajectory.hpp"
+#include "freerun/units.hpp"
+#include "freerun/version.hpp"
+
+namespace freerun::cfd::openfoam {
+namespace {
+
+namespace fs = std::filesystem;
+using identification::TestType;
+
+std::string num(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.10g", v + 0.0);
+  return b;
+}
+std::string vec(const Vec3& v) { return "(" + num(v.x()) + " " + num(v.y()) + " " + num(v.z()) + ")"; }
+
+std::string header(const std::string& cls, const std::string& object, const std::string& location = "") {
+  std::string s =
+      "/*--------------------------------*- C++ -*----------------------------------*\\\n"
+      "  Written by freerun " + std::string(version()) + " for OpenFOAM v1912: literal numbers only\n"
+      "\\*---------------------------------------------------------------------------*/\n"
+      "FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       " + cls + ";\n";
+  if (!location.empty()) s += "    location    \"" + location + "\";\n";
+  return s + "    object      " + object + ";\n}\n\n";
+}
+
+struct Field {
+  std::string name, cls, dims, internal;
+  std::string inlet, outlet, farfield, hull;
+};
+
+std::string field_file(const Field& f, bool wedge) {
+  std::string s = header(f.cls, f.name, "0");
+  s += "dimensions      " + f.dims + ";\n\ninternalField   " + f.internal + ";\n\nboundaryField\n{\n";
+  s += "    #includeEtc \"caseDicts/setConstraintTypes\"\n";
+  s += "    inlet\n    {\n" + f.inlet + "    }\n";
+  s += "    outlet\n    {\n" + f.outlet + "    }\n";
+  s += "    farfield\n    {\n" + f.farfield + "    }\n";
+  s += "    hull\n    {\n" + f.hull + "    }\n";
+  if (wedge) s += "    wedge_neg\n    {\n        type wedge;\n    }\n    wedge_pos\n    {\n        type wedge;\n    }\n";
+  return s + "}\n";
+}
+
+void put(const fs::path& p, const std::string& text, std::string& all) {
+  fs::create_directories(p.parent_path());
+  write_text_atomic(p.string(), text);
+  all += p.filename().string() + "\n" + text;
+}
+
+std::string solver_dict(const std::string& name, const std::string& solver, double tol, double rel) {
+  std::string s = "    " + name + "\n    {\n        solver          " + solver + ";\n";
+  s += solver == "GAMG" ? "        smoother        GaussSeidel;\n" : "        smoother        symGaussSeidel;\n";
+  return s + "        tolerance       " + num(tol) + ";\n        relTol          " + num(rel) + ";\n    }\n";
+}
+
+}  // namespace
+
+nlohmann::json FoamNumerics::to_json() const {
+  return {{"steady_iterations", steady_iterations},
+          {"residual_p", residual_p},
+          {"residual_U", residual_U},
+          {"residual_turbulence", residual_turbulence},
+          {"force_window", force_window},
+          {"force_tolerance", force_tolerance},
+          {"steps_per_sample", steps_per_sample},
+          {"outer_correctors", outer_correctors},
+          {"correctors", correctors},
+          {"nonorthogonal_correctors", nonorthogonal_correctors},
+          {"turbulence_intensity", turbulence_intensity},
+          {"viscosity_ratio", viscosity_ratio},
+          {"kinematic_viscosity_m2ps", kinematic_viscosity}};
+}
+
+double FoamCase::end_time() const {
+  if (!transient()) return numerics.steady_iterations;
+  return static_cast<double>(run.sample_count() - 1) * run.sample_interval;
+}
+
+Vec3 FoamCase::inflow_mesh() const {
+  if (transient()) return Vec3(run.speed, 0, 0);
+  const auto m = identification::prescribed_motion(run, 0.0);
+  return R_BM().transpose() * (-m.nu.head<3>());
+}
+
+Mat3 R_BM() { return Vec3(-1, 1, -1).asDiagonal(); }
+
+std::string unsupported_reason(const identification::CaptiveRun& run) {
+  if (run.type == TestType::rotating_arm)
+    return "rotating_arm is not supported by the OpenFOAM backend (it needs a rotating frame, SRFSimpleFoam, "
+           "not written yet)";
+  if (run.delta_r != 0 || run.delta_s != 0 || run.delta_b != 0)
+    return "plane deflections need an appended hull; the OpenFOAM backend meshes bodies of revolution only";
+  if (run.eta != 1) return "eta != 1 needs a propeller; the OpenFOAM backend has none yet";
+  return "";
+}
+
+bool needs_full_mesh(const identification::CaptiveRun& run) {
+  return !(run.type == TestType::straight_tow && run.drift == 0 && run.incidence == 0);
+}
+
+std::string write_foam_case(const FoamCase& c, const std::string& polymesh_dir, const std::string& dir_in,
+                            const nlohmann::json& provenance) {
+  const fs::path dir(dir_in);
+  fs::create_directories(dir);
+  // the mesh
+  const fs::path pm = dir / "constant" / "polyMesh";
+  fs::remove_all(pm);
+  fs::create_directories(pm);
+  for (const auto& e : fs::directory_iterator(polymesh_dir))
+    if (e.is_regular_file()) fs::copy_file(e.path(), pm / e.path().filename(), fs::copy_options::overwrite_existing);
+  fs::remove_all(dir / "initial");
+
+  std::string all;
+  const FoamNumerics& n = c.numerics;
+  const bool tr = c.transient();
+  const Vec3 Uinf = c.inflow_mesh();
+  const double U = Uinf.norm();
+  const double k = 1.5 * std::pow(n.turbulence_intensity * U, 2);
+  const double omega = k / (n.viscosity_ratio * n.kinematic_viscosity);
+  const double nut = n.viscosity_ratio * n.kinematic_viscosity;
+
+  // fields
+  const std::string zg = "        type            zeroGradient;\n";
+  auto fixed = [](const std::string& v) { return "        type            fixedValue;\n        value           uniform " + v + ";\n"; };
+  auto inout = [](const std::string& v) {
+    return "        type            inletOutlet;\n        inletValue      uniform " + v + ";\n        value           uniform " + v + ";\n";
+  };
+  auto calc = [](const std::string& v) { return "        type            calculated;\n        value           uniform " + v + ";\n"; };
+  {
+    Field f{"U", "volVectorField", "[0 1 -1 0 0 0 0]", "uniform " + vec(Uinf), fixed(vec(Uinf)), inout(vec(Uinf)),
+            "        type            freestreamVelocity;\n        freestreamValue uniform " + vec(Uinf) + ";\n        value           uniform " + vec(Uinf) + ";\n",
+            tr ? "        type            movingWallVelocity;\n        value           uniform (0 0 0);\n"
+               : "        type            noSlip;\n"};
+    put(dir / "initial" / "U", field_file(f, c.wedge), all);
+  }
+  {
+    Field f{"p", "volScalarField", "[0 2 -2 0 0 0 0]", "uniform 0", zg, fixed("0"),
+            "        type            freestreamPressure;\n        freestreamValue uniform 0;\n        value           uniform 0;\n", zg};
+    put(dir / "initial" / "p", field_file(f, c.wedge), all);
+  }
+  {
+    Field f{"k", "volScalarField", "[0 2 -2 0 0 0 0]", "uniform " + num(k), fixed(num(k)), inout(num(k)), inout(num(k)),
+            "        type            kqRWallFunction;\n        value           uniform " + num(k) + ";\n"};
+    put(dir / "initial" / "k", field_file(f, c.wedge), all);
+  }
+  {
+    Field f{"omega", "volScalarField", "[0 0 -1 0 0 0 0]", "uniform " + num(omega), fixed(num(omega)),
+            inout(num(omega)), inout(num(omega)),
+            "        type            omegaWallFunction;\n        value           uniform " + num(omega) + ";\n"};
+    put(dir / "initial" / "omega", field_file(f, c.wedge), all);
+  }
+  {
+    Field f{"nut", "volScalarField", "[0 2 -1 0 0 0 0]", "uniform " + num(nut), calc(num(nut)), calc(num(nut)),
+            calc(num(nut)), "        type            nutUSpaldingWallFunction;\n        value           uniform 0;\n"};
+    put(dir / "initial" / "nut", field_file(f, c.wedge), all);
+  }
+  // constant
+  put(dir / "constant" / "transportProperties",
+      header("dictionary", "transportProperties", "constant") + "transportModel  Newtonian;\n\nnu              " +
+          num(n.kinematic_viscosity) + ";\n",
+      all);
+  put(dir / "constant" / "turbulenceProperties",
+      header("dictionary", "turbulenceProperties", "constant") +
+          "simulationType  RAS;\n\nRAS\n{\n    RASModel        kOmegaSST;\n    turbulence      on;\n    printCoeffs     off;\n}\n",
+      all);
+  if (tr) {
+    const double t_end = c.end_time();
+    const double T = c.run.period();
+    const CaptivePath path(c.run, t_end + 0.1 * T);
+    const int rows = static_cast<int>(std::ceil((t_end + 0.1 * T) / (T / 200))) + 1;
+    const double dt = (t_end + 0.1 * T) / (rows - 1);
+    std::string table = std::to_string(rows) + "\n(\n";
+    for (int i = 0; i < rows; ++i) {
+      const double t = i * dt;
+      const CarriagePose p = path.pose(t);
+      // mesh-axis displacement D X_C and rotation vector D (phi, theta, psi) (D = R_BM, a
+      // rotation by pi about y): rotations are about single axes in the PMM tests
+      const Vec3 d = R_BM() * p.X_C;
+      const Vec3 rot = R_BM() * Vec3(p.Theta.phi, p.Theta.theta, p.Theta.psi) / deg;
+      table += "(" + num(t) + " (" + vec(d) + " " + vec(rot) + "))\n";
+    }
+    table += ")\n";
+    put(dir / "constant" / "motion.dat", table, all);
+    put(dir / "constant" / "dynamicMeshDict",
+        header("dictionary", "dynamicMeshDict", "constant") +
+            "dynamicFvMesh   dynamicMotionSolverFvMesh;\n\nmotionSolverLibs (\"libfvMotionSolvers.so\");\n\n"
+            "solver          solidBody;\n\nsolidBodyCoeffs\n{\n    solidBodyMotionFunction tabulated6DoFMotion;\n"
+            "    tabulated6DoFMotionCoeffs\n    {\n        CofG            " + vec(c.reference_point_mesh) +
+            ";\n        timeDataFileName \"<constant>/motion.dat\";\n    }\n}\n",
+        all);
+  }
+  // system
+  {
+    std::string s = header("dictionary", "controlDict", "system");
+    s += "application     " + c.solver() + ";\n\nstartFrom       startTime;\nstartTime       0;\nstopAt          endTime;\n";
+    s += "endTime         " + num(c.end_time()) + ";\ndeltaT          " + num(c.delta_t()) + ";\n";
+    if (tr) s += "writeControl    runTime;\nwriteInterval   " + num(c.end_time()) + ";\n";
+    else s += "writeControl    timeStep;\nwriteInterval   " + std::to_string(n.steady_iterations) + ";\n";
+    s += "purgeWrite      1;\nwriteFormat     binary;\nwritePrecision  10;\nwriteCompression off;\n"
+         "timeFormat      general;\ntimePrecision   10;\nrunTimeModifiable false;\n";
+    if (tr) s += "adjustTimeStep  no;\n";
+    s += "\nfunctions\n{\n    forces\n    {\n        type            forces;\n        libs            (\"libforces.so\");\n"
+         "        writeControl    timeStep;\n        writeInterval   1;\n        log             false;\n"
+         "        patches         (hull);\n        rho             rhoInf;\n        rhoInf          " + num(c.density) +
+         ";\n        CofR            " + vec(c.reference_point_mesh) + ";\n    }\n}\n";
+    put(dir / "system" / "controlDict", s, all);
+  }
+  {
+    std::string s = header("dictionary", "fvSchemes", "system");
+    s += std::string("ddtSchemes\n{\n    default         ") + (tr ? "backward" : "steadyState") + ";\n}\n\n";
+    s += "gradSchemes\n{\n    default         leastSquares;\n}\n\n";
+    const std::string b = tr ? "" : "bounded ";
+    s += "divSchemes\n{\n    default         none;\n    div(phi,U)      " + b + "Gauss linearUpwind grad(U);\n"
+         "    div(phi,k)      " + b + "Gauss upwind;\n    div(phi,omega)  " + b + "Gauss upwind;\n"
+         "    div((nuEff*dev2(T(grad(U))))) Gauss linear;\n}\n\n";
+    s += "laplacianSchemes\n{\n    default         Gauss linear limited corrected 0.5;\n}\n\n"
+         "interpolationSchemes\n{\n    default         linear;\n}\n\n"
+         "snGradSchemes\n{\n    default         limited corrected 0.5;\n}\n\n"
+         "wallDist\n{\n    method          meshWave;\n}\n";
+    put(dir / "system" / "fvSchemes", s, all);
+  }
+  {
+    std::string s = header("dictionary", "fvSolution", "system");
+    s += "solvers\n{\n";
+    s += solver_dict("p", "GAMG", 1e-8, tr ? 0.01 : 0.05);
+    if (tr) {
+      s += solver_dict("pFinal", "GAMG", 1e-8, 0);
+      s += solver_dict("pcorr", "GAMG", 1e-6, 0);
+      s += solver_dict("pcorrFinal", "GAMG", 1e-6, 0);
+    }
+    s += solver_dict("\"(U|k|omega)\"", "smoothSolver", 1e-10, 0.1);
+    if (tr) s += solver_dict("\"(U|k|omega)Final\"", "smoothSolver", 1e-10, 0);
+    s += "}\n\n";
+    if (tr) {
+      s += "PIMPLE\n{\n    momentumPredictor yes;\n    nOuterCorrectors " + std::to_string(n.outer_correctors) +
+           ";\n    nCorrectors     " + std::to_string(n.correctors) + ";\n    nNonOrthogonalCorrectors " +
+           std::to_string(n.nonorthogonal_correctors) + ";\n    correctPhi      no;\n}\n\n"
+           "relaxationFactors\n{\n    equations\n    {\n        \".*\"            1;\n    }\n}\n";
+    } else {
+      s += "SIMPLE\n{\n    nNonOrthogonalCorrectors " + std::to_string(n.nonorthogonal_correctors) +
+           ";\n    consistent      yes;\n    residualControl\n    {\n        p               " + num(n.residual_p) +
+           ";\n        U               " + num(n.residual_U) + ";\n        \"(k|omega)\"     " +
+           num(n.residual_turbulence) + ";\n    }\n}\n\n"
+           "relaxationFactors\n{\n    equations\n    {\n        U               0.9;\n        \"(k|omega)\"     0.7;\n    }\n}\n";
+    }
+    put(dir / "system" / "fvSolution", s, all);
+  }
+  put(dir / "system" / "decomposeParDict",
+      header("dictionary", "decomposeParDict", "system") + "numberOfSubdomains " + std::to_string(c.np) +
+          ";\n\nmethod          hierarchical;\n\nhierarchicalCoeffs\n{\n    n               (" +
+          std::to_string(c.np) + " 1 1);\n    delta           0.001;\n    order           xyz;\n}\n",
+      all);
+
+  // the id covers every file of the case but run.sh and case.json themselves
+  for (const auto& f : {"points", "faces", "owner", "neighbour", "boundary"}) all += file_hash((pm / f).string());
+  const std::string id = content_hash(all);
+
+  const std::string solver = c.solver();
+  std::string sh = "#!/usr/bin/env bash\n";
+  sh += "# Captive run '" + c.run.name + "' (" + std::string(identification::test_type_name(c.run.type)) +
+        ") as an OpenFOAM v1912 case, written by freerun " + version() + ".\n";
+  sh += "# Run with: bash run.sh (from anywhere). Cleans the outputs of an earlier run first.\n";
+  sh += "# Batch systems: MPIRUN may name the launcher (default mpirun).\n";
+  sh += "set -u\ncd \"$(dirname \"${BASH_SOURCE[0]}\")\"\n";
+  sh += "export WM_PROJECT_DIR=\"${WM_PROJECT_DIR:-/usr/share/openfoam}\"\n";
+  sh += "if [ \"$(id -u)\" = 0 ]; then export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1; fi\n";
+  sh += "case_id=" + id + "\n";
+  sh += "rm -rf postProcessing processor* 0 log.* freerun-status freerun-started\n";
+  sh += "for d in [0-9]*; do case \"$d\" in *[!0-9.e+-]*) ;; *) rm -rf \"$d\" ;; esac; done\n";
+  sh += "cp -r initial 0\ntouch freerun-started\nstatus=0\n";
+  sh += "step() { local name=$1; shift; \"$@\" > \"log.$name\" 2>&1 || { status=$?; echo \"$name failed (exit $status), "
+        "see $PWD/log.$name\"; }; }\n";
+  if (c.np > 1) {
+    sh += "step decomposePar decomposePar -force\n";
+    sh += "[ $status = 0 ] && step " + solver + " ${MPIRUN:-mpirun} -np " + std::to_string(c.np) + " " + solver +
+          " -parallel\n";
+  } else {
+    sh += "step " + solver + " " + solver + "\n";
+  }
+  sh += "echo \"case_id=$case_id exit=$status\" > freerun-status\nexit $status\n";
+  write_text_atomic((dir / "run.sh").string(), sh);
+  fs::permissions(dir / "run.sh", fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
+                  fs::perm_options::add);
+
+  nlohmann::json j;
+  j["freerun"] = "openfoam_case";
+  j["case_id"] = id;
+  j["freerun_version"] = version();
+  j["openfoam"] = "v1912";
+  j["test"] = identification::test_entry(c.run);
+  j["run"] = c.run.name;
+  j["solver"] = solver;
+  j["np"] = c.np;
+  j["mesh"] = {{"label", c.mesh_label}, {"cells", c.cells}, {"wedge", c.wedge},
+               {"wedge_angle_deg", c.wedge ? to_deg(c.wedge_angle) : 0.0}};
+  j["density_kgpm3"] = c.density;
+  j["reference_point_mesh_m"] = {c.reference_point_mesh.x(), c.reference_point_mesh.y(), c.reference_point_mesh.z()};
+  j["inflow_mesh_mps"] = {Uinf.x(), Uinf.y(), Uinf.z()};
+  j["end_time"] = c.end_time();
+  j["delta_t"] = c.delta_t();
+  j["numerics"] = n.to_json();
+  j["provenance"] = provenance;
+  write_json_atomic((dir / "case.json").string(), j);
+  return id;
+}
+
+}  // namespace freerun::cfd::openfoam

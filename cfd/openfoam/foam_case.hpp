@@ -1,0 +1,82 @@
+#pragma once
+// One captive run as a complete OpenFOAM v1912 case (issue 8; openfoam-debian12.md):
+//
+//   constant/polyMesh        freerun's body-of-revolution mesh (cfd/revolution_mesher,
+//                            written by cfd/mesh_io), mesh axes x aft from the nose, y
+//                            starboard, z up: body axes are R_BM = diag(-1, 1, -1) of them
+//   initial/                 U p k omega nut (copied to 0/ by run.sh before each run)
+//   constant/                transportProperties, turbulenceProperties (kOmegaSST),
+//                            dynamicMeshDict + motion.dat (PMM only)
+//   system/                  controlDict with the `forces` function object about the
+//                            reference point, fvSchemes, fvSolution, decomposeParDict
+//   run.sh                   cleans the outputs of an earlier run, runs (serial, or
+//                            decomposePar + mpirun -np N), writes freerun-status
+//   case.json                the resolved configuration of the case and its id
+//
+// Static tests (straight tow, drift, incidence) are steady simpleFoam runs with the
+// inflow at the drift and incidence angle: the fluid moves at -nu_lin past the body, in
+// mesh axes U = (u, -v, w). PMM tests are pimpleFoam runs on a mesh moved as a solid body
+// (solidBody motion solver, tabulated6DoFMotion: the pose of captive_path.hpp tabulated in
+// motion.dat, rotation about the reference point) through a uniform stream U along the
+// mesh x axis: the carriage frame. Every number in the dictionaries is a literal (this
+// build cannot run #codeStream). Rotating-arm tests and plane deflections are not
+// supported by this backend (checked by supported()).
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cfd/mesh.hpp"
+#include "identification/captive_test.hpp"
+
+namespace freerun::cfd::openfoam {
+
+/// OpenFOAM numerics of a campaign. Defaults as listed; the values used are written to
+/// every case.json and record sidecar.
+struct FoamNumerics {
+  int steady_iterations = 2000;        ///< simpleFoam iterations at most
+  double residual_p = 1e-5;            ///< residualControl: stop when all initial residuals fall below
+  double residual_U = 1e-6, residual_turbulence = 1e-6;
+  int force_window = 100;              ///< steady: iterations over which the force must have settled
+  double force_tolerance = 1e-3;       ///< steady: max |F_i - F_end| / |F_end| over the window
+  int steps_per_sample = 2;            ///< transient: time steps per record sample
+  int outer_correctors = 2, correctors = 2;  ///< PIMPLE
+  int nonorthogonal_correctors = 1;
+  double turbulence_intensity = 0.001; ///< inflow I: k = 1.5 (I U)^2
+  double viscosity_ratio = 1.0;        ///< inflow nu_t / nu: omega = k / (ratio nu)
+  double kinematic_viscosity = 1.004e-6;  ///< m^2/s
+  nlohmann::json to_json() const;
+};
+
+struct FoamCase {
+  identification::CaptiveRun run;
+  double density = 0;                 ///< kg/m^3 (rhoInf of the forces)
+  Vec3 reference_point_mesh = Vec3::Zero();  ///< m, mesh axes
+  bool wedge = false;                 ///< axisymmetric wedge mesh
+  double wedge_angle = 0;             ///< rad
+  std::string mesh_label;             ///< e.g. "suboff-coarse-wedge"
+  int cells = 0;
+  int np = 1;
+  FoamNumerics numerics;
+
+  bool transient() const { return identification::is_pmm(run.type); }
+  /// Time steps of a transient run (s) and its end time; a steady run's "time" is the iteration.
+  double delta_t() const { return transient() ? run.sample_interval / numerics.steps_per_sample : 1.0; }
+  double end_time() const;
+  /// Freestream velocity in mesh axes, m/s.
+  Vec3 inflow_mesh() const;
+  std::string solver() const { return transient() ? "pimpleFoam" : "simpleFoam"; }
+};
+
+/// "" if the backend can run this test, else why not.
+std::string unsupported_reason(const identification::CaptiveRun& run);
+/// Whether the run needs a full-revolution mesh (anything but a straight tow without planes).
+bool needs_full_mesh(const identification::CaptiveRun& run);
+
+/// Body axes from mesh axes: R_BM = diag(-1, 1, -1) (x aft, z up in the mesh).
+Mat3 R_BM();
+
+/// Write the case into `dir` (created; the polyMesh is copied from `polymesh_dir`).
+/// Returns the case id (a hash of every file written), also stored in case.json and run.sh.
+std::string write_foam_case(const FoamCase& c, const std::string& polymesh_dir, const std::string& dir,
+                            const nlohmann::json& provenance);
+
+}  // namespace freerun::cfd::openfoam

@@ -1,0 +1,95 @@
+// `freerun cfd captive PROGRAMME --engine openfoam|native -o DIR`: a captive programme
+// run by a CFD engine into captive records (issues 5 and 8).
+//
+//   --engine openfoam   one OpenFOAM v1912 case per test (cfd/openfoam/), run serially or
+//                       under mpirun -np N; --write-only writes the cases and run scripts,
+//                       --collect reads the results of cases run before
+//   --engine native     freerun's own moving-frame solver (cfd/captive_runner.*)
+//
+// Both engines take the engine-neutral options of cfd/captive_options.hpp.
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "freerun/input_error.hpp"
+
+#ifdef FREERUN_HAVE_CFD
+#include "cfd/captive_options.hpp"
+#endif
+#ifdef FREERUN_HAVE_OPENFOAM
+#include "cfd/openfoam/foam_environment.hpp"
+#include "cfd/openfoam/openfoam_captive.hpp"
+#endif
+
+namespace freerun::cli {
+
+#ifdef FREERUN_HAVE_CFD
+namespace {
+
+void cfd_captive_action(cfd::CaptiveCfdOptions o, const std::string& engine) {
+  o.engine = engine == "native" ? cfd::CaptiveEngine::native : cfd::CaptiveEngine::openfoam;
+  std::string why;
+  if (!o.IsValid(&why)) throw InputError("", "freerun cfd captive", "valid options", why);
+  if (o.engine == cfd::CaptiveEngine::native)
+    throw RunFailure(
+        "--engine native: the native captive engine (moving-frame CFD, cfd/captive_runner) is not "
+        "available in this build; use --engine openfoam");
+#ifdef FREERUN_HAVE_OPENFOAM
+  cfd::openfoam::CampaignSummary summary;
+  try {
+    summary = cfd::openfoam::run_captive_campaign(o, std::cout);
+  } catch (const cfd::openfoam::FoamError& e) {
+    throw RunFailure(e.what());
+  }
+  if (!summary.failed.empty()) {
+    std::string msg = std::to_string(summary.failed.size()) + " of " + std::to_string(summary.runs) +
+                      " runs gave no record:";
+    for (const auto& f : summary.failed) msg += "\n  " + f;
+    throw RunFailure(msg);
+  }
+#else
+  throw RunFailure("--engine openfoam: this build has no OpenFOAM backend (cfd/openfoam)");
+#endif
+}
+
+}  // namespace
+#endif
+
+void add_cfd_captive_command(CLI::App& cfd_group) {
+#ifdef FREERUN_HAVE_CFD
+  auto* cmd = cfd_group.add_subcommand("captive", "Run a captive programme with a CFD engine into captive records");
+  static cfd::CaptiveCfdOptions o;
+  static std::string engine;
+  cmd->add_option("programme", o.programme, "captive programme JSON")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--engine", engine, "CFD engine: openfoam (OpenFOAM v1912 cases) or native (freerun's solver)")
+      ->required()
+      ->check(CLI::IsMember({"openfoam", "native"}));
+  cmd->add_option("--vehicle", o.vehicle, "vehicle JSON (name, reference length and point must match the programme)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--mesh", o.mesh, "body-of-revolution mesh spec (default: cfd-mesh.json beside the vehicle)");
+  cmd->add_option("--level", o.level, "mesh level")
+      ->check(CLI::IsMember({"coarse", "medium", "fine"}))
+      ->capture_default_str();
+  cmd->add_option("--cells-theta", o.cells_theta,
+                  "sectors round the axis (medium level) for tests that need a full-revolution mesh")
+      ->capture_default_str();
+  cmd->add_option("--np", o.np, "ranks per run (decomposePar + mpirun -np N)")->capture_default_str();
+  cmd->add_flag("--write-only", o.write_only,
+                "write the cases and one run script per test plus run-all.sh; run nothing");
+  cmd->add_flag("--collect", o.collect, "read the results of cases run before and write the records");
+  cmd->add_option("-o,--output", o.out, "campaign directory: cases/<run>/, <run>.csv + <run>.json, campaign.json")
+      ->required();
+  set_action(cmd, [] {
+    cfd::CaptiveCfdOptions opts = o;
+    opts.command = "freerun cfd captive " + o.programme + " --engine " + engine + " --vehicle " + o.vehicle +
+                   (o.mesh.empty() ? "" : " --mesh " + o.mesh) + " --level " + o.level +
+                   " --np " + std::to_string(o.np) + (o.write_only ? " --write-only" : "") +
+                   (o.collect ? " --collect" : "") + " -o " + o.out;
+    cfd_captive_action(opts, engine);
+  });
+#else
+  (void)cfd_group;
+#endif
+}
+
+}  // namespace freerun::cli
