@@ -219,7 +219,7 @@ std::string write_foam_case(const FoamCase& c, const std::string& polymesh_dir, 
   {
     std::string s = header("dictionary", "fvSchemes", "system");
     s += std::string("ddtSchemes\n{\n    default         ") + (tr ? "backward" : "steadyState") + ";\n}\n\n";
-    s += "gradSchemes\n{\n    default         leastSquares;\n}\n\n";
+    s += "gradSchemes\n{\n    default         Gauss linear;\n}\n\n";
     const std::string b = tr ? "" : "bounded ";
     s += "divSchemes\n{\n    default         none;\n    div(phi,U)      " + b + "Gauss linearUpwind grad(U);\n"
          "    div(phi,k)      " + b + "Gauss upwind;\n    div(phi,omega)  " + b + "Gauss upwind;\n"

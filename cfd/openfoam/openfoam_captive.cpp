@@ -342,7 +342,7 @@ CampaignSummary run_captive_campaign(const CaptiveCfdOptions& o, std::ostream& l
     for (const auto& run : prog.runs) {
       const auto t0 = std::chrono::steady_clock::now();
       log << run.name << ": running " << case_of[run.name] << " ..." << std::flush;
-      const int rc = run_script(foam, case_of[run.name], "run.sh", "log.run");
+      const int rc = run_script(foam, case_of[run.name], "run.sh", "freerun-run.log");
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       sum.wall_time_s += wall;
       log << " exit " << rc << ", " << wall << " s\n";
