@@ -1,0 +1,223 @@
+#include "cfd/free_running_flow.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cfd/cfd_run.hpp"
+#include "freerun/json_input.hpp"
+#include "freerun/units.hpp"
+
+namespace freerun::cfd {
+
+// ---- frame history ---------------------------------------------------------------------
+
+namespace {
+FrameState lerp(const FrameState& a, const FrameState& b, double w) {
+  FrameState s = b;
+  s.v_NO_M = (1 - w) * a.v_NO_M + w * b.v_NO_M;
+  s.w_NM_M = (1 - w) * a.w_NM_M + w * b.w_NM_M;
+  return s;
+}
+}  // namespace
+
+FrameState SteppedFrameMotion::at(double t) const {
+  std::vector<std::pair<double, FrameState>> k = knots_;
+  if (have_trial_) k.push_back(trial_);
+  if (k.empty()) return FrameState{};
+  if (t <= k.front().first) return k.front().second;
+  if (t >= k.back().first) return k.back().second;
+  const auto it = std::upper_bound(k.begin(), k.end(), t, [](double x, const auto& kn) { return x < kn.first; });
+  const auto& b = *it;
+  const auto& a = *(it - 1);
+  return lerp(a.second, b.second, (t - a.first) / (b.first - a.first));
+}
+
+void SteppedFrameMotion::set_trial(double t1, const FrameState& s) {
+  trial_ = {t1, s};
+  have_trial_ = true;
+}
+
+void SteppedFrameMotion::accept() {
+  if (!have_trial_) return;
+  knots_.push_back(trial_);
+  have_trial_ = false;
+  // BDF2 looks back two steps; keep a few knots
+  if (knots_.size() > 4) knots_.erase(knots_.begin(), knots_.end() - 4);
+}
+
+void SteppedFrameMotion::reset(double t0, const FrameState& s) {
+  knots_.assign(1, {t0, s});
+  have_trial_ = false;
+}
+
+// ---- the flow ----------------------------------------------------------------------------
+
+struct CfdFreeRunningFlow::Impl {
+  Mesh mesh;
+  std::unique_ptr<FvMesh> fm;
+  CaseFields fields;
+  std::unique_ptr<IncompressibleFlow> flow;
+  SteppedFrameMotion frame;
+  std::vector<int> force_patches;
+  ForceReference ref;
+  // the accepted state (restored before every sub-iteration)
+  FlowState accepted;
+  ScalarField k_acc, omega_acc;
+  std::vector<double> nut_acc;
+  bool have_turbulence_state = false;
+  // the trial state of the last advance()
+  FlowState trial;
+};
+
+CfdFreeRunningFlow::~CfdFreeRunningFlow() = default;
+
+CfdFreeRunningFlow::CfdFreeRunningFlow(const CfdCase& c, const Vec3& body_origin_M)
+    : impl_(std::make_unique<Impl>()), case_(c), origin_M_(body_origin_M) {
+  const std::string file = c.file.empty() ? "cfd case" : c.file;
+  if (!c.transient || !(c.flow.dt > 0))
+    throw InputError(file, "/schemes/ddt", "a transient case (Euler or BDF2 with a time step) for a free run",
+                     "a steady case");
+  if ((c.reference_point - body_origin_M).norm() > 1e-9 * std::max(1.0, body_origin_M.norm()))
+    throw InputError(file, "/forces/reference_point_m",
+                     "the vehicle's body origin in mesh coordinates [" + format_number(body_origin_M.x()) + ", " +
+                         format_number(body_origin_M.y()) + ", " + format_number(body_origin_M.z()) + "] m",
+                     "[" + format_number(c.reference_point.x()) + ", " + format_number(c.reference_point.y()) + ", " +
+                         format_number(c.reference_point.z()) + "] m");
+  R_BM_ = c.mesh_axes == "x_aft" ? Eigen::Matrix3d(Eigen::Vector3d(-1, 1, -1).asDiagonal())
+                                 : Eigen::Matrix3d::Identity();
+  Impl& I = *impl_;
+  I.mesh = load_case_mesh(c);
+  check_case_against_mesh(c, I.mesh);
+  wedge_scale_ = wedge_scale(I.mesh);
+  I.fm = std::make_unique<FvMesh>(I.mesh);
+  I.fields = make_case_fields(c, *I.fm, true);
+  I.flow = std::make_unique<IncompressibleFlow>(*I.fm, c.flow, *I.fields.turbulence);
+  I.flow->set_frame(&I.frame, I.fields.walls);
+  for (const auto& n : c.force_patches) I.force_patches.push_back(I.mesh.find_patch(n));
+  I.ref.rho = c.rho;
+  I.ref.speed = c.speed;
+  I.ref.area = c.reference_area;
+  I.ref.length = c.reference_length;
+  I.ref.point = c.reference_point;
+  I.ref.R_BM = R_BM_;
+  I.ref.scale = wedge_scale_;
+}
+
+int CfdFreeRunningFlow::n_cells() const { return impl_->mesh.n_cells; }
+
+bool CfdFreeRunningFlow::surge_only(const Vec6& nu) const {
+  // lateral velocities and rates (rates times the reference length) below 1e-6 of the
+  // speed scale: round-off of a neutrally buoyant body, not a manoeuvre
+  const double scale = std::max(std::abs(nu(0)), std::max(case_.speed, 1e-3));
+  return nu.segment<2>(1).norm() <= 1e-6 * scale && nu.tail<3>().norm() * case_.reference_length <= 1e-6 * scale;
+}
+
+FrameState CfdFreeRunningFlow::frame_of(const Vec6& nu) const {
+  FrameState s;
+  Vec6 n = nu;
+  if (wedge()) n.tail<5>().setZero();  // the axisymmetric flow sees the surge only
+  s.v_NO_M = R_BM_.transpose() * n.head<3>();
+  s.w_NM_M = R_BM_.transpose() * n.tail<3>();
+  s.x_O = origin_M_;
+  return s;
+}
+
+void CfdFreeRunningFlow::start(double t0, const Vec6& nu0, int hold_steps) {
+  Impl& I = *impl_;
+  if (wedge() && !surge_only(nu0))
+    throw std::invalid_argument("a wedge (axisymmetric) mesh carries surge only; the initial state moves in other axes");
+  if (hold_steps < 0) throw std::invalid_argument("hold steps must not be negative");
+  const double dt = case_.flow.dt;
+  const double t_hold = t0 - hold_steps * dt;
+  I.frame.reset(t_hold - 2 * dt, frame_of(nu0));
+  I.frame.set_trial(t0, frame_of(nu0));
+  I.frame.accept();
+  FlowState& st = I.fields.state;
+  st.time = t_hold;
+  st.time_step = 0;
+  st.iteration = 0;
+  I.flow->initialise(st);
+  // the captive run-up: the body towed at nu0 from rest, then released at t0
+  for (int i = 0; i < hold_steps; ++i) {
+    I.flow->pimple_step(st);
+    for (const Vec3& u : st.U.c)
+      if (!u.allFinite())
+        throw std::runtime_error("the flow diverged during the run-up at t = " + format_number(st.time) + " s");
+  }
+  st.time = t0;  // round-off of the run-up
+  I.accepted = st;
+  if (I.fields.sst) {
+    I.k_acc = I.fields.sst->k();
+    I.omega_acc = I.fields.sst->omega();
+    I.nut_acc = I.fields.sst->nut();
+    I.have_turbulence_state = true;
+  }
+  report_ = {};
+  report_.run_up_steps = hold_steps;
+  wrench(I.accepted, t0, &report_.forces);
+}
+
+Vec6 CfdFreeRunningFlow::wrench(const FlowState& s, double t, std::vector<PatchForces>* per_patch) const {
+  const Impl& I = *impl_;
+  const auto nueff = I.fields.turbulence->nu_eff_faces();
+  const FrameState fr = I.frame.at(t);
+  Vec3 F = Vec3::Zero(), M = Vec3::Zero();
+  if (per_patch) per_patch->clear();
+  for (int p : I.force_patches) {
+    const bool moving = std::find(I.fields.walls.begin(), I.fields.walls.end(), p) != I.fields.walls.end();
+    const PatchForces pf = patch_forces(*I.fm, s, nueff, p, I.ref, moving ? &fr : nullptr);
+    F += pf.total_N();
+    M += pf.total_moment_Nm();
+    if (per_patch) per_patch->push_back(pf);
+  }
+  Vec6 w;
+  w << F, M;
+  if (wedge()) {  // the axisymmetric solution carries no side force or moment
+    w.tail<5>().setZero();
+  }
+  return w;
+}
+
+Vec6 CfdFreeRunningFlow::advance(const BodyMotion& m) {
+  Impl& I = *impl_;
+  const double h = m.t1 - m.t0;
+  if (std::abs(h - case_.flow.dt) > 1e-9 * case_.flow.dt)
+    throw std::runtime_error("the CFD free run advances with the case's constant time step " + format_number(case_.flow.dt) +
+                             " s; the coupling asked for a step of " + format_number(h) + " s at t = " + format_number(m.t0) +
+                             " s (an event inside a step); set the manoeuvre's event times on multiples of the time step");
+  if (std::abs(m.t0 - I.accepted.time) > 1e-9 * std::max(1.0, std::abs(m.t0)))
+    throw std::logic_error("free-running flow: step starts at " + format_number(m.t0) + " s, flow is at " +
+                           format_number(I.accepted.time) + " s");
+  if (wedge() && !surge_only(m.end.nu))
+    throw std::runtime_error("a wedge (axisymmetric) mesh carries surge only; the body moves in another axis at t = " +
+                             format_number(m.t1) + " s");
+  // restart the step from the accepted fields
+  FlowState& st = I.fields.state;
+  st = I.accepted;
+  if (I.have_turbulence_state) {
+    I.fields.sst->k() = I.k_acc;
+    I.fields.sst->omega() = I.omega_acc;
+    I.fields.sst->set_nut(I.nut_acc);
+  }
+  I.frame.set_trial(m.t1, frame_of(m.end.nu));
+  report_.last_residuals = I.flow->pimple_step(st);
+  ++report_.pimple_steps;
+  for (const Vec3& u : st.U.c)
+    if (!u.allFinite()) throw std::runtime_error("the flow diverged at t = " + format_number(m.t1) + " s (non-finite velocity)");
+  return wrench(st, m.t1, nullptr);
+}
+
+void CfdFreeRunningFlow::accept() {
+  Impl& I = *impl_;
+  I.frame.accept();
+  I.accepted = I.fields.state;
+  if (I.have_turbulence_state) {
+    I.k_acc = I.fields.sst->k();
+    I.omega_acc = I.fields.sst->omega();
+    I.nut_acc = I.fields.sst->nut();
+  }
+  ++report_.steps;
+  wrench(I.accepted, I.accepted.time, &report_.forces);
+}
+
+}  // namespace freerun::cfd

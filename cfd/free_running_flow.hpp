@@ -1,0 +1,94 @@
+#pragma once
+// The URANS solver as the flow side of the time-stepped free-running coupling (issue 6,
+// freerun/coupled_stepper.hpp): the vehicle's own motion, as the rigid-body equations
+// give it, drives the body-fixed mesh frame (cfd/moving_frame.hpp, absolute-velocity
+// form), and the pressure and viscous forces on the vehicle's patches come back as the
+// hydrodynamic wrench. The manoeuvre logic, autopilot, mixing, actuators, propulsion and
+// hydrostatics are the shared core library's, through CoupledStepper; nothing of them is
+// here.
+//
+// One coupling step t_n -> t_n+1 is one PIMPLE time step of the case (dt of the case's
+// transient controls, which must be the coupling step). The frame motion over the step is
+// the linear interpolation of the body velocities nu between the ends of the step that the
+// stepper proposes; earlier time levels (BDF2 needs t_n-1) use the accepted history. Each
+// sub-iteration restarts the step from the accepted fields (velocity, pressure, fluxes,
+// old time levels, k, omega, nu_t), so the converged step is the one PIMPLE step for the
+// converged motion.
+//
+// Wrench: pressure + viscous force and moment on the case's force patches about the body
+// origin, body axes (R_BM from the case's mesh_axes); the case's force reference point must
+// be the body origin in mesh coordinates. On a wedge (axisymmetric) mesh only the axial
+// force is carried (scaled to the full body); the motion must then be axial (surge only),
+// which the adapter checks.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cfd/cfd_case.hpp"
+#include "cfd/forces.hpp"
+#include "cfd/incompressible_flow.hpp"
+#include "cfd/moving_frame.hpp"
+#include "cfd/sst_model.hpp"
+#include "freerun/coupled_stepper.hpp"
+
+namespace freerun::cfd {
+
+/// Frame motion over the accepted history plus the step being tried: piecewise linear in
+/// time through (t, FrameState) knots, held constant outside them.
+class SteppedFrameMotion final : public FrameMotion {
+ public:
+  FrameState at(double t) const override;
+  void set_trial(double t1, const FrameState& s);  ///< the end of the step being tried
+  void accept();                                   ///< the trial end becomes history
+  void reset(double t0, const FrameState& s);      ///< history = one knot
+
+ private:
+  std::vector<std::pair<double, FrameState>> knots_;  ///< accepted, increasing t
+  bool have_trial_ = false;
+  std::pair<double, FrameState> trial_;
+};
+
+struct FreeRunningFlowReport {
+  int run_up_steps = 0;               ///< captive run-up before the release
+  int steps = 0;                      ///< accepted PIMPLE steps
+  long pimple_steps = 0;              ///< including sub-iterations
+  IterationResiduals last_residuals;
+  std::vector<PatchForces> forces;    ///< per force patch, last accepted step, body axes
+};
+
+class CfdFreeRunningFlow final : public CoupledFlow {
+ public:
+  /// `c`: a transient case (the mesh, fluid, turbulence, boundaries, schemes, PIMPLE
+  /// controls, forces) whose far field is at rest in the earth frame; `body_origin_M`: the
+  /// body origin in mesh coordinates. Throws InputError for a case that does not fit.
+  CfdFreeRunningFlow(const CfdCase& c, const Vec3& body_origin_M);
+  ~CfdFreeRunningFlow() override;
+
+  /// Start at t0 with the body moving at nu0 through water at rest. hold_steps > 0: a
+  /// captive run-up first, the body towed at nu0 from rest for hold_steps time steps
+  /// (ending at t0), so that the release meets a developed flow rather than an impulsive
+  /// start; 0: the impulsive start itself.
+  void start(double t0, const Vec6& nu0, int hold_steps);
+
+  Vec6 advance(const BodyMotion& m) override;
+  void accept() override;
+
+  const FreeRunningFlowReport& report() const { return report_; }
+  int n_cells() const;
+  double dt() const { return case_.flow.dt; }
+  bool wedge() const { return wedge_scale_ != 1.0; }
+
+ private:
+  FrameState frame_of(const Vec6& nu) const;
+  bool surge_only(const Vec6& nu) const;
+  Vec6 wrench(const FlowState& s, double t, std::vector<PatchForces>* per_patch) const;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  CfdCase case_;
+  Vec3 origin_M_;
+  Eigen::Matrix3d R_BM_;
+  double wedge_scale_ = 1.0;
+  FreeRunningFlowReport report_;
+};
+
+}  // namespace freerun::cfd

@@ -1,0 +1,131 @@
+// The URANS solver as the flow of the time-stepped free-running coupling (issue 6): the
+// thesis's 1-DOF check (seed Appendix I) on a small laminar case. A 6:1 spheroid under a
+// constant axial force T must settle at the speed at which the same solver's steady
+// resistance equals T. T is taken as the steady resistance at 1 m/s, computed first on the
+// same mesh with the same numerics, so the free run must settle at 1 m/s; it starts at
+// 0.8 m/s. Nothing but the rigid-body equations, the shared manoeuvre logic and the flow
+// decides where it settles.
+#include "cfd/free_running_flow.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cfd/cfd_run.hpp"
+#include "freerun/json_input.hpp"
+
+using namespace freerun;
+using namespace freerun::cfd;
+namespace fs = std::filesystem;
+
+namespace {
+std::string src(const std::string& p) { return std::string(FREERUN_SOURCE_DIR) + "/" + p; }
+
+// Laminar, Re = U L / nu = 300 at 1 m/s on a coarse full-revolution mesh (1,792 cells): a
+// self-consistency check that runs in seconds. (The wedge meshes of the revolution mesher
+// diverge at this Reynolds number in the near-axis wake cells; see cfd/README.md.)
+const double kNu = 1.5 / 300.0;
+
+nlohmann::json mesh_spec() {
+  return {{"freerun", "cfd_mesh"},  {"hull", "spheroid6"},    {"topology", "full"},
+          {"upstream_m", 1.5},      {"downstream_m", 3.0},    {"radius_m", 1.5},
+          {"nose_spacing_m", 0.05}, {"tail_spacing_m", 0.05}, {"refinement_ratio", 1.4142135623730951},
+          {"first_cell", {{"height_m", 0.02}}},
+          {"medium",
+           {{"cells_upstream", 6}, {"cells_body", 14}, {"cells_downstream", 8}, {"cells_normal", 8}, {"cells_theta", 8}}}};
+}
+
+nlohmann::json flow_case(bool transient, const std::string& out) {
+  nlohmann::json c = {
+      {"freerun", "cfd_case"},
+      {"mesh", {{"kind", "generate"}, {"path", "mesh.json"}, {"level", "medium"}}},
+      {"fluid", {{"density_kgpm3", 998.0}, {"kinematic_viscosity_m2ps", kNu}}},
+      {"flow", {{"speed_mps", 1.0}, {"direction", {1.0, 0.0, 0.0}}}},
+      {"turbulence", {{"model", "laminar"}}},
+      {"boundaries",
+       {{"inlet", {{"type", "velocity_inlet"}}},
+        {"outlet", {{"type", "pressure_outlet"}}},
+        {"farfield", {{"type", "far_field"}}},
+        {"hull", {{"type", "no_slip_wall"}}}}},
+      {"schemes",
+       {{"grad_U", "gauss_linear"}, {"grad_U_limited", false}, {"grad_p", "gauss_linear"}, {"grad_p_limited", false},
+        {"div_U", "linear_upwind"}, {"nonorthogonal_correction", true}, {"nonorthogonal_correctors", 0},
+        {"ddt", transient ? "bdf2" : "steady"}}},
+      {"solvers",
+       {{"U", {{"type", "pbicgstab"}, {"tolerance", 1e-12}, {"rel_tol", 0.0}, {"max_iter", 200}}},
+        {"p", {{"type", "pcg"}, {"tolerance", 1e-12}, {"rel_tol", 0.0}, {"max_iter", 2000}}}}},
+      {"forces",
+       {{"patches", {"hull"}}, {"reference_point_m", {0.75, 0.0, 0.0}}, {"reference_area_m2", 0.0490874},
+        {"reference_length_m", 1.5}, {"mesh_axes", "x_aft"}}},
+      {"output", {{"directory", out}, {"checkpoint_interval", 100000}, {"progress_interval", 100000}, {"vtk", false}}}};
+  if (transient)
+    c["pimple"] = {{"relaxation_U", 1.0}, {"relaxation_p", 1.0}, {"residual_tolerance", 0.0}, {"force_tolerance", 0.0},
+                   {"force_window", 1}, {"time_step_s", 0.05}, {"time_steps", 1}, {"outer_correctors", 2},
+                   {"pressure_correctors", 2}};
+  else
+    c["simple"] = {{"iterations", 1500}, {"relaxation_U", 0.7}, {"relaxation_p", 0.3}, {"residual_tolerance", 1e-9},
+                   {"force_tolerance", 0.0}, {"force_window", 1}};
+  return c;
+}
+
+struct Files {
+  fs::path dir;
+  Files() : dir(fs::temp_directory_path() / ("freerun-cfd-freerun-" + std::to_string(::getpid()))) {
+    fs::create_directories(dir);
+    std::ofstream(dir / "mesh.json") << mesh_spec().dump(2);
+    std::ofstream(dir / "steady.json") << flow_case(false, (dir / "steady").string()).dump(2);
+    std::ofstream(dir / "transient.json") << flow_case(true, (dir / "transient").string()).dump(2);
+  }
+  ~Files() { fs::remove_all(dir); }
+};
+}  // namespace
+
+TEST(CfdFreeRunning, SpheroidUnderConstantThrustSettlesWhereItsOwnResistanceEqualsTheThrust) {
+  Files f;
+  // 1. the solver's own steady resistance at 1 m/s (fixed body, inflow)
+  RunOptions ro;
+  ro.quiet = true;
+  const RunSummary steady = run_case(read_cfd_case((f.dir / "steady.json").string()), ro);
+  ASSERT_EQ(steady.status, RunStatus::converged) << steady.message;
+  const double R1 = -steady.forces.at(0).total_N().x();  // body x forward: drag is -X
+  ASSERT_GT(R1, 0.0);
+
+  // 2. the free run under T = R1 from 0.8 m/s
+  const Vehicle v = load_vehicle(src("cases/spheroid/vehicle.json"));
+  nlohmann::json mj = load_json_file(src("cases/spheroid/manoeuvres/thrust-3.251N.json"));
+  mj["propulsion"]["thrust_N"] = R1;
+  mj["initial"]["speed_mps"] = 0.8;
+  mj["duration_s"] = 6.0;
+  mj["output_interval_s"] = 0.25;
+  Diagnostics d;
+  const Manoeuvre m = parse_manoeuvre(mj, "test", d);
+  d.throw_if_any();
+  const PropulsionModel prop = resolve_propulsion(v, m, {});
+  CouplingSettings cs;
+  cs.dt = 0.05;
+  cs.tolerance = 1e-7;
+  CoupledStepper stepper(v, m, prop, cs);
+  CfdFreeRunningFlow flow(read_cfd_case((f.dir / "transient.json").string()), Vec3(0.75, 0, 0));
+  stepper.start();
+  flow.start(0.0, stepper.state().nu, 20);  // 1 s towed at 0.8 m/s, then released
+  const StepReport rep = stepper.run(flow);
+  ASSERT_EQ(rep.status, StepStatus::ok) << rep.message;
+  const auto& s = stepper.trajectory().samples;
+  ASSERT_GE(s.size(), 16u);
+  const double u_end = s.back().nu(0);
+  // the approach is monotonic
+  const double u_5s = s[s.size() - 5].nu(0), u_4s = s[s.size() - 9].nu(0);
+  // where it is going: Aitken's extrapolation of u(4 s), u(5 s), u(6 s) (an exponential approach)
+  const double d1 = u_5s - u_4s, d2 = u_end - u_5s;
+  const double u_inf = u_end - d2 * d2 / (d2 - d1);
+  std::printf("spheroid, laminar Re 300, %d cells: steady R(1 m/s) = %.6f N; free run under T = R: u(0) = 0.8, "
+              "u(5 s) = %.6f, u(6 s) = %.6f, extrapolated %.6f m/s, %d steps, %ld PIMPLE steps\n",
+              flow.n_cells(), R1, u_5s, u_end, u_inf, flow.report().steps, flow.report().pimple_steps);
+  for (std::size_t i = 1; i < s.size(); ++i) EXPECT_GE(s[i].nu(0), s[i - 1].nu(0) - 1e-9) << "t = " << s[i].t;
+  EXPECT_NEAR(u_end, 1.0, 0.01);
+  EXPECT_LT(d2, d1);  // slowing down
+  EXPECT_NEAR(u_inf, 1.0, 0.01);
+  // the wrench of the last accepted step is the drag at the settled speed
+  EXPECT_NEAR(-flow.report().forces.at(0).total_N().x() / R1, u_end > 0 ? 1.0 : 0.0, 0.03);
+}
