@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <fstream>
 
 #include "cfd/cfd_run.hpp"
 #include "freerun/json_input.hpp"
@@ -49,6 +51,44 @@ void SteppedFrameMotion::reset(double t0, const FrameState& s) {
   knots_.assign(1, {t0, s});
   have_trial_ = false;
 }
+
+// ---- binary checkpoint helpers ----------------------------------------------------------
+
+namespace {
+constexpr std::uint64_t kCheckpointMagic = 0x6672656572756e31ULL;  // "freerun1"
+
+template <class T>
+void put(std::ostream& o, const std::vector<T>& v) {
+  const std::uint64_t n = v.size();
+  o.write(reinterpret_cast<const char*>(&n), sizeof n);
+  o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
+}
+template <class T>
+void get(std::istream& in, std::vector<T>& v) {
+  std::uint64_t n = 0;
+  in.read(reinterpret_cast<char*>(&n), sizeof n);
+  if (!in || n > (1ULL << 34)) throw std::runtime_error("truncated");
+  v.resize(n);
+  in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
+}
+template <class T>
+void put_value(std::ostream& o, const T& x) { o.write(reinterpret_cast<const char*>(&x), sizeof x); }
+template <class T>
+void get_value(std::istream& in, T& x) { in.read(reinterpret_cast<char*>(&x), sizeof x); }
+template <class T>
+void put_field(std::ostream& o, const Field<T>& f) {
+  put(o, f.c);
+  put(o, f.b);
+  put(o, f.fixed);
+}
+template <class T>
+void get_field(std::istream& in, Field<T>& f, std::size_t nc, std::size_t nb) {
+  get(in, f.c);
+  get(in, f.b);
+  get(in, f.fixed);
+  if (f.c.size() != nc || f.b.size() != nb || f.fixed.size() != nb) throw std::runtime_error("size mismatch");
+}
+}  // namespace
 
 // ---- the flow ----------------------------------------------------------------------------
 
@@ -205,6 +245,102 @@ Vec6 CfdFreeRunningFlow::advance(const BodyMotion& m) {
   for (const Vec3& u : st.U.c)
     if (!u.allFinite()) throw std::runtime_error("the flow diverged at t = " + format_number(m.t1) + " s (non-finite velocity)");
   return wrench(st, m.t1, nullptr);
+}
+
+void CfdFreeRunningFlow::write_checkpoint(std::ostream& o) const {
+  const Impl& I = *impl_;
+  put_value(o, kCheckpointMagic);
+  put_value(o, static_cast<std::int64_t>(I.mesh.n_cells));
+  put_value(o, static_cast<std::int64_t>(I.mesh.n_faces()));
+  const FlowState& s = I.accepted;
+  put_field(o, s.U);
+  put_field(o, s.p);
+  put(o, s.phi);
+  put(o, s.U_old);
+  put(o, s.U_old_old);
+  put(o, s.phi_old);
+  put(o, s.phi_old_old);
+  put_value(o, s.time);
+  put_value(o, s.time_step);
+  put_value(o, s.iteration);
+  put_value(o, static_cast<char>(I.have_turbulence_state));
+  if (I.have_turbulence_state) {
+    put_field(o, I.k_acc);
+    put_field(o, I.omega_acc);
+    put(o, I.nut_acc);
+  }
+  const auto knots = I.frame.knots();
+  put_value(o, static_cast<std::uint64_t>(knots.size()));
+  for (const auto& [t, f] : knots) {
+    put_value(o, t);
+    put_value(o, f.v_NO_M);
+    put_value(o, f.w_NM_M);
+    put_value(o, f.x_O);
+  }
+  put_value(o, report_.run_up_steps);
+  put_value(o, report_.steps);
+  put_value(o, report_.pimple_steps);
+}
+
+void CfdFreeRunningFlow::read_checkpoint(std::istream& in, const std::string& file) {
+  Impl& I = *impl_;
+  try {
+    std::uint64_t magic = 0;
+    std::int64_t nc = 0, nf = 0;
+    get_value(in, magic);
+    get_value(in, nc);
+    get_value(in, nf);
+    if (!in || magic != kCheckpointMagic) throw std::runtime_error("not a freerun free-run checkpoint");
+    if (nc != I.mesh.n_cells || nf != I.mesh.n_faces())
+      throw std::runtime_error("written for a mesh of " + std::to_string(nc) + " cells, this mesh has " +
+                               std::to_string(I.mesh.n_cells));
+    const std::size_t ncell = I.mesh.n_cells, nb = I.mesh.n_faces() - I.mesh.n_internal_faces();
+    FlowState s = I.fields.state;
+    get_field(in, s.U, ncell, nb);
+    get_field(in, s.p, ncell, nb);
+    get(in, s.phi);
+    get(in, s.U_old);
+    get(in, s.U_old_old);
+    get(in, s.phi_old);
+    get(in, s.phi_old_old);
+    get_value(in, s.time);
+    get_value(in, s.time_step);
+    get_value(in, s.iteration);
+    char turb = 0;
+    get_value(in, turb);
+    if (static_cast<bool>(turb) != (I.fields.sst != nullptr)) throw std::runtime_error("turbulence model differs");
+    if (turb) {
+      get_field(in, I.k_acc, ncell, nb);
+      get_field(in, I.omega_acc, ncell, nb);
+      get(in, I.nut_acc);
+      I.have_turbulence_state = true;
+    }
+    std::uint64_t nk = 0;
+    get_value(in, nk);
+    if (!in || nk > 64) throw std::runtime_error("bad frame history");
+    std::vector<std::pair<double, FrameState>> knots(nk);
+    for (auto& [t, f] : knots) {
+      get_value(in, t);
+      get_value(in, f.v_NO_M);
+      get_value(in, f.w_NM_M);
+      get_value(in, f.x_O);
+    }
+    get_value(in, report_.run_up_steps);
+    get_value(in, report_.steps);
+    get_value(in, report_.pimple_steps);
+    if (!in) throw std::runtime_error("truncated");
+    I.frame.set_knots(std::move(knots));
+    I.accepted = s;
+    I.fields.state = s;
+    if (I.have_turbulence_state) {
+      I.fields.sst->k() = I.k_acc;
+      I.fields.sst->omega() = I.omega_acc;
+      I.fields.sst->set_nut(I.nut_acc);
+    }
+    wrench(I.accepted, I.accepted.time, &report_.forces);
+  } catch (const std::runtime_error& e) {
+    throw InputError(file, "", "a free-run checkpoint of this case and mesh", e.what());
+  }
 }
 
 void CfdFreeRunningFlow::accept() {

@@ -20,6 +20,7 @@
 // be the body origin in mesh coordinates. On a wedge (axisymmetric) mesh only the axial
 // force is carried (scaled to the full body); the motion must then be axial (surge only),
 // which the adapter checks.
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
@@ -41,6 +42,11 @@ class SteppedFrameMotion final : public FrameMotion {
   void set_trial(double t1, const FrameState& s);  ///< the end of the step being tried
   void accept();                                   ///< the trial end becomes history
   void reset(double t0, const FrameState& s);      ///< history = one knot
+  const std::vector<std::pair<double, FrameState>>& knots() const { return knots_; }
+  void set_knots(std::vector<std::pair<double, FrameState>> k) {
+    knots_ = std::move(k);
+    have_trial_ = false;
+  }
 
  private:
   std::vector<std::pair<double, FrameState>> knots_;  ///< accepted, increasing t
@@ -72,6 +78,12 @@ class CfdFreeRunningFlow final : public CoupledFlow {
 
   Vec6 advance(const BodyMotion& m) override;
   void accept() override;
+
+  /// The accepted flow state (fields, old time levels, turbulence, frame history) in
+  /// binary; read_checkpoint continues from it bit for bit. InputError naming `file` for a
+  /// checkpoint of another mesh or model.
+  void write_checkpoint(std::ostream& o) const;
+  void read_checkpoint(std::istream& in, const std::string& file);
 
   const FreeRunningFlowReport& report() const { return report_; }
   int n_cells() const;

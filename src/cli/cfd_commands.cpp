@@ -2,6 +2,7 @@
 //   freerun mesh MESH_SPEC --level L -o DIR      body-of-revolution mesh -> polyMesh + VTK + quality
 //   freerun cfd run CASE [--restart]             SIMPLE/PIMPLE run (exit 3 if it diverged)
 //   freerun cfd gci --h H1 H2 H3 --f F1 F2 F3     grid convergence index (Celik et al. 2008)
+//   freerun cfd captive ... / cfd simulate ...    captive programmes, free runs (own files)
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -47,6 +48,7 @@ void add_cfd_commands(CLI::App& app) {
   auto* cfd = app.add_subcommand("cfd", "URANS finite-volume solver");
   cfd->require_subcommand(1);
   add_cfd_captive_command(*cfd);
+  add_cfd_freerun_command(*cfd);
   {
     auto* cmd = cfd->add_subcommand("run", "Run a CFD case (steady SIMPLE or transient PIMPLE)");
     auto file = std::make_shared<std::string>();

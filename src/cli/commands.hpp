@@ -24,6 +24,7 @@ void add_simulate_commands(CLI::App& app);  // simulate, sweep, check, main-job
 void add_identification_commands(CLI::App& app);  // captive --model rom, identify
 void add_cfd_commands(CLI::App& app);       // mesh, cfd ...
 void add_cfd_captive_command(CLI::App& cfd_group);  // cfd captive (cfd_captive_command.cpp)
+void add_cfd_freerun_command(CLI::App& cfd_group);  // cfd simulate (cfd_freerun_command.cpp)
 void add_compare_commands(CLI::App& app);   // compare
 void add_pipeline_commands(CLI::App& app);  // pipeline
 

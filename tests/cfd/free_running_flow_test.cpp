@@ -11,8 +11,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "cfd/cfd_run.hpp"
+#include "cfd/free_run.hpp"
 #include "freerun/json_input.hpp"
 
 using namespace freerun;
@@ -76,6 +78,15 @@ struct Files {
     std::ofstream(dir / "mesh.json") << mesh_spec().dump(2);
     std::ofstream(dir / "steady.json") << flow_case(false, (dir / "steady").string()).dump(2);
     std::ofstream(dir / "transient.json") << flow_case(true, (dir / "transient").string()).dump(2);
+    const nlohmann::json fr = {
+        {"freerun", "cfd_freerun"},
+        {"case", "transient.json"},
+        {"coupling",
+         {{"tolerance", 1e-7}, {"max_subiterations", 20}, {"relaxation", 1.0}, {"divergence_window", 3},
+          {"added_mass_estimate_kg", {2.0, 45.0, 45.0}}, {"added_inertia_estimate_kgm2", {0.0, 3.0, 3.0}}}},
+        {"run_up_s", 0.25},
+        {"checkpoint_interval_steps", 4}};
+    std::ofstream(dir / "freerun.json") << fr.dump(2);
   }
   ~Files() { fs::remove_all(dir); }
 };
@@ -128,4 +139,44 @@ TEST(CfdFreeRunning, SpheroidUnderConstantThrustSettlesWhereItsOwnResistanceEqua
   EXPECT_NEAR(u_inf, 1.0, 0.01);
   // the wrench of the last accepted step is the drag at the settled speed
   EXPECT_NEAR(-flow.report().forces.at(0).total_N().x() / R1, u_end > 0 ? 1.0 : 0.0, 0.03);
+}
+
+// A killed free run resumes from its last checkpoint on the same trajectory, bit for bit.
+TEST(CfdFreeRunning, ResumedRunGivesTheSameTrajectory) {
+  Files f;
+  const CfdFreeRunSettings s = read_cfd_free_run_settings((f.dir / "freerun.json").string());
+  const Vehicle v = load_vehicle(src("cases/spheroid/vehicle.json"));
+  nlohmann::json mj = load_json_file(src("cases/spheroid/manoeuvres/thrust-3.251N.json"));
+  mj["propulsion"]["thrust_N"] = 60.0;
+  mj["initial"]["speed_mps"] = 0.9;
+  mj["duration_s"] = 1.0;
+  mj["output_interval_s"] = 0.1;
+  Diagnostics d;
+  const Manoeuvre m = parse_manoeuvre(mj, "resume-test", d);
+  d.throw_if_any();
+  CfdFreeRunOptions a;
+  a.quiet = true;
+  a.output_dir = (f.dir / "whole").string();
+  const auto ra = run_cfd_free_run(s, v, m, a);
+  ASSERT_TRUE(ra.finished) << ra.last.message;
+  CfdFreeRunOptions b = a;
+  b.output_dir = (f.dir / "resumed").string();
+  b.stop_after_steps = 9;  // killed after step 9; the last checkpoint is at step 9 (written on stop)
+  const auto rb1 = run_cfd_free_run(s, v, m, b);
+  ASSERT_FALSE(rb1.finished);
+  EXPECT_FALSE(fs::exists(f.dir / "resumed" / "trajectory.csv"));  // nothing partial
+  b.stop_after_steps = -1;
+  b.restart = true;
+  const auto rb2 = run_cfd_free_run(s, v, m, b);
+  ASSERT_TRUE(rb2.finished) << rb2.last.message;
+  auto read = [](const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  const std::string ta = read(f.dir / "whole" / "trajectory.csv"), tb = read(f.dir / "resumed" / "trajectory.csv");
+  ASSERT_FALSE(ta.empty());
+  EXPECT_EQ(ta, tb);
+  EXPECT_EQ(read(f.dir / "whole" / "forces.csv"), read(f.dir / "resumed" / "forces.csv"));
 }

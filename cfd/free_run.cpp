@@ -1,0 +1,231 @@
+#include "cfd/free_run.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cfd/free_running_flow.hpp"
+#include "freerun/json_input.hpp"
+#include "freerun/metrics.hpp"
+#include "freerun/trajectory.hpp"
+#include "freerun/units.hpp"
+#include "freerun/version.hpp"
+
+namespace freerun::cfd {
+namespace fs = std::filesystem;
+
+CfdFreeRunSettings read_cfd_free_run_settings(const std::string& file) {
+  CfdFreeRunSettings s;
+  s.file = file;
+  const nlohmann::json j = load_json_file(file);
+  Diagnostics d;
+  JsonObjectReader r(j, file, "", d);
+  const std::string tag = r.string("freerun");
+  r.require(tag == "cfd_freerun", "freerun", "the file type \"cfd_freerun\"", "\"" + tag + "\"");
+  const std::string case_rel = r.string("case");
+  {
+    auto c = r.object("coupling");
+    s.coupling.tolerance = c.number("tolerance");
+    s.coupling.max_subiterations = c.integer("max_subiterations");
+    s.coupling.relaxation = c.number("relaxation");
+    s.coupling.divergence_window = c.integer("divergence_window");
+    const auto m = c.quantity_array("added_mass_estimate", Dimension::mass);
+    const auto i = c.quantity_array("added_inertia_estimate", Dimension::inertia);
+    if (m.size() != 3) c.error("added_mass_estimate_kg", "3 values (surge, sway, heave)", std::to_string(m.size()) + " values");
+    if (i.size() != 3) c.error("added_inertia_estimate_kgm2", "3 values (roll, pitch, yaw)", std::to_string(i.size()) + " values");
+    if (m.size() == 3 && i.size() == 3)
+      for (int k = 0; k < 3; ++k) {
+        s.coupling.added_mass_estimate(k, k) = m[k];
+        s.coupling.added_mass_estimate(k + 3, k + 3) = i[k];
+      }
+    c.finish();
+  }
+  s.run_up = r.quantity("run_up", Dimension::time);
+  s.checkpoint_interval = r.integer("checkpoint_interval_steps");
+  r.require(s.run_up >= 0, "run_up_s", "a run-up time >= 0", format_number(s.run_up));
+  r.require(s.checkpoint_interval > 0, "checkpoint_interval_steps", "a positive number of steps",
+            std::to_string(s.checkpoint_interval));
+  r.finish();
+  d.throw_if_any();
+  const fs::path base = fs::path(file).parent_path();
+  const std::string case_path = fs::path(case_rel).is_absolute() ? case_rel : (base / case_rel).lexically_normal().string();
+  s.flow_case = read_cfd_case(case_path);
+  if (!s.flow_case.transient)
+    throw InputError(case_path, "/schemes/ddt", "a transient scheme (euler or bdf2) for a free run", "\"steady\"");
+  s.coupling.dt = s.flow_case.flow.dt;
+  std::string err;
+  if (!s.coupling.IsValid(&err)) throw InputError(file, "/coupling", "valid coupling settings", err);
+  const double n_run_up = s.run_up / s.coupling.dt;
+  if (std::abs(n_run_up - std::round(n_run_up)) > 1e-9 * std::max(1.0, n_run_up))
+    throw InputError(file, "/run_up_s", "a whole number of time steps of " + format_number(s.coupling.dt) + " s",
+                     format_number(s.run_up) + " s");
+  s.resolved = j;
+  s.resolved["case"] = s.flow_case.resolved;
+  s.resolved["case_file"] = case_path;
+  return s;
+}
+
+namespace {
+
+void write_atomic(const std::string& path, const std::function<void(std::ostream&)>& f, bool binary) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream o(tmp, binary ? std::ios::binary : std::ios::out);
+    f(o);
+    if (!o) throw std::runtime_error("cannot write " + tmp);
+  }
+  fs::rename(tmp, path);
+}
+
+std::string force_header(const std::vector<std::string>& patches) {
+  std::string h = "step,t_s,subiterations,residual";
+  for (const auto& p : patches)
+    for (const char* c : {"X_N", "Y_N", "Z_N", "K_Nm", "M_Nm", "N_Nm", "X_pressure_N", "X_viscous_N"})
+      h += "," + p + "_" + c;
+  return h;
+}
+
+}  // namespace
+
+CfdFreeRunSummary run_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v, const Manoeuvre& m,
+                                   const CfdFreeRunOptions& o) {
+  const auto t_wall0 = std::chrono::steady_clock::now();
+  {
+    Diagnostics diag;
+    check_manoeuvre_against_vehicle(m, v, diag);
+    diag.throw_if_any();
+  }
+  const CfdCase& c = s.flow_case;
+  const Vec3 origin_M = c.mesh_axes == "x_aft" ? Vec3(v.nose_x, 0, 0) : Vec3::Zero();
+  CfdFreeRunningFlow flow(c, origin_M);
+  const PropulsionModel prop = resolve_propulsion(v, m, {});
+  if (m.propulsion.mode == PropulsionMode::rpm_for_speed)
+    throw InputError(m.file, "/propulsion/mode",
+                     "\"thrust\", \"fixed_rpm\" or \"none\" for a CFD free run (the self-propulsion rpm comes from a "
+                     "captive CFD run, not from coefficients)",
+                     "\"rpm_for_speed\"");
+  CoupledStepper stepper(v, m, prop, s.coupling);
+  fs::create_directories(o.output_dir);
+  const std::string ckp_json = o.output_dir + "/checkpoint.json", ckp_bin = o.output_dir + "/checkpoint.bin";
+  const std::string forces_csv = o.output_dir + "/forces.csv";
+  const int run_up_steps = static_cast<int>(std::lround(s.run_up / s.coupling.dt));
+
+  std::vector<std::string> patch_names = c.force_patches;
+  int start_step = 0;
+  if (o.restart && fs::exists(ckp_json) && fs::exists(ckp_bin)) {
+    const nlohmann::json j = load_json_file(ckp_json);
+    if (j.value("settings", nlohmann::json()) != s.resolved || j.value("manoeuvre", nlohmann::json()) != m.resolved ||
+        j.value("vehicle", nlohmann::json()) != v.resolved)
+      throw InputError(ckp_json, "", "a checkpoint of this vehicle, manoeuvre and settings",
+                       "one written for different inputs (delete " + o.output_dir + " to start afresh)");
+    stepper.restore(j.at("stepper"));
+    std::ifstream in(ckp_bin, std::ios::binary);
+    flow.read_checkpoint(in, ckp_bin);
+    start_step = j.at("steps").get<int>();
+    // keep the force rows up to the checkpoint
+    std::ifstream fin(forces_csv);
+    std::vector<std::string> keep;
+    std::string line;
+    while (std::getline(fin, line))
+      if (keep.empty() || std::stoi(line.substr(0, line.find(','))) <= start_step) keep.push_back(line);
+    std::ofstream fout(forces_csv);
+    for (const auto& l : keep) fout << l << '\n';
+  } else {
+    stepper.start();
+    flow.start(0.0, stepper.state().nu, run_up_steps);
+    std::ofstream(forces_csv) << force_header(patch_names) << '\n';
+  }
+  std::ofstream forces(forces_csv, std::ios::app);
+  forces.precision(10);
+
+  auto checkpoint = [&](int steps) {
+    nlohmann::json j;
+    j["freerun_version"] = version();
+    j["settings"] = s.resolved;
+    j["manoeuvre"] = m.resolved;
+    j["vehicle"] = v.resolved;
+    j["steps"] = steps;
+    j["stepper"] = stepper.checkpoint();
+    forces.flush();
+    write_atomic(ckp_bin, [&](std::ostream& out) { flow.write_checkpoint(out); }, true);
+    write_atomic(ckp_json, [&](std::ostream& out) { out << j.dump(1) << '\n'; }, false);
+  };
+
+  CfdFreeRunSummary sum;
+  const double T = m.duration;
+  if (!o.quiet)
+    std::printf("cfd free run: %s, %s on %d cells, dt %s s, %s%s\n", v.name.c_str(), m.name.c_str(), flow.n_cells(),
+                format_number(s.coupling.dt).c_str(), o.restart && start_step > 0 ? "resumed at step " : "run-up ",
+                (o.restart && start_step > 0 ? std::to_string(start_step) : format_number(s.run_up) + " s").c_str());
+  int step = start_step;
+  const auto t_loop0 = std::chrono::steady_clock::now();
+  while (!stepper.finished()) {
+    if (o.stop_after_steps >= 0 && step - start_step >= o.stop_after_steps) {
+      checkpoint(step);
+      break;
+    }
+    const StepReport rep = stepper.step(flow);
+    sum.last = rep;
+    if (rep.status != StepStatus::ok) {
+      checkpoint(step);  // the last good state
+      break;
+    }
+    ++step;
+    forces << step << ',' << stepper.time() << ',' << rep.subiterations << ',' << rep.residual;
+    for (const auto& pf : flow.report().forces) {
+      const Vec3 F = pf.total_N(), M = pf.total_moment_Nm();
+      forces << ',' << F.x() << ',' << F.y() << ',' << F.z() << ',' << M.x() << ',' << M.y() << ',' << M.z() << ','
+             << pf.pressure_N.x() << ',' << pf.viscous_N.x();
+    }
+    forces << '\n';
+    if (step % s.checkpoint_interval == 0) checkpoint(step);
+    if (!o.quiet && (step % 10 == 0 || stepper.finished())) {
+      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_loop0).count();
+      const double done = stepper.time() - (stepper.time() - (step - start_step) * s.coupling.dt);
+      const double left = done > 0 ? el / done * (T - stepper.time()) : 0.0;
+      std::printf("  t = %7.3f of %g s  u = %.5f m/s  heading %.2f deg  depth %.4f m  sub-its %d  left %.0f s\n",
+                  stepper.time(), T, stepper.state().nu(0), to_deg(stepper.state().euler().psi), stepper.state().p_N.z(),
+                  rep.subiterations, left);
+      std::fflush(stdout);
+    }
+  }
+  sum.steps = step;
+  sum.finished = stepper.finished();
+  sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_wall0).count();
+  if (!sum.finished) return sum;
+
+  checkpoint(step);
+  Trajectory tr = stepper.trajectory();
+  tr.plane_names.clear();
+  for (const auto& p : v.planes.planes) tr.plane_names.push_back(p.name);
+  nlohmann::json meta;
+  meta["producer"] = "freerun cfd (URANS free run, coupled PIMPLE)";
+  meta["freerun_version"] = version();
+  meta["vehicle"] = v.resolved;
+  meta["manoeuvre"] = m.resolved;
+  meta["settings"] = s.resolved;
+  meta["mesh_cells"] = flow.n_cells();
+  meta["coupling_steps"] = step;
+  meta["pimple_steps"] = flow.report().pimple_steps;
+  tr.metadata = meta;
+  sum.metrics = compute_metrics(tr, metrics_request(m, v.reference_length));
+  write_trajectory_csv(o.output_dir + "/trajectory.csv", tr);
+  nlohmann::json side = meta;
+  side["columns"] = trajectory_columns(tr.plane_names);
+  nlohmann::json ev = nlohmann::json::array();
+  for (const auto& e : tr.events) ev.push_back({{"t_s", e.t}, {"kind", e.kind}});
+  side["events"] = ev;
+  side["wall_time_s"] = sum.wall_time_s;
+  write_json_atomic(o.output_dir + "/trajectory.json", side);
+  nlohmann::json mj = sum.metrics;
+  mj["freerun_version"] = version();
+  mj["manoeuvre"] = m.name;
+  mj["vehicle"] = v.name;
+  mj["producer"] = meta["producer"];
+  write_json_atomic(o.output_dir + "/metrics.json", mj);
+  return sum;
+}
+
+}  // namespace freerun::cfd

@@ -1,0 +1,66 @@
+#pragma once
+// `freerun cfd simulate SETTINGS VEHICLE MANOEUVRE -o DIR`: a 6-DOF free run with the URANS
+// solver as the flow (issue 6). The vehicle, the manoeuvre and everything that acts on the
+// body besides the flow (manoeuvre logic, autopilot, mixing, actuators, propulsion,
+// hydrostatics, rigid-body equations) are the shared core library's through
+// CoupledStepper, so the manoeuvre file is the one `freerun simulate` runs with the fast
+// model; CfdFreeRunningFlow supplies the hydrodynamic wrench.
+//
+// Settings file ("freerun": "cfd_freerun"), every numerically important value stated:
+//   {"freerun": "cfd_freerun",
+//    "case": "cfd-freerun-coarse.json",       a transient cfd_case; its time step is the
+//                                              coupling step, its force reference point
+//                                              the body origin in mesh coordinates
+//    "coupling": {"tolerance": 1e-6,           on nu_dot, non-dimensional (U^2/L, U^2/L^2)
+//                 "max_subiterations": 20, "relaxation": 1.0, "divergence_window": 3,
+//                 "added_mass_estimate_kg": [m11, m22, m33],       diagonal of M_est
+//                 "added_inertia_estimate_kgm2": [m44, m55, m66]},
+//    "run_up_s": 1.0,                          captive run-up at the initial velocity
+//    "checkpoint_interval_steps": 50}
+//
+// Output (DIR): trajectory.csv and trajectory.json (the fast model's format: the same
+// metric extraction and comparison apply), metrics.json, forces.csv (per force patch:
+// pressure and viscous force and moment, body axes, every step, with sub-iterations and
+// residual), checkpoint.json + checkpoint.bin (coupling state and flow state, written to
+// temporary files and renamed every checkpoint_interval_steps; `restart` continues from
+// them on the same trajectory). Progress: simulated time, speed, heading, sub-iterations
+// and estimated time left.
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cfd/cfd_case.hpp"
+#include "freerun/coupled_stepper.hpp"
+
+namespace freerun::cfd {
+
+struct CfdFreeRunSettings {
+  std::string file;
+  CfdCase flow_case;
+  CouplingSettings coupling;  ///< dt = the case's time step
+  double run_up = 0;          ///< s
+  int checkpoint_interval = 0;
+  nlohmann::json resolved;
+};
+
+/// Read a "cfd_freerun" file and its case; InputError naming the file and key.
+CfdFreeRunSettings read_cfd_free_run_settings(const std::string& file);
+
+struct CfdFreeRunOptions {
+  std::string output_dir;
+  bool restart = false;
+  bool quiet = false;
+  int stop_after_steps = -1;  ///< stop (checkpointed) after this many steps (tests)
+};
+
+struct CfdFreeRunSummary {
+  StepReport last;            ///< status of the last step
+  bool finished = false;      ///< reached the manoeuvre's duration
+  int steps = 0;
+  double wall_time_s = 0;
+  nlohmann::json metrics;
+};
+
+CfdFreeRunSummary run_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v, const Manoeuvre& m,
+                                   const CfdFreeRunOptions& o);
+
+}  // namespace freerun::cfd
