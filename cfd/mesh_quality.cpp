@@ -61,6 +61,8 @@ MeshQuality mesh_quality(const Mesh& m) {
     }
   }
   q.mean_non_orthogonality_deg = m.n_internal_faces() ? sum_no / m.n_internal_faces() : 0;
+  if (q.worst_non_orthogonal_face >= 0) q.worst_non_orthogonal_at = m.Cf[q.worst_non_orthogonal_face];
+  if (q.worst_skew_face >= 0) q.worst_skew_at = m.Cf[q.worst_skew_face];
   return q;
 }
 
@@ -71,8 +73,10 @@ std::string MeshQuality::text() const {
     << "volume: min " << min_volume << " m^3, max " << max_volume << " m^3, total " << total_volume
     << " m^3, max neighbour ratio " << max_volume_ratio << "\n"
     << "non-orthogonality: max " << max_non_orthogonality_deg << " deg, mean " << mean_non_orthogonality_deg
-    << " deg, faces above 70 deg " << faces_above_70_deg << "\n"
-    << "skewness: max " << max_skewness << "\n"
+    << " deg, faces above 70 deg " << faces_above_70_deg << ", worst at (" << worst_non_orthogonal_at.x() << ", "
+    << worst_non_orthogonal_at.y() << ", " << worst_non_orthogonal_at.z() << ") m\n"
+    << "skewness: max " << max_skewness << " at (" << worst_skew_at.x() << ", " << worst_skew_at.y() << ", "
+    << worst_skew_at.z() << ") m\n"
     << "aspect ratio: max " << max_aspect_ratio << "\n";
   return o.str();
 }

@@ -21,6 +21,7 @@ struct MeshQuality {
   double max_skewness = 0;
   double max_aspect_ratio = 0;
   int worst_non_orthogonal_face = -1, worst_skew_face = -1, worst_aspect_cell = -1;
+  Vec3 worst_non_orthogonal_at = Vec3::Zero(), worst_skew_at = Vec3::Zero();  ///< face centres, m
   std::string text() const;
 };
 

@@ -35,6 +35,17 @@ struct RevolutionMeshSpec {
   double nose_spacing = 0, tail_spacing = 0;  ///< m, axial arc-length spacing at nose and tail
   double first_cell_height = 0;               ///< m
   double refinement_ratio = 1.4142135623730951;
+  /// Meridian grid. "c": the lower boundary runs along the upstream axis into the nose
+  /// and from the tail along the wake axis (90 deg corners at both ends, poor cells at a
+  /// blunt nose); "o": the hull alone is the lower boundary, the upstream and wake axes are
+  /// the first and last wall-normal grid lines (leaving nose and tail along the normal),
+  /// the outer boundary is a quarter ellipse (inlet), the cylinder (farfield) and a
+  /// quarter ellipse (outlet); cells_upstream and cells_downstream are then unused.
+  std::string meridian_topology = "c";
+  double normal_extent = 0.1;  ///< "o": lines follow the wall normal for this fraction of their length, then turn to their outer point
+  int normal_smoothing_passes = 0;  ///< "o": averaging passes of the wall normals (kinks of the profile)
+  int smoothing_iterations = 0;  ///< elliptic smoothing sweeps of the meridian grid (0: algebraic grid)
+  double wall_layer_fraction = 0.5;  ///< wall-normal layer kept from the wall: this fraction of the local wall spacing
   /// Check; one Diagnostic per bad field.
   void validate(Diagnostics& d, const std::string& file) const;
 };

@@ -97,6 +97,37 @@ TEST(Mesh, RevolutionWedgeMeshEnclosesTheDomainMinusTheHull) {
   EXPECT_EQ(f.cells_body, 57);
 }
 
+TEST(Mesh, RevolutionOGridAroundTheBluntSuboffNose) {
+  // O-grid in the meridian plane: no corner at the stagnation point or the tail, so the
+  // blunt SUBOFF nose meshes with low non-orthogonality (the C-grid gives 83 deg there)
+  RevolutionMeshSpec s;
+  s.hull = "suboff";
+  s.meridian_topology = "o";
+  s.normal_smoothing_passes = 200;
+  s.normal_extent = 0.02;
+  s.upstream = 4.356, s.downstream = 8.712, s.radius = 4.356;
+  s.cells_body = 80, s.cells_normal = 40;
+  s.nose_spacing = 0.02, s.tail_spacing = 0.008, s.first_cell_height = 4e-5;
+  Mesh m = make_revolution_mesh(s);
+  EXPECT_TRUE(check_mesh(m, "suboff o-grid").empty());
+  const auto q = mesh_quality(m);
+  EXPECT_LT(q.max_non_orthogonality_deg, 55.0);  // 50.0 measured here (36.8 on the finer cases/suboff medium mesh)
+  EXPECT_LT(q.max_skewness, 3.0);                // 2.19
+  {
+    RevolutionMeshSpec c = s;  // the C-grid of the same counts, for comparison
+    c.meridian_topology = "c";
+    c.cells_upstream = 20, c.cells_downstream = 20;
+    const auto qc = mesh_quality(make_revolution_mesh(c));
+    EXPECT_GT(qc.max_non_orthogonality_deg, 70.0);
+  }
+  // domain: half ellipsoids of revolution up- and downstream, the cylinder over the hull,
+  // minus the hull (0.69921 m^3, reference.md 1.1), times the wedge fraction
+  const double pi = 3.14159265358979;
+  const double dom = pi * s.radius * s.radius * (2.0 / 3.0 * s.upstream + 4.356 + 2.0 / 3.0 * s.downstream) - 0.69921;
+  EXPECT_NEAR(m.total_volume() / (s.wedge_angle / (2 * pi) * dom), 1.0, 1e-2);
+  for (const char* p : {"inlet", "outlet", "farfield", "hull", "wedge_neg", "wedge_pos"}) EXPECT_GE(m.find_patch(p), 0) << p;
+}
+
 TEST(Gci, CelikExampleReproduced) {
   // Celik et al. 2008 Table 1, column phi = dimensionless reattachment length:
   // N 18000, 8000, 4500 -> h ratio r21 = 1.5, r32 = 1.333 (2-D); phi 6.063, 5.972, 5.863;
