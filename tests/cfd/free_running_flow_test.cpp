@@ -30,7 +30,7 @@ std::string src(const std::string& p) { return std::string(FREERUN_SOURCE_DIR) +
 const double kNu = 1.5 / 300.0;
 
 nlohmann::json mesh_spec() {
-  return {{"freerun", "cfd_mesh"},  {"hull", "spheroid6"},    {"topology", "full"},
+  return {{"freerun", "cfd_mesh"},  {"hull", "spheroid6"},    {"topology", "full"}, {"meridian_topology", "c"}, {"smoothing_iterations", 0},
           {"upstream_m", 1.5},      {"downstream_m", 3.0},    {"radius_m", 1.5},
           {"nose_spacing_m", 0.05}, {"tail_spacing_m", 0.05}, {"refinement_ratio", 1.4142135623730951},
           {"first_cell", {{"height_m", 0.02}}},
