@@ -80,7 +80,7 @@ void write_atomic(const std::string& path, const std::function<void(std::ostream
 }
 
 std::string force_header(const std::vector<std::string>& patches) {
-  std::string h = "step,t_s,subiterations,residual";
+  std::string h = "step,t_s,subiterations,residual,disk_thrust_N,disk_torque_Nm,disk_J";
   for (const auto& p : patches)
     for (const char* c : {"X_N", "Y_N", "Z_N", "K_Nm", "M_Nm", "N_Nm", "X_pressure_N", "X_viscous_N"})
       h += "," + p + "_" + c;
@@ -99,8 +99,10 @@ CfdFreeRunSummary run_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v
   }
   const CfdCase& c = s.flow_case;
   const Vec3 origin_M = c.mesh_axes == "x_aft" ? Vec3(v.nose_x, 0, 0) : Vec3::Zero();
-  CfdFreeRunningFlow flow(c, origin_M);
   const PropulsionModel prop = resolve_propulsion(v, m, {});
+  // a turning propeller is an actuator disk in the flow; a prescribed thrust a body force
+  const bool disk = prop.rps > 0 && m.propulsion.mode != PropulsionMode::thrust;
+  CfdFreeRunningFlow flow(c, origin_M, v, disk);
   if (m.propulsion.mode == PropulsionMode::rpm_for_speed)
     throw InputError(m.file, "/propulsion/mode",
                      "\"thrust\", \"fixed_rpm\" or \"none\" for a CFD free run (the self-propulsion rpm comes from a "
@@ -173,7 +175,8 @@ CfdFreeRunSummary run_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v
       break;
     }
     ++step;
-    forces << step << ',' << stepper.time() << ',' << rep.subiterations << ',' << rep.residual;
+    forces << step << ',' << stepper.time() << ',' << rep.subiterations << ',' << rep.residual << ','
+           << flow.report().thrust_N << ',' << flow.report().torque_Nm << ',' << flow.report().J;
     for (const auto& pf : flow.report().forces) {
       const Vec3 F = pf.total_N(), M = pf.total_moment_Nm();
       forces << ',' << F.x() << ',' << F.y() << ',' << F.z() << ',' << M.x() << ',' << M.y() << ',' << M.z() << ','

@@ -143,6 +143,30 @@ CfdFreeRunningFlow::CfdFreeRunningFlow(const CfdCase& c, const Vec3& body_origin
   I.ref.scale = wedge_scale_;
 }
 
+CfdFreeRunningFlow::CfdFreeRunningFlow(const CfdCase& c, const Vec3& body_origin_M, const Vehicle& v, bool actuator_disk)
+    : CfdFreeRunningFlow(c, body_origin_M) {
+  if (!actuator_disk) return;
+  const std::string file = v.file.empty() ? v.name : v.file;
+  if (!v.propeller || !v.propeller->curves)
+    throw InputError(file, "/propeller", "a propeller with K_T/K_Q curves for the actuator disk", "none");
+  const Propeller& P = *v.propeller;
+  if (!(P.hub_radius > 0) || !(P.disk_thickness > 0))
+    throw InputError(file, "/propeller", "hub_radius_m and disk_thickness_m for the actuator disk",
+                     "hub radius " + format_number(P.hub_radius) + " m, thickness " + format_number(P.disk_thickness) + " m");
+  propeller_ = &P;
+  density_ = c.rho;
+  ActuatorDiskGeometry g;
+  disk_centre_M_ = origin_M_ + R_BM_.transpose() * P.position;
+  g.centre = disk_centre_M_;
+  g.axis = R_BM_.transpose() * Vec3::UnitX();
+  g.hub_radius = P.hub_radius;
+  g.tip_radius = 0.5 * P.diameter;
+  g.thickness = P.disk_thickness;
+  g.rotation_sign = P.rotation_sign;
+  disk_ = std::make_unique<ActuatorDisk>(impl_->mesh, g, c.rho);
+  impl_->flow->add_source(disk_.get());
+}
+
 int CfdFreeRunningFlow::n_cells() const { return impl_->mesh.n_cells; }
 
 bool CfdFreeRunningFlow::surge_only(const Vec6& nu) const {
@@ -210,6 +234,11 @@ Vec6 CfdFreeRunningFlow::wrench(const FlowState& s, double t, std::vector<PatchF
     M += pf.total_moment_Nm();
     if (per_patch) per_patch->push_back(pf);
   }
+  if (disk_) {  // the disk's reaction on the vehicle, at the propeller
+    const Vec3 Fp(disk_->thrust(), 0, 0);
+    F += Fp;
+    M += propeller_->position.cross(Fp) + Vec3(-propeller_->rotation_sign * disk_->torque(), 0, 0);
+  }
   Vec6 w;
   w << F, M;
   if (wedge()) {  // the axisymmetric solution carries no side force or moment
@@ -240,6 +269,11 @@ Vec6 CfdFreeRunningFlow::advance(const BodyMotion& m) {
     I.fields.sst->set_nut(I.nut_acc);
   }
   I.frame.set_trial(m.t1, frame_of(m.end.nu));
+  if (disk_) {  // J from the inflow at the start of the step, relative to the moving disk
+    const FrameState f0 = I.frame.at(m.t0);
+    const double inflow = disk_->inflow_speed(I.mesh, st.U.c, [&](const Vec3& x) { return f0.velocity_at(x); });
+    report_.J = disk_->set_load_from_curves(*propeller_->curves, propeller_->diameter, m.rps, inflow);
+  }
   report_.last_residuals = I.flow->pimple_step(st);
   ++report_.pimple_steps;
   for (const Vec3& u : st.U.c)
@@ -354,6 +388,10 @@ void CfdFreeRunningFlow::accept() {
   }
   ++report_.steps;
   wrench(I.accepted, I.accepted.time, &report_.forces);
+  if (disk_) {
+    report_.thrust_N = disk_->thrust();
+    report_.torque_Nm = disk_->torque();
+  }
 }
 
 }  // namespace freerun::cfd

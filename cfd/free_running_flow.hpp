@@ -17,7 +17,13 @@
 //
 // Wrench: pressure + viscous force and moment on the case's force patches about the body
 // origin, body axes (R_BM from the case's mesh_axes); the case's force reference point must
-// be the body origin in mesh coordinates. On a wedge (axisymmetric) mesh only the axial
+// be the body origin in mesh coordinates. With `actuator_disk`, the vehicle's propeller is
+// an actuator disk in the flow (cfd/actuator_disk.hpp: Hough-Ordway loading, T and Q from
+// K_T(J), K_Q(J) at the rps the stepper passes, J from the mean inflow relative to the disk
+// on a plane ahead of it at the start of each step): the hull then feels the propeller
+// through the flow (thrust deduction and wake come out of the solution), and the wrench
+// adds the disk's reaction on the body, +T along the shaft at the propeller position and
+// the torque reaction -sign Q about it; resolves_propeller() tells the stepper so. On a wedge (axisymmetric) mesh only the axial
 // force is carried (scaled to the full body); the motion must then be axial (surge only),
 // which the adapter checks.
 #include <iosfwd>
@@ -25,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "cfd/actuator_disk.hpp"
 #include "cfd/cfd_case.hpp"
 #include "cfd/forces.hpp"
 #include "cfd/incompressible_flow.hpp"
@@ -60,6 +67,7 @@ struct FreeRunningFlowReport {
   long pimple_steps = 0;              ///< including sub-iterations
   IterationResiduals last_residuals;
   std::vector<PatchForces> forces;    ///< per force patch, last accepted step, body axes
+  double thrust_N = 0, torque_Nm = 0, J = 0;  ///< actuator disk, last accepted step
 };
 
 class CfdFreeRunningFlow final : public CoupledFlow {
@@ -68,6 +76,10 @@ class CfdFreeRunningFlow final : public CoupledFlow {
   /// controls, forces) whose far field is at rest in the earth frame; `body_origin_M`: the
   /// body origin in mesh coordinates. Throws InputError for a case that does not fit.
   CfdFreeRunningFlow(const CfdCase& c, const Vec3& body_origin_M);
+  /// With the vehicle's propeller as an actuator disk (the vehicle needs a propeller with
+  /// curves, hub radius and disk thickness).
+  CfdFreeRunningFlow(const CfdCase& c, const Vec3& body_origin_M, const Vehicle& v, bool actuator_disk);
+  bool resolves_propeller() const override { return disk_ != nullptr; }
   ~CfdFreeRunningFlow() override;
 
   /// Start at t0 with the body moving at nu0 through water at rest. hold_steps > 0: a
@@ -101,6 +113,10 @@ class CfdFreeRunningFlow final : public CoupledFlow {
   Eigen::Matrix3d R_BM_;
   double wedge_scale_ = 1.0;
   FreeRunningFlowReport report_;
+  std::unique_ptr<ActuatorDisk> disk_;
+  const Propeller* propeller_ = nullptr;
+  Vec3 disk_centre_M_ = Vec3::Zero();
+  double density_ = 0;
 };
 
 }  // namespace freerun::cfd

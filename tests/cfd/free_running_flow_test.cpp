@@ -180,3 +180,83 @@ TEST(CfdFreeRunning, ResumedRunGivesTheSameTrajectory) {
   EXPECT_EQ(ta, tb);
   EXPECT_EQ(read(f.dir / "whole" / "forces.csv"), read(f.dir / "resumed" / "forces.csv"));
 }
+
+// Self-propelled: the vehicle's propeller as an actuator disk behind the spheroid's tail at
+// a fixed rpm. The body must settle; at the settled speed U* the disk thrust balances the
+// hull's force, and against the steady towed resistance R(U*) of the bare body (same mesh,
+// same numerics) the thrust deduction t = 1 - R/T comes out positive and modest: the disk
+// sucks on the afterbody, as a propeller does. A sign error in the disk's reaction or its
+// inflow would make the body stop, run away, or give t <= 0.
+TEST(CfdFreeRunning, SelfPropelledByAnActuatorDiskWithAPositiveThrustDeduction) {
+  Files f;
+  nlohmann::json vj = load_json_file(src("cases/spheroid/vehicle.json"));
+  vj["propeller"] = {{"diameter_m", 0.15}, {"hub_radius_m", 0.02}, {"disk_thickness_m", 0.12},
+                     {"position_m", {-0.84, 0.0, 0.0}}, {"wake_fraction", 0.0}, {"thrust_deduction", 0.0},
+                     {"rotation", "right"},
+                     {"curves", {{"kind", "wageningen-b"}, {"blades", 4}, {"pitch_ratio", 1.0}, {"area_ratio", 0.55}}}};
+  Diagnostics dv;
+  const Vehicle v = parse_vehicle(vj, "spheroid with a propeller", dv);
+  dv.throw_if_any();
+  nlohmann::json mj = load_json_file(src("cases/spheroid/manoeuvres/thrust-3.251N.json"));
+  mj["propulsion"] = {{"mode", "fixed_rpm"}, {"speed_rpm", 1200.0}};
+  mj["initial"]["speed_mps"] = 0.8;
+  mj["duration_s"] = 6.0;
+  mj["output_interval_s"] = 0.25;
+  Diagnostics d;
+  const Manoeuvre m = parse_manoeuvre(mj, "self-propelled", d);
+  d.throw_if_any();
+  CfdFreeRunSettings s = read_cfd_free_run_settings((f.dir / "freerun.json").string());
+  s.run_up = 1.0;
+  CfdFreeRunOptions o;
+  o.quiet = true;
+  o.output_dir = (f.dir / "selfprop").string();
+  const auto r = run_cfd_free_run(s, v, m, o);
+  ASSERT_TRUE(r.finished) << r.last.message;
+  // the settled speed (Aitken over the last three seconds) and the last forces
+  std::ifstream in(f.dir / "selfprop" / "trajectory.csv");
+  std::string line;
+  std::vector<double> t, u;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string a;
+    std::vector<double> row;
+    while (std::getline(ss, a, ',')) row.push_back(std::stod(a));
+    t.push_back(row[0]);
+    u.push_back(row[7]);
+  }
+  ASSERT_GE(u.size(), 20u);
+  const double u6 = u.back(), u5 = u[u.size() - 5], u4 = u[u.size() - 9];
+  const double d1 = u5 - u4, d2 = u6 - u5;
+  const double u_star = u6 - d2 * d2 / (d2 - d1);
+  ASSERT_GT(u_star, 0.3);
+  ASSERT_LT(u_star, 3.0);
+  // last row of forces.csv: disk thrust
+  std::ifstream fin(f.dir / "selfprop" / "forces.csv");
+  std::string last, l;
+  while (std::getline(fin, l)) last = l;
+  std::vector<double> fr;
+  {
+    std::stringstream ss(last);
+    std::string a;
+    while (std::getline(ss, a, ',')) fr.push_back(std::stod(a));
+  }
+  const double T = fr.at(4), J = fr.at(6), X_hull = fr.at(7);
+  // steady towed resistance of the body without the disk at the settled speed
+  nlohmann::json sc = load_json_file((f.dir / "steady.json").string());
+  sc["flow"]["speed_mps"] = u_star;
+  std::ofstream(f.dir / "steady-ustar.json") << sc.dump(2);
+  RunOptions ro;
+  ro.quiet = true;
+  const RunSummary st = run_case(read_cfd_case((f.dir / "steady-ustar.json").string()), ro);
+  ASSERT_EQ(st.status, RunStatus::converged) << st.message;
+  const double R = -st.forces.at(0).total_N().x();
+  const double t_ded = 1.0 - R / T;
+  std::printf("self-propelled spheroid (laminar Re 300 at 1 m/s), 1200 rpm: U* = %.5f m/s (u(6 s) = %.5f), J = %.4f, "
+              "T = %.4f N, hull X = %.4f N, towed R(U*) = %.4f N, thrust deduction t = %.4f\n",
+              u_star, u6, J, T, X_hull, R, t_ded);
+  EXPECT_GT(T, 0.0);
+  EXPECT_NEAR(T + X_hull, 0.0, 0.02 * T);  // settled: thrust balances the hull force
+  EXPECT_GT(t_ded, 0.0);
+  EXPECT_LT(t_ded, 0.4);
+}
