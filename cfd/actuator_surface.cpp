@@ -95,6 +95,11 @@ void ActuatorSurfaces::locate(const Mesh& mesh, const BodyPose& pose) {
       const double dist = (mesh.C[c] - sample).squaredNorm();
       if (dist < best) best = dist, st.sample_cell = c;
     }
+    // every cell as near as the nearest (to round-off): a sample point on a symmetry plane
+    // of the mesh sees the mean of the mirrored cells, not whichever comes first
+    st.sample_cells.clear();
+    for (int c = 0; c < mesh.n_cells; ++c)
+      if ((mesh.C[c] - sample).squaredNorm() <= best * (1 + 1e-9) + 1e-24) st.sample_cells.push_back(c);
   }
   assign_cells(mesh);
 }
@@ -135,6 +140,7 @@ void ActuatorSurfaces::compute(std::size_t k, const Vec3& w) {
     return;
   }
   const double alpha = std::atan2(w2.dot(normal), w2.dot(chord));
+  st.alpha = alpha;
   const auto c = section_coefficients(p, alpha);
   const Vec3 drag_dir = w2.normalized();
   Vec3 lift_dir = span.cross(drag_dir);
@@ -147,8 +153,9 @@ void ActuatorSurfaces::update(const Mesh& mesh, const std::vector<Vec3>& U,
                               const std::function<Vec3(const Vec3&)>& frame) {
   assign_cells(mesh);
   for (std::size_t k = 0; k < strips_.size(); ++k) {
-    const int c = strips_[k].sample_cell;
-    compute(k, U[c] - (frame ? frame(mesh.C[c]) : Vec3::Zero()));
+    Vec3 w = Vec3::Zero();
+    for (int c : strips_[k].sample_cells) w += U[c] - (frame ? frame(mesh.C[c]) : Vec3::Zero());
+    compute(k, w / static_cast<double>(strips_[k].sample_cells.size()));
   }
   // loads on the vehicle, body axes
   for (auto& l : loads_) l = PlaneLoad{};
@@ -162,9 +169,10 @@ void ActuatorSurfaces::update(const Mesh& mesh, const std::vector<Vec3>& U,
     const Vec3 arm = hinge + (0.25 - p.hinge_fraction) * st.chord * chord;  // quarter chord
     loads_[st.plane].force += F;
     loads_[st.plane].moment += arm.cross(F);
+    loads_[st.plane].mean_alpha += st.alpha;
     ++n[st.plane];
   }
-  (void)n;
+  for (std::size_t ip = 0; ip < loads_.size(); ++ip) loads_[ip].mean_alpha /= std::max(n[ip], 1);
 }
 
 void ActuatorSurfaces::update_uniform(const Vec3& w) {

@@ -102,6 +102,8 @@ class ActuatorSurfaces final : public MomentumSource {
     Vec3 le_body;               ///< leading edge at mid-strip, body axes (undeflected hinge geometry)
     Vec3 mid_body;              ///< force point (quarter chord of the deflected section)
     int sample_cell = -1;
+    std::vector<int> sample_cells;  ///< the cells nearest the sample point (ties averaged: a point on a mesh symmetry plane)
+    double alpha = 0;               ///< rad, last update
     std::vector<int> candidates;  ///< cells of the box any deflection up to +-30 deg sweeps
     std::vector<int> cells;       ///< cells in the slab of the deflected plane
     double volume = 0.0;

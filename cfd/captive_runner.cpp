@@ -15,6 +15,7 @@
 
 #include "cfd/cfd_run.hpp"
 #include "cfd/forces.hpp"
+#include "cfd/revolution_mesher.hpp"
 #include "freerun/content_hash.hpp"
 #include "freerun/json_input.hpp"
 #include "freerun/stages.hpp"
@@ -76,7 +77,9 @@ struct RunState {
   FlowState* st = nullptr;
   SstModel* sst = nullptr;
   std::vector<HistoryRow>* history = nullptr;
+  std::vector<double>* plane_history = nullptr;  ///< per row and plane: force (3), moment (3), mean alpha
 };
+constexpr int kPlaneColumns = 7;
 
 void write_checkpoint(const std::string& path, const std::string& key, const RunState& s) {
   const std::string tmp = path + ".tmp";
@@ -101,6 +104,7 @@ void write_checkpoint(const std::string& path, const std::string& key, const Run
       put(out, s.sst->nut());
     }
     put(out, *s.history);
+    put(out, *s.plane_history);
   }
   fs::rename(tmp, path);
 }
@@ -125,7 +129,7 @@ bool read_checkpoint(const std::string& path, const std::string& key, const Mesh
     ok = get(in, s.sst->k().c) && get(in, s.sst->omega().c) && get(in, nut);
     if (ok) s.sst->set_nut(nut);
   }
-  ok = ok && get(in, *s.history);
+  ok = ok && get(in, *s.history) && get(in, *s.plane_history);
   st.iteration = static_cast<int>(counters[0]);
   st.time_step = static_cast<int>(counters[1]);
   return ok;
@@ -202,6 +206,7 @@ std::string run_key(const Context& ctx, const CaptiveRun& run) {
   k["case"] = ctx.settings->flow_case.resolved;
   k["mesh"] = ctx.mesh_hash;
   k["pmm"] = ctx.settings->resolved.value("pmm", nlohmann::json());
+  k["planes"] = ctx.settings->resolved.value("planes", nlohmann::json());
   k["run"] = identification::test_entry(run);
   k["sample_interval_s"] = run.sample_interval;
   k["reference"] = {ctx.prog->reference_length, ctx.prog->density, ctx.prog->reference_point.aft_of_nose,
@@ -260,10 +265,30 @@ CaptiveRunReport run_one(const Context& ctx, const CaptiveRun& run) {
     return frame_of_motion(identification::prescribed_motion(run, t), R_BM, x_ref);
   });
   flow.set_frame(&frame, F.walls);
+  // control planes as actuator surfaces, posed in the mesh: x_M = R_MB x_B + x_ref
+  std::unique_ptr<ActuatorSurfaces> planes;
+  const auto& cplanes = ctx.settings->planes;
+  if (!cplanes.empty()) {
+    std::vector<LiftingPlane> lp;
+    for (const auto& cp : cplanes) lp.push_back(cp.plane);
+    planes = std::make_unique<ActuatorSurfaces>(lp, c.rho);
+    planes->locate(mesh, BodyPose{R_BM.transpose(), x_ref});
+    flow.add_source(planes.get());
+  }
+  auto update_planes = [&](double t) {
+    if (!planes) return;
+    const PrescribedMotion m = identification::prescribed_motion(run, t);
+    std::vector<double> delta;
+    for (const auto& cp : cplanes) delta.push_back(cp.rudder * m.delta_r + cp.sternplane * m.delta_s + cp.sailplane * m.delta_b);
+    planes->set_deflections(delta);
+    const FrameState fr = frame.at(t);
+    planes->update(mesh, st.U.c, [&fr](const Vec3& x) { return fr.velocity_at(x); });
+  };
   std::vector<HistoryRow> history;
-  RunState rs{&st, F.sst, &history};
+  std::vector<double> plane_history;
+  RunState rs{&st, F.sst, &history, &plane_history};
   if (read_checkpoint(ckp, key, mesh, rs)) rep.resumed = true;
-  else history.clear(), st.iteration = 0, st.time_step = 0, st.time = 0;
+  else history.clear(), plane_history.clear(), st.iteration = 0, st.time_step = 0, st.time = 0;
   flow.initialise(st);
   if (rep.resumed && F.sst) F.sst->refresh_boundaries(st);
 
@@ -283,6 +308,8 @@ CaptiveRunReport run_one(const Context& ctx, const CaptiveRun& run) {
       Fb += pf.total_N();
       Mb += pf.total_moment_Nm();
     }
+    if (planes)
+      for (const auto& l : planes->loads()) Fb += l.force, Mb += l.moment;
     return std::pair{Fb, Mb};
   };
   auto say = [&](const std::string& s) {
@@ -312,6 +339,7 @@ CaptiveRunReport run_one(const Context& ctx, const CaptiveRun& run) {
       rep.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       return rep;
     }
+    update_planes(pmm ? st.time + dt : 0.0);
     last_res = pmm ? flow.pimple_step(st) : flow.simple_iteration(st);
     ++done_here;
     for (int cc = 0; cc < mesh.n_cells; ++cc) {
@@ -337,6 +365,12 @@ CaptiveRunReport run_one(const Context& ctx, const CaptiveRun& run) {
     for (const auto& [n, v] : last_res.turbulence) rmax = std::max(rmax, v);
     row.residual = rmax;
     history.push_back(row);
+    if (planes)
+      for (const auto& l : planes->loads()) {
+        for (int i = 0; i < 3; ++i) plane_history.push_back(l.force[i]);
+        for (int i = 0; i < 3; ++i) plane_history.push_back(l.moment[i]);
+        plane_history.push_back(l.mean_alpha);
+      }
     if (c.checkpoint_interval > 0 && it % c.checkpoint_interval == 0) write_checkpoint(ckp, key, rs);
     if (!o.quiet && c.progress_interval > 0 && it % c.progress_interval == 0) {
       std::snprintf(buf, sizeof buf, "  %s: %s %d/%d  residual %.2e  X %.4g Y %.4g Z %.4g N  K %.4g M %.4g N %.4g N m",
@@ -372,12 +406,22 @@ CaptiveRunReport run_one(const Context& ctx, const CaptiveRun& run) {
   // history file (complete, also after a restart)
   {
     std::ofstream h(work / "history.csv");
-    h << (pmm ? "t_s" : "iteration") << ",X_N,Y_N,Z_N,K_Nm,M_Nm,N_Nm,max_residual\n";
+    h << (pmm ? "t_s" : "iteration") << ",X_N,Y_N,Z_N,K_Nm,M_Nm,N_Nm,max_residual";
+    for (const auto& cp : cplanes)
+      for (const char* col : {"_X_N", "_Y_N", "_Z_N", "_K_Nm", "_M_Nm", "_N_Nm", "_alpha_deg"}) h << ',' << cp.plane.name << col;
+    h << '\n';
     h.precision(12);
-    for (const auto& r : history) {
+    const std::size_t np = cplanes.size();
+    for (std::size_t i = 0; i < history.size(); ++i) {
+      const auto& r = history[i];
       h << r.t;
       for (double v : r.tau) h << ',' << v;
-      h << ',' << r.residual << '\n';
+      h << ',' << r.residual;
+      for (std::size_t k = 0; k < np * kPlaneColumns; ++k) {
+        const double v = plane_history[i * np * kPlaneColumns + k];
+        h << ',' << (k % kPlaneColumns == kPlaneColumns - 1 ? v * 180.0 / kPi : v);
+      }
+      h << '\n';
     }
   }
   if (!pmm && converged_by.empty()) {
@@ -439,6 +483,17 @@ CaptiveRunReport run_one(const Context& ctx, const CaptiveRun& run) {
     producer["solution"] = "steady SIMPLE in the moving frame, " + std::to_string(rep.iterations) +
                            " iterations, converged: " + converged_by + "; every sample holds the converged wrench";
     producer["final_max_residual"] = history.back().residual;
+  }
+  if (planes) {
+    // body axes, about the reference point; the last iteration or step
+    producer["planes_note"] = "actuator-surface loads on the vehicle, body axes, about the reference point, included in the wrench";
+    for (const auto& l : planes->loads()) {
+      const std::size_t k = &l - planes->loads().data();
+      producer["planes"].push_back({{"name", cplanes[k].plane.name},
+                                    {"force_N", {l.force.x(), l.force.y(), l.force.z()}},
+                                    {"moment_Nm", {l.moment.x(), l.moment.y(), l.moment.z()}},
+                                    {"mean_alpha_deg", l.mean_alpha * 180.0 / kPi}});
+    }
   }
   r.producer = producer;
   rep.record = identification::write_record(o.output_dir, r);
@@ -517,6 +572,37 @@ CaptiveCfdSettings read_captive_cfd_settings(const std::string& file) {
   const fs::path base = fs::path(file).parent_path();
   const std::string case_path = fs::path(case_rel).is_absolute() ? case_rel : (base / case_rel).lexically_normal().string();
   s.pmm = read_pmm(r.object("pmm"));
+  std::vector<JsonObjectReader> plane_readers;
+  if (r.has("planes")) plane_readers = r.object_array("planes");
+  for (auto& pr : plane_readers) {
+    CaptivePlane cp;
+    LiftingPlane& p = cp.plane;
+    p.name = pr.string("name");
+    p.root = pr.quantity3("root", Dimension::length);
+    const auto ax = pr.number_array("spanwise_direction");
+    if (ax.size() == 3 && Vec3(ax[0], ax[1], ax[2]).norm() > 0) p.span_axis = Vec3(ax[0], ax[1], ax[2]).normalized();
+    else pr.error("spanwise_direction", "3 components of a non-zero vector", std::to_string(ax.size()) + " components");
+    p.span = pr.quantity("span", Dimension::length);
+    p.root_chord = pr.quantity("root_chord", Dimension::length);
+    p.tip_chord = pr.quantity("tip_chord", Dimension::length);
+    p.hinge_fraction = pr.number("hinge_fraction");
+    p.thickness = pr.quantity("thickness", Dimension::length);
+    p.aspect_ratio_factor = pr.number("aspect_ratio_factor");
+    p.cd0 = pr.number("cd0");
+    p.oswald = pr.number("oswald");
+    p.alpha_stall = pr.quantity("alpha_stall", Dimension::angle);
+    p.alpha_width = pr.quantity("alpha_width", Dimension::angle);
+    p.strips = pr.integer("strips");
+    auto mx = pr.object("mixing");
+    cp.rudder = mx.optional_number("rudder").value_or(0.0);
+    cp.sternplane = mx.optional_number("sternplane").value_or(0.0);
+    cp.sailplane = mx.optional_number("sailplane").value_or(0.0);
+    mx.finish();
+    std::string e;
+    if (pr.valid() && !p.IsValid(&e)) pr.error("name", "a valid lifting plane", e);
+    pr.finish();
+    s.planes.push_back(cp);
+  }
   r.finish();
   d.throw_if_any();
   s.flow_case = read_cfd_case(case_path);
@@ -560,7 +646,17 @@ CaptiveCampaignSummary run_captive_programme(const CaptiveProgramme& prog, const
   if (any_pmm && settings.pmm.steps_per_period < 8)
     throw InputError(settings.file, "/pmm/steps_per_period", "at least 8 time steps per period", std::to_string(settings.pmm.steps_per_period));
 
-  Mesh mesh = load_case_mesh(c);
+  Mesh mesh;
+  std::string mesh_input = c.mesh_path;
+  if (!o.mesh_spec.empty()) {
+    RevolutionMeshSpec spec = read_revolution_mesh_spec(o.mesh_spec);
+    if (spec.topology == "wedge") spec.topology = "full", spec.cells_theta = o.cells_theta;
+    mesh = make_revolution_mesh(at_level(spec, mesh_level_from_string(o.mesh_level, o.mesh_spec)));
+    validate_mesh(mesh, o.mesh_spec);
+    mesh_input = o.mesh_spec;
+  } else {
+    mesh = load_case_mesh(c);
+  }
   check_case_against_mesh(c, mesh);
   if (wedge_scale(mesh) != 1.0)
     throw InputError(c.mesh_path, "/topology", "a full 3-D mesh for captive runs", "a wedge (axisymmetric) mesh");
@@ -571,7 +667,7 @@ CaptiveCampaignSummary run_captive_programme(const CaptiveProgramme& prog, const
   ctx.options = &o;
   ctx.mesh = &mesh;
   ctx.fm = &fm;
-  ctx.mesh_hash = StageRunner::path_hash(c.mesh_path);
+  ctx.mesh_hash = json_hash({StageRunner::path_hash(mesh_input), o.mesh_level, o.cells_theta, o.mesh_spec.empty()});
   ctx.R_BM = R_BM;
   ctx.x_ref_M = c.reference_point;
   for (const auto& n : c.force_patches) ctx.force_patches.push_back(mesh.find_patch(n));

@@ -48,6 +48,19 @@
 //    "pmm": {"ddt": "bdf2", "steps_per_period": 96, "outer_correctors": 3,
 //            "pressure_correctors": 2, "relaxation_U": 0.9, "relaxation_p": 0.5,
 //            "relaxation_turbulence": 0.9}}   (relaxation of the non-final outer iterations)
+//   optional "planes": control planes as actuator surfaces (cfd/actuator_surface.hpp), each
+//    {"name", "root_m": [x, y, z] (hinge root, body axes from the reference point),
+//     "spanwise_direction": [..], "span_m", "root_chord_m", "tip_chord_m", "hinge_fraction",
+//     "thickness_m", "aspect_ratio_factor", "cd0", "oswald", "alpha_stall_deg",
+//     "alpha_width_deg", "strips", "mixing": {"rudder": a, "sternplane": b, "sailplane": c}}
+//    with the plane's deflection a delta_r + b delta_s + c delta_b from the run's effective
+//    angles (an X stern: physics.md 4; a cruciform stern: one coefficient +-1). The planes'
+//    loads are updated from the flow before every iteration or step (explicit, lagged by
+//    one iteration or step), their force and moment about the reference point are added to
+//    the record's wrench, and each plane's force is reported (history.csv columns
+//    <plane>_X_N ..., sidecar producer.planes).
+// No propeller runs in these records (rpm 0): the programmes have no rpm channel yet; the
+// actuator disk (cfd/actuator_disk.hpp) is not attached by the runner.
 // The case's force reference point must be the programme's (for mesh_axes x_aft, a mesh
 // with the nose at x = 0: x = aft of nose, y = offset y, z = -offset z); its density must
 // be the programme's water density; the mesh must be a full 3-D mesh (no wedge).
@@ -55,6 +68,7 @@
 #include <string>
 #include <vector>
 
+#include "cfd/actuator_surface.hpp"
 #include "cfd/cfd_case.hpp"
 #include "cfd/moving_frame.hpp"
 #include "identification/captive_programme.hpp"
@@ -69,10 +83,17 @@ struct CaptivePmmNumerics {
   double alpha_U = 0, alpha_p = 0, alpha_turbulence = 0;  ///< non-final outer iterations
 };
 
+/// A control plane and its share of the effective angles.
+struct CaptivePlane {
+  LiftingPlane plane;                       ///< body axes about the reference point
+  double rudder = 0, sternplane = 0, sailplane = 0;  ///< deflection = rudder delta_r + ...
+};
+
 struct CaptiveCfdSettings {
   std::string file;        ///< the settings file ("" when built in memory)
   CfdCase flow_case;       ///< mesh and numerics
   CaptivePmmNumerics pmm;
+  std::vector<CaptivePlane> planes;  ///< actuator-surface control planes
   nlohmann::json resolved; ///< the settings as read, with the case resolved
 };
 
@@ -86,6 +107,11 @@ struct CaptiveRunOptions {
   std::vector<std::string> only;     ///< run names to run (empty: every run)
   bool quiet = false;                ///< no progress lines
   int stop_after = -1;               ///< stop each run after this many iterations/steps, checkpointed (interruption tests)
+  /// Mesh override (the engine-neutral CLI options): a body-of-revolution mesh spec
+  /// ("cfd_mesh") at `mesh_level`, made a full revolution of `cells_theta` sectors (at the
+  /// medium level) if it is a wedge; "" = the case's mesh.
+  std::string mesh_spec, mesh_level = "medium";
+  int cells_theta = 24;
   bool IsValid(std::string* error) const;
 };
 

@@ -200,3 +200,42 @@ TEST(CaptiveRunner, PmmSwayForceAmplitudeConvergesWithTheTimeStep) {
   // the last cycles repeat
   EXPECT_LT(repeat.back(), 0.01);
 }
+
+TEST(CaptiveRunner, ActuatorSurfaceRudderForcesAreReportedAndTurnTheVehicleToStarboard) {
+  // one top rudder near the spheroid's tail (span up, -z body), rudder sweep +-10 deg at
+  // zero drift: the plane force enters the wrench and is reported per plane; a positive
+  // rudder pushes the stern to port (plane Y < 0) and yaws the bow to starboard (N > 0);
+  // Y and N odd in the deflection
+  const fs::path dir = scratch("planes");
+  auto settings = spheroid_settings(dir, 16);
+  auto j = nlohmann::json::parse(std::ifstream(dir / "captive.json"));
+  j["planes"] = nlohmann::json::array({{{"name", "rudder"}, {"root_m", {-0.55, 0.0, -0.07}}, {"spanwise_direction", {0.0, 0.0, -1.0}},
+                                        {"span_m", 0.2}, {"root_chord_m", 0.2}, {"tip_chord_m", 0.15}, {"hinge_fraction", 0.25},
+                                        {"thickness_m", 0.2}, {"aspect_ratio_factor", 2.0}, {"cd0", 0.01}, {"oswald", 0.9},
+                                        {"alpha_stall_deg", 20.0}, {"alpha_width_deg", 2.0}, {"strips", 2},
+                                        {"mixing", {{"rudder", 1.0}}}}});
+  write(dir / "captive.json", j);
+  settings = read_captive_cfd_settings((dir / "captive.json").string());
+  ASSERT_EQ(settings.planes.size(), 1u);
+  const auto prog = programme(dir, nlohmann::json::array(
+      {{{"type", "plane_sweep"}, {"name", "rudder"}, {"speed_mps", kU}, {"rudder_deg", {-10, 10}}, {"duration_s", 1.0}, {"settle_s", 0.5}}}));
+  CaptiveRunOptions o;
+  o.quiet = true;
+  o.output_dir = (dir / "out").string();
+  const auto sum = run_captive_programme(prog, settings, o);
+  ASSERT_EQ(sum.count(CaptiveRunStatus::done), 2) << sum.runs[0].message;
+  const auto neg = identification::read_record(sum.runs[0].record), pos = identification::read_record(sum.runs[1].record);
+  const auto& pl = pos.producer.at("planes").at(0);
+  const double plane_Y = pl.at("force_N").at(1).get<double>(), plane_N = pl.at("moment_Nm").at(2).get<double>();
+  std::printf("rudder +10 deg: plane Y %.4e N, N %.4e N m, mean alpha %.2f deg; total Y %.4e N, N %.4e N m\n", plane_Y, plane_N,
+              pl.at("mean_alpha_deg").get<double>(), last(pos).tau[1], last(pos).tau[5]);
+  std::printf("rudder -10 deg: total Y %.4e N, N %.4e N m\n", last(neg).tau[1], last(neg).tau[5]);
+  EXPECT_LT(plane_Y, 0.0);
+  EXPECT_GT(plane_N, 0.0);
+  EXPECT_GT(last(pos).tau[5], 0.0);
+  EXPECT_NEAR(last(pos).tau[1], -last(neg).tau[1], 1e-6 * std::abs(last(pos).tau[0]));
+  EXPECT_NEAR(last(pos).tau[5], -last(neg).tau[5], 1e-6 * std::abs(last(pos).tau[5]));
+  // the plane's force is a sizeable part of the side force
+  EXPECT_GT(std::abs(plane_Y), 0.2 * std::abs(last(pos).tau[1]));
+  EXPECT_TRUE(fs::exists(dir / "out" / "runs" / pos.name / "history.csv"));
+}
