@@ -2,7 +2,8 @@
 // divergence-free on warped cells; an empty domain in uniform, rotating and PMM motion
 // stays at rest; a static drift solved as a moving body gives the forces of the same drift
 // solved as an inclined inflow; Taylor-Couette flow solved in a rotating frame (two frame
-// rates) matches the exact velocity, pressure rise and torque, and the fixed-frame solution.
+// rates) matches the exact velocity, pressure rise and torque, and the fixed-frame solution;
+// PMM sway as a moving body equals the relative-velocity form with the frame acceleration.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -345,4 +346,102 @@ TEST(MovingFrame, TaylorCouetteInRotatingFramesMatchesTheExactSolution) {
   EXPECT_NEAR(co.torque_inner, -co.torque_exact, 0.06 * co.torque_exact);
   EXPECT_NEAR(co2.torque_inner, -co2.torque_exact, 0.035 * co2.torque_exact);
   EXPECT_NEAR(co.torque, fixed.torque, 0.01 * fixed.torque);
+}
+
+namespace {
+
+/// The fictitious force -dv/dt of a translating frame, in the discrete form of the time
+/// scheme (BDF2, Euler on the first step), for the relative-velocity formulation.
+class TranslationFictitiousForce final : public MomentumSource {
+ public:
+  TranslationFictitiousForce(std::function<Vec3(double)> v, double dt) : v_(std::move(v)), dt_(dt) {}
+  void add(const Mesh& m, const FlowState& s, std::vector<Vec3>& su, std::vector<double>&) const override {
+    const double t = s.time;
+    const Vec3 a = s.U_old_old.empty() ? Vec3((v_(t) - v_(t - dt_)) / dt_)
+                                       : Vec3((1.5 * v_(t) - 2.0 * v_(t - dt_) + 0.5 * v_(t - 2 * dt_)) / dt_);
+    for (int c = 0; c < m.n_cells; ++c) su[c] -= a;
+  }
+
+ private:
+  std::function<Vec3(double)> v_;
+  double dt_;
+};
+
+}  // namespace
+
+TEST(MovingFrame, PmmSwayAsMovingBodyEqualsUnsteadyInflowWithTheFrameAcceleration) {
+  // pure sway at forward speed: the absolute-velocity form in the moving frame against the
+  // relative-velocity form past a fixed body (inflow -v(t), body force -dv/dt in the time
+  // scheme's discrete form); with converged outer iterations the two are the same discrete
+  // problem, so the hull forces agree to solver tolerance at every step
+  RevolutionMeshSpec s;
+  s.hull = "spheroid6";
+  s.topology = "full";
+  s.upstream = 1.5;
+  s.downstream = 3.0;
+  s.radius = 1.5;
+  s.cells_upstream = 6;
+  s.cells_body = 14;
+  s.cells_downstream = 8;
+  s.cells_normal = 8;
+  s.cells_theta = 8;
+  s.nose_spacing = 0.05;
+  s.tail_spacing = 0.05;
+  s.first_cell_height = 0.02;
+  const Mesh m = make_revolution_mesh(s);
+  FvMesh fm(m);
+  const double U = 1.0, nu = 1.5 / 300, om = 2 * pi * 0.5, v0 = 0.2, dt = 0.1;
+  auto v = [=](double t) { return Vec3(-U, -v0 * std::cos(om * t), 0.0); };  // mesh axes, x aft
+  auto setup = [&](bool moving, FlowState& st, int& hull) {
+    st.U = VectorField("U", m, moving ? Vec3::Zero() : Vec3(-v(0)));
+    st.p = ScalarField("p", m, 0.0);
+    for (std::size_t p = 0; p < m.patches.size(); ++p) {
+      const auto& n = m.patches[p].name;
+      if (n == "hull") hull = static_cast<int>(p);
+      st.U.patch_bc[p] = n == "hull" || n == "inlet" ? BcKind::fixed_value : BcKind::inlet_outlet;
+      st.p.patch_bc[p] = n == "hull" || n == "inlet" ? BcKind::zero_gradient : BcKind::fixed_value;
+      for (int f = m.patches[p].start; f < m.patches[p].start + m.patches[p].size; ++f)
+        st.U.fixed[f - m.n_internal_faces()] = n == "hull" ? Vec3::Zero() : st.U.c[0];
+    }
+  };
+  auto set_inflow = [&](FlowState& st, int hull, const Vec3& Uin) {
+    const int ni = m.n_internal_faces();
+    for (int f = ni; f < m.n_faces(); ++f)
+      if (fm.face_patch()[f - ni] != hull) st.U.fixed[f - ni] = Uin;
+  };
+  FlowSettings fs = settings(DdtScheme::bdf2, dt);
+  // momentum relaxation (also the diagonal-dominance part applied with alpha = 1, as
+  // OpenFOAM's fvMatrix::relax) pulls towards the previous iterate, whose absolute velocity
+  // carries the previous frame velocity: the two forms differ until the outer iterations
+  // converge, so iterate them out: max |dF| 0.99, 2.8e-2, 1.2e-3, 8.7e-6 N with 2, 4, 8, 16
+  // outer correctors (peak |F| 264 N)
+  fs.alpha_U = 1.0;
+  fs.outer_correctors = 16;
+  FlowState a, b;
+  int hull = -1;
+  setup(true, a, hull);
+  setup(false, b, hull);
+  set_inflow(b, hull, -v(0));
+  LaminarModel lam(m, nu);
+  FunctionFrameMotion frame([&](double t) { return FrameState{v(t), Vec3::Zero(), Vec3::Zero()}; });
+  IncompressibleFlow fa(fm, fs, lam), fb(fm, fs, lam);
+  fa.set_frame(&frame, {hull});
+  TranslationFictitiousForce fict(v, dt);
+  fb.add_source(&fict);
+  fa.initialise(a);
+  fb.initialise(b);
+  ForceReference ref;
+  double worst = 0, scale = 0;
+  for (int n = 1; n <= 12; ++n) {
+    fa.pimple_step(a);
+    set_inflow(b, hull, -v(b.time + dt));  // the inflow at the new time level
+    fb.pimple_step(b);
+    const Vec3 Fa = patch_forces(fm, a, lam.nu_eff_faces(), hull, ref).total_N();
+    const Vec3 Fb = patch_forces(fm, b, lam.nu_eff_faces(), hull, ref).total_N();
+    worst = std::max(worst, (Fa - Fb).norm());
+    scale = std::max(scale, Fb.norm());
+    if (n % 4 == 0) std::printf("t = %.2f s: moving body F = (%.6f, %.6f) N, unsteady inflow F = (%.6f, %.6f) N\n", a.time, Fa.x(), Fa.y(), Fb.x(), Fb.y());
+  }
+  std::printf("PMM sway, moving body vs unsteady inflow + frame acceleration: max |dF| %.2e N of %.2e N\n", worst, scale);
+  EXPECT_LT(worst, 1e-7 * scale);
 }
