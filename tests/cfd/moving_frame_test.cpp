@@ -3,7 +3,8 @@
 // stays at rest; a static drift solved as a moving body gives the forces of the same drift
 // solved as an inclined inflow; Taylor-Couette flow solved in a rotating frame (two frame
 // rates) matches the exact velocity, pressure rise and torque, and the fixed-frame solution;
-// PMM sway as a moving body equals the relative-velocity form with the frame acceleration.
+// PMM sway as a moving body equals the relative-velocity form with the frame acceleration;
+// a spheroid swaying in still water has the potential-flow added mass.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -444,4 +445,76 @@ TEST(MovingFrame, PmmSwayAsMovingBodyEqualsUnsteadyInflowWithTheFrameAcceleratio
   }
   std::printf("PMM sway, moving body vs unsteady inflow + frame acceleration: max |dF| %.2e N of %.2e N\n", worst, scale);
   EXPECT_LT(worst, 1e-7 * scale);
+}
+
+TEST(MovingFrame, SpheroidOscillatingInStillWaterHasThePotentialFlowAddedMass) {
+  // a 6:1 spheroid swaying in water at rest (no forward speed), amplitude 5 mm at 1 Hz
+  // (Keulegan-Carpenter number 2 pi a / D = 0.13, Stokes layer 1.8 mm): the force in phase
+  // with the acceleration is the added mass, k2 rho V with Lamb's (1932, art. 373) k2 of
+  // the prolate spheroid; checked on a coarse mesh (16 sectors, faceted section)
+  RevolutionMeshSpec s;
+  s.hull = "spheroid6";
+  s.topology = "full";
+  s.upstream = 1.5;
+  s.downstream = 1.5;
+  s.radius = 1.5;
+  s.cells_upstream = 6;
+  s.cells_body = 16;
+  s.cells_downstream = 6;
+  s.cells_normal = 12;
+  s.cells_theta = 16;
+  s.nose_spacing = 0.03;
+  s.tail_spacing = 0.03;
+  s.first_cell_height = 0.01;
+  const Mesh m = make_revolution_mesh(s);
+  FvMesh fm(m);
+  const double f = 1.0, om = 2 * pi * f, a = 0.005, v0 = a * om, nu = 1e-5, rho = 1000;
+  FlowState st;
+  st.U = VectorField("U", m, Vec3::Zero());
+  st.p = ScalarField("p", m, 0.0);
+  int hull = -1;
+  for (std::size_t p = 0; p < m.patches.size(); ++p) {
+    const bool wall = m.patches[p].name == "hull";
+    if (wall) hull = static_cast<int>(p);
+    st.U.patch_bc[p] = wall ? BcKind::fixed_value : BcKind::inlet_outlet;
+    st.p.patch_bc[p] = wall ? BcKind::zero_gradient : BcKind::fixed_value;
+  }
+  const int steps = 24, periods = 2;
+  FlowSettings fs = settings(DdtScheme::bdf2, 1.0 / (f * steps));
+  fs.outer_correctors = 3;
+  LaminarModel lam(m, nu);
+  IncompressibleFlow flow(fm, fs, lam);
+  FunctionFrameMotion frame([&](double t) { return FrameState{Vec3(0, v0 * std::cos(om * t), 0), Vec3::Zero(), Vec3::Zero()}; });
+  flow.set_frame(&frame, {hull});
+  flow.initialise(st);
+  ForceReference ref;
+  ref.rho = rho;
+  double Fc = 0, Fs = 0;
+  for (int n = 1; n <= steps * periods; ++n) {
+    flow.pimple_step(st);
+    if (n > steps * (periods - 1)) {
+      const double Fy = patch_forces(fm, st, lam.nu_eff_faces(), hull, ref, nullptr).total_N().y();
+      Fc += 2.0 / steps * Fy * std::cos(om * st.time);
+      Fs += 2.0 / steps * Fy * std::sin(om * st.time);
+    }
+  }
+  // F = -m_a dv/dt = m_a v0 omega sin(omega t)
+  const double ma = Fs / (v0 * om);
+  const double A = 0.75, B = 0.125, e = std::sqrt(1 - B * B / (A * A));
+  const double lg = std::log((1 + e) / (1 - e));
+  const double beta0 = 1 / (e * e) - (1 - e * e) / (2 * e * e * e) * lg;
+  const double k2 = beta0 / (2 - beta0);
+  const double V = 4.0 / 3.0 * pi * A * B * B;
+  double Vmesh = 0;  // the fluid volume deficit of the faceted hull
+  {
+    // divergence theorem over the hull patch (S_f points into the body): V = 1/3 sum x_f . S_f
+    const Patch& hp = m.patches[hull];
+    for (int fc = hp.start; fc < hp.start + hp.size; ++fc) Vmesh += m.Cf[fc].dot(m.Sf[fc]) / 3.0;
+    Vmesh = std::abs(Vmesh);
+  }
+  std::printf("spheroid sway in still water, %d cells: added mass %.3f kg (k2 = %.4f: %.3f kg on the exact volume %.5f m^3, "
+              "%.3f kg on the faceted volume %.5f m^3); damping part |Fc| / |Fs| = %.3f\n",
+              m.n_cells, ma, k2, k2 * rho * V, V, k2 * rho * Vmesh, Vmesh, std::abs(Fc / Fs));
+  EXPECT_NEAR(ma, k2 * rho * Vmesh, 0.05 * k2 * rho * Vmesh);  // measured: -1.1 % (-4.5 % on the exact volume)
+  EXPECT_LT(std::abs(Fc), 0.2 * std::abs(Fs));
 }
