@@ -2,7 +2,9 @@
 // divergence-free on warped cells; an empty domain in uniform, rotating and PMM motion
 // stays at rest; a static drift solved as a moving body gives the forces of the same drift
 // solved as an inclined inflow; Taylor-Couette flow solved in a rotating frame (two frame
-// rates) matches the exact velocity, pressure rise and torque, and the fixed-frame solution.
+// rates) matches the exact velocity, pressure rise and torque, and the fixed-frame solution;
+// PMM sway as a moving body equals the relative-velocity form with the frame acceleration;
+// a spheroid swaying in still water has the potential-flow added mass.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -345,4 +347,174 @@ TEST(MovingFrame, TaylorCouetteInRotatingFramesMatchesTheExactSolution) {
   EXPECT_NEAR(co.torque_inner, -co.torque_exact, 0.06 * co.torque_exact);
   EXPECT_NEAR(co2.torque_inner, -co2.torque_exact, 0.035 * co2.torque_exact);
   EXPECT_NEAR(co.torque, fixed.torque, 0.01 * fixed.torque);
+}
+
+namespace {
+
+/// The fictitious force -dv/dt of a translating frame, in the discrete form of the time
+/// scheme (BDF2, Euler on the first step), for the relative-velocity formulation.
+class TranslationFictitiousForce final : public MomentumSource {
+ public:
+  TranslationFictitiousForce(std::function<Vec3(double)> v, double dt) : v_(std::move(v)), dt_(dt) {}
+  void add(const Mesh& m, const FlowState& s, std::vector<Vec3>& su, std::vector<double>&) const override {
+    const double t = s.time;
+    const Vec3 a = s.U_old_old.empty() ? Vec3((v_(t) - v_(t - dt_)) / dt_)
+                                       : Vec3((1.5 * v_(t) - 2.0 * v_(t - dt_) + 0.5 * v_(t - 2 * dt_)) / dt_);
+    for (int c = 0; c < m.n_cells; ++c) su[c] -= a;
+  }
+
+ private:
+  std::function<Vec3(double)> v_;
+  double dt_;
+};
+
+}  // namespace
+
+TEST(MovingFrame, PmmSwayAsMovingBodyEqualsUnsteadyInflowWithTheFrameAcceleration) {
+  // pure sway at forward speed: the absolute-velocity form in the moving frame against the
+  // relative-velocity form past a fixed body (inflow -v(t), body force -dv/dt in the time
+  // scheme's discrete form); with converged outer iterations the two are the same discrete
+  // problem, so the hull forces agree to solver tolerance at every step
+  RevolutionMeshSpec s;
+  s.hull = "spheroid6";
+  s.topology = "full";
+  s.upstream = 1.5;
+  s.downstream = 3.0;
+  s.radius = 1.5;
+  s.cells_upstream = 6;
+  s.cells_body = 14;
+  s.cells_downstream = 8;
+  s.cells_normal = 8;
+  s.cells_theta = 8;
+  s.nose_spacing = 0.05;
+  s.tail_spacing = 0.05;
+  s.first_cell_height = 0.02;
+  const Mesh m = make_revolution_mesh(s);
+  FvMesh fm(m);
+  const double U = 1.0, nu = 1.5 / 300, om = 2 * pi * 0.5, v0 = 0.2, dt = 0.1;
+  auto v = [=](double t) { return Vec3(-U, -v0 * std::cos(om * t), 0.0); };  // mesh axes, x aft
+  auto setup = [&](bool moving, FlowState& st, int& hull) {
+    st.U = VectorField("U", m, moving ? Vec3::Zero() : Vec3(-v(0)));
+    st.p = ScalarField("p", m, 0.0);
+    for (std::size_t p = 0; p < m.patches.size(); ++p) {
+      const auto& n = m.patches[p].name;
+      if (n == "hull") hull = static_cast<int>(p);
+      st.U.patch_bc[p] = n == "hull" || n == "inlet" ? BcKind::fixed_value : BcKind::inlet_outlet;
+      st.p.patch_bc[p] = n == "hull" || n == "inlet" ? BcKind::zero_gradient : BcKind::fixed_value;
+      for (int f = m.patches[p].start; f < m.patches[p].start + m.patches[p].size; ++f)
+        st.U.fixed[f - m.n_internal_faces()] = n == "hull" ? Vec3::Zero() : st.U.c[0];
+    }
+  };
+  auto set_inflow = [&](FlowState& st, int hull, const Vec3& Uin) {
+    const int ni = m.n_internal_faces();
+    for (int f = ni; f < m.n_faces(); ++f)
+      if (fm.face_patch()[f - ni] != hull) st.U.fixed[f - ni] = Uin;
+  };
+  FlowSettings fs = settings(DdtScheme::bdf2, dt);
+  // momentum relaxation (also the diagonal-dominance part applied with alpha = 1, as
+  // OpenFOAM's fvMatrix::relax) pulls towards the previous iterate, whose absolute velocity
+  // carries the previous frame velocity: the two forms differ until the outer iterations
+  // converge, so iterate them out: max |dF| 0.99, 2.8e-2, 1.2e-3, 8.7e-6 N with 2, 4, 8, 16
+  // outer correctors (peak |F| 264 N)
+  fs.alpha_U = 1.0;
+  fs.outer_correctors = 16;
+  FlowState a, b;
+  int hull = -1;
+  setup(true, a, hull);
+  setup(false, b, hull);
+  set_inflow(b, hull, -v(0));
+  LaminarModel lam(m, nu);
+  FunctionFrameMotion frame([&](double t) { return FrameState{v(t), Vec3::Zero(), Vec3::Zero()}; });
+  IncompressibleFlow fa(fm, fs, lam), fb(fm, fs, lam);
+  fa.set_frame(&frame, {hull});
+  TranslationFictitiousForce fict(v, dt);
+  fb.add_source(&fict);
+  fa.initialise(a);
+  fb.initialise(b);
+  ForceReference ref;
+  double worst = 0, scale = 0;
+  for (int n = 1; n <= 12; ++n) {
+    fa.pimple_step(a);
+    set_inflow(b, hull, -v(b.time + dt));  // the inflow at the new time level
+    fb.pimple_step(b);
+    const Vec3 Fa = patch_forces(fm, a, lam.nu_eff_faces(), hull, ref).total_N();
+    const Vec3 Fb = patch_forces(fm, b, lam.nu_eff_faces(), hull, ref).total_N();
+    worst = std::max(worst, (Fa - Fb).norm());
+    scale = std::max(scale, Fb.norm());
+    if (n % 4 == 0) std::printf("t = %.2f s: moving body F = (%.6f, %.6f) N, unsteady inflow F = (%.6f, %.6f) N\n", a.time, Fa.x(), Fa.y(), Fb.x(), Fb.y());
+  }
+  std::printf("PMM sway, moving body vs unsteady inflow + frame acceleration: max |dF| %.2e N of %.2e N\n", worst, scale);
+  EXPECT_LT(worst, 1e-7 * scale);
+}
+
+TEST(MovingFrame, SpheroidOscillatingInStillWaterHasThePotentialFlowAddedMass) {
+  // a 6:1 spheroid swaying in water at rest (no forward speed), amplitude 5 mm at 1 Hz
+  // (Keulegan-Carpenter number 2 pi a / D = 0.13, Stokes layer 1.8 mm): the force in phase
+  // with the acceleration is the added mass, k2 rho V with Lamb's (1932, art. 373) k2 of
+  // the prolate spheroid; checked on a coarse mesh (16 sectors, faceted section)
+  RevolutionMeshSpec s;
+  s.hull = "spheroid6";
+  s.topology = "full";
+  s.upstream = 1.5;
+  s.downstream = 1.5;
+  s.radius = 1.5;
+  s.cells_upstream = 6;
+  s.cells_body = 16;
+  s.cells_downstream = 6;
+  s.cells_normal = 12;
+  s.cells_theta = 16;
+  s.nose_spacing = 0.03;
+  s.tail_spacing = 0.03;
+  s.first_cell_height = 0.01;
+  const Mesh m = make_revolution_mesh(s);
+  FvMesh fm(m);
+  const double f = 1.0, om = 2 * pi * f, a = 0.005, v0 = a * om, nu = 1e-5, rho = 1000;
+  FlowState st;
+  st.U = VectorField("U", m, Vec3::Zero());
+  st.p = ScalarField("p", m, 0.0);
+  int hull = -1;
+  for (std::size_t p = 0; p < m.patches.size(); ++p) {
+    const bool wall = m.patches[p].name == "hull";
+    if (wall) hull = static_cast<int>(p);
+    st.U.patch_bc[p] = wall ? BcKind::fixed_value : BcKind::inlet_outlet;
+    st.p.patch_bc[p] = wall ? BcKind::zero_gradient : BcKind::fixed_value;
+  }
+  const int steps = 24, periods = 2;
+  FlowSettings fs = settings(DdtScheme::bdf2, 1.0 / (f * steps));
+  fs.outer_correctors = 3;
+  LaminarModel lam(m, nu);
+  IncompressibleFlow flow(fm, fs, lam);
+  FunctionFrameMotion frame([&](double t) { return FrameState{Vec3(0, v0 * std::cos(om * t), 0), Vec3::Zero(), Vec3::Zero()}; });
+  flow.set_frame(&frame, {hull});
+  flow.initialise(st);
+  ForceReference ref;
+  ref.rho = rho;
+  double Fc = 0, Fs = 0;
+  for (int n = 1; n <= steps * periods; ++n) {
+    flow.pimple_step(st);
+    if (n > steps * (periods - 1)) {
+      const double Fy = patch_forces(fm, st, lam.nu_eff_faces(), hull, ref, nullptr).total_N().y();
+      Fc += 2.0 / steps * Fy * std::cos(om * st.time);
+      Fs += 2.0 / steps * Fy * std::sin(om * st.time);
+    }
+  }
+  // F = -m_a dv/dt = m_a v0 omega sin(omega t)
+  const double ma = Fs / (v0 * om);
+  const double A = 0.75, B = 0.125, e = std::sqrt(1 - B * B / (A * A));
+  const double lg = std::log((1 + e) / (1 - e));
+  const double beta0 = 1 / (e * e) - (1 - e * e) / (2 * e * e * e) * lg;
+  const double k2 = beta0 / (2 - beta0);
+  const double V = 4.0 / 3.0 * pi * A * B * B;
+  double Vmesh = 0;  // the fluid volume deficit of the faceted hull
+  {
+    // divergence theorem over the hull patch (S_f points into the body): V = 1/3 sum x_f . S_f
+    const Patch& hp = m.patches[hull];
+    for (int fc = hp.start; fc < hp.start + hp.size; ++fc) Vmesh += m.Cf[fc].dot(m.Sf[fc]) / 3.0;
+    Vmesh = std::abs(Vmesh);
+  }
+  std::printf("spheroid sway in still water, %d cells: added mass %.3f kg (k2 = %.4f: %.3f kg on the exact volume %.5f m^3, "
+              "%.3f kg on the faceted volume %.5f m^3); damping part |Fc| / |Fs| = %.3f\n",
+              m.n_cells, ma, k2, k2 * rho * V, V, k2 * rho * Vmesh, Vmesh, std::abs(Fc / Fs));
+  EXPECT_NEAR(ma, k2 * rho * Vmesh, 0.05 * k2 * rho * Vmesh);  // measured: -1.1 % (-4.5 % on the exact volume)
+  EXPECT_LT(std::abs(Fc), 0.2 * std::abs(Fs));
 }
