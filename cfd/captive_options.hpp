@@ -21,6 +21,7 @@ struct CaptiveCfdOptions {
   /// not axisymmetric and the mesh spec is a wedge: the run uses a full revolution.
   int cells_theta = 24;
   int np = 1;                 ///< ranks per run (1: serial)
+  std::string settings;       ///< engine-specific numerics file ("" = the engine's documented defaults)
   bool write_only = false;    ///< write the cases and run scripts, run nothing
   bool collect = false;       ///< read the results of cases run before, write the records
   std::string out;            ///< campaign directory: cases/<run>/, records, campaign.json

@@ -7,6 +7,7 @@
 
 #include "cfd/openfoam/captive_path.hpp"
 #include "freerun/content_hash.hpp"
+#include "freerun/json_input.hpp"
 #include "identification/captive_programme.hpp"
 #include "freerun/trajectory.hpp"
 #include "freerun/units.hpp"
@@ -80,6 +81,44 @@ nlohmann::json FoamNumerics::to_json() const {
           {"turbulence_intensity", turbulence_intensity},
           {"viscosity_ratio", viscosity_ratio},
           {"kinematic_viscosity_m2ps", kinematic_viscosity}};
+}
+
+FoamNumerics read_foam_numerics(const std::string& file) {
+  const nlohmann::json j = load_json_file(file);
+  Diagnostics d;
+  JsonObjectReader r(j, file, "", d);
+  FoamNumerics n;
+  const std::string tag = r.string("freerun");
+  r.require(tag == "openfoam_settings", "freerun", "the file type \"openfoam_settings\"", "\"" + tag + "\"");
+  auto integer = [&](const char* key, int& v, int min) {
+    if (const auto x = r.optional_integer(key)) {
+      v = *x;
+      r.require(v >= min, key, "an integer >= " + std::to_string(min), std::to_string(v));
+    }
+  };
+  auto positive = [&](const char* key, double& v) {
+    if (const auto x = r.optional_number(key)) {
+      v = *x;
+      r.require(v > 0, key, "a positive number", format_number(v));
+    }
+  };
+  integer("steady_iterations", n.steady_iterations, 1);
+  positive("residual_p", n.residual_p);
+  positive("residual_U", n.residual_U);
+  positive("residual_turbulence", n.residual_turbulence);
+  integer("force_window", n.force_window, 1);
+  positive("force_tolerance", n.force_tolerance);
+  integer("steps_per_sample", n.steps_per_sample, 1);
+  integer("outer_correctors", n.outer_correctors, 1);
+  integer("correctors", n.correctors, 1);
+  integer("nonorthogonal_correctors", n.nonorthogonal_correctors, 0);
+  positive("turbulence_intensity", n.turbulence_intensity);
+  positive("viscosity_ratio", n.viscosity_ratio);
+  positive("kinematic_viscosity_m2ps", n.kinematic_viscosity);
+  r.optional_string("note");
+  r.finish();
+  d.throw_if_any();
+  return n;
 }
 
 double FoamCase::end_time() const {

@@ -46,6 +46,10 @@ struct FoamNumerics {
   nlohmann::json to_json() const;
 };
 
+/// Read an "openfoam_settings" JSON file: any of the FoamNumerics members by name (SI;
+/// kinematic_viscosity_m2ps), unknown keys are errors. Throws InputError.
+FoamNumerics read_foam_numerics(const std::string& file);
+
 struct FoamCase {
   identification::CaptiveRun run;
   double density = 0;                 ///< kg/m^3 (rhoInf of the forces)

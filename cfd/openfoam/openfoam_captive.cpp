@@ -75,6 +75,19 @@ Vec3 interpolate(const std::vector<double>& t, const std::vector<Vec3>& v, doubl
   return (1 - w) * v[k - 1] + w * v[k];
 }
 
+std::string collect_command(std::string c) {
+  if (c.empty()) return "freerun cfd captive ... --collect";
+  const auto k = c.find(" --write-only");
+  if (k != std::string::npos) c.erase(k, 13);
+  return c + " --collect";
+}
+
+std::string exit_text(int code) {
+  if (code == 136) return "exit 136: floating-point exception (SIGFPE), the solution diverged";
+  if (code > 128) return "exit " + std::to_string(code) + ": killed by signal " + std::to_string(code - 128);
+  return "exit " + std::to_string(code);
+}
+
 std::string mesh_label(const RevolutionMeshSpec& s, const std::string& level) {
   return s.hull + "-" + level + "-" + (s.topology == "wedge" ? "wedge" : "full" + std::to_string(s.cells_theta));
 }
@@ -113,7 +126,7 @@ CaseOutcome collect_case(const std::string& case_dir, const CaptiveRecord& meta)
                 "); run run.sh again");
   const std::string fatal = fatal_message(dir);
   if (exit_code != 0)
-    return fail("OpenFOAM run failed (exit " + std::to_string(exit_code) + ")" + (fatal.empty() ? "" : ": " + fatal));
+    return fail("OpenFOAM run failed (" + exit_text(exit_code) + ")" + (fatal.empty() ? "" : ": " + fatal));
   if (!fatal.empty()) return fail("OpenFOAM reported an error: " + fatal);
 
   ForceHistory h;
@@ -270,7 +283,9 @@ CampaignSummary run_captive_campaign(const CaptiveCfdOptions& o, std::ostream& l
     d.throw_if_any();
   }
   FoamNumerics numerics = numerics_in;
-  {
+  if (!o.settings.empty()) numerics = read_foam_numerics(o.settings);
+  if (o.settings.empty() || !load_json_file(o.settings).contains("kinematic_viscosity_m2ps")) {
+    // the viscosity the mesh's first cell was sized with
     const auto j = load_json_file(mesh_file);
     if (j.contains("first_cell") && j["first_cell"].contains("kinematic_viscosity_m2ps"))
       numerics.kinematic_viscosity = j["first_cell"]["kinematic_viscosity_m2ps"].get<double>();
@@ -296,7 +311,7 @@ CampaignSummary run_captive_campaign(const CaptiveCfdOptions& o, std::ostream& l
     std::string all = "#!/usr/bin/env bash\n# Every case of the captive campaign '" + prog.name +
                       "', one after the other, written by freerun " + version() +
                       ".\n# Then collect the records with:\n#   " +
-                      (o.command.empty() ? std::string("freerun cfd captive ... --collect") : o.command + " --collect") +
+                      collect_command(o.command) +
                       "\nset -u\ncd \"$(dirname \"${BASH_SOURCE[0]}\")\"\nfailed=0\n";
     for (const auto& run : prog.runs) {
       RevolutionMeshSpec s = spec;

@@ -73,6 +73,9 @@ void add_cfd_captive_command(CLI::App& cfd_group) {
   cmd->add_option("--cells-theta", o.cells_theta,
                   "sectors round the axis (medium level) for tests that need a full-revolution mesh")
       ->capture_default_str();
+  cmd->add_option("--settings", o.settings,
+                  "engine numerics file (openfoam: \"freerun\": \"openfoam_settings\"); default: the engine's defaults")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--np", o.np, "ranks per run (decomposePar + mpirun -np N)")->capture_default_str();
   cmd->add_flag("--write-only", o.write_only,
                 "write the cases and one run script per test plus run-all.sh; run nothing");
@@ -82,7 +85,8 @@ void add_cfd_captive_command(CLI::App& cfd_group) {
   set_action(cmd, [] {
     cfd::CaptiveCfdOptions opts = o;
     opts.command = "freerun cfd captive " + o.programme + " --engine " + engine + " --vehicle " + o.vehicle +
-                   (o.mesh.empty() ? "" : " --mesh " + o.mesh) + " --level " + o.level +
+                   (o.mesh.empty() ? "" : " --mesh " + o.mesh) +
+                   (o.settings.empty() ? "" : " --settings " + o.settings) + " --level " + o.level +
                    " --np " + std::to_string(o.np) + (o.write_only ? " --write-only" : "") +
                    (o.collect ? " --collect" : "") + " -o " + o.out;
     cfd_captive_action(opts, engine);
