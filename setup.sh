@@ -16,15 +16,16 @@ mode="${1:-build}"
 build_dir="${BUILD_DIR:-build}"
 jobs="${JOBS:-$(nproc)}"
 
-# One list, used by CI and by users. OpenFOAM is optional (issue 8 backend); set
-# FREERUN_WITH_OPENFOAM=1 to install it as well.
+# One list, used by CI and by users. OpenFOAM v1912 (Debian package openfoam, with Open
+# MPI) is the issue-8 backend and its CI test; installed without its Recommends (the 57 MB
+# of tutorials). FREERUN_WITH_OPENFOAM=0 leaves it out (its tests then skip).
 packages=(
   g++ cmake make pkg-config
   libeigen3-dev libceres-dev libsundials-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev libhypre-dev
   chromium   # headless browser for the report test
 )
-if [[ "${FREERUN_WITH_OPENFOAM:-0}" == 1 ]]; then packages+=(openfoam); fi
+if [[ "${FREERUN_WITH_OPENFOAM:-1}" == 1 ]]; then packages+=(openfoam openmpi-bin); fi
 
 install_deps() {
   local missing=()

@@ -1,5 +1,6 @@
 #include "cfd/openfoam/foam_forces.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -87,6 +88,7 @@ ForceHistory read_force_history(const std::string& case_dir, const std::string& 
   std::vector<fs::path> starts;
   for (const auto& e : fs::directory_iterator(dir))
     if (e.is_directory()) starts.push_back(e.path());
+  std::sort(starts.begin(), starts.end());
   if (starts.size() != 1) {
     std::string list;
     for (const auto& s : starts) list += " " + s.filename().string();

@@ -1,0 +1,248 @@
+// The campaign without OpenFOAM: write-only cases, bad input, OpenFOAM missing, and the
+// collection of fabricated run outputs (not run, failed, diverged, stale, cut short,
+// unsettled, good): every failure named, no record made from it.
+#include "cfd/openfoam/openfoam_captive.hpp"
+
+#include <regex>
+#include <sstream>
+
+#include "cfd/openfoam/foam_environment.hpp"
+#include "test_support.hpp"
+
+namespace freerun::cfd::openfoam {
+namespace {
+
+using namespace testing;
+
+const char* tow = R"([{"type": "straight_tow", "name": "tow", "speed_mps": 1.0, "duration_s": 1.0}])";
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Fabricate the outputs of a steady run of `case_dir`: status with the case's id, logs,
+/// force.dat / moment.dat with body drag `drag` (mesh +x) for `iterations` rows.
+void fake_run(const fs::path& case_dir, int exit_code, int iterations, double drag, const std::string& log = "End\n",
+              bool converged = false, double wobble = 0) {
+  const auto cj = load_json_file((case_dir / "case.json").string());
+  write_file(case_dir / "freerun-started", "");
+  std::string f = dat_header("Force"), m = dat_header("Moment");
+  for (int i = 1; i <= iterations; ++i) {
+    std::ostringstream r;
+    r.precision(12);
+    const double d = drag * (1 + wobble * ((i % 2) ? 1 : -1));
+    r << i << "\t(" << d << " 0.1 0.2)\t(" << 0.3 * d << " 0.1 0.2)\t(" << 0.7 * d << " 0 0)\n";
+    f += r.str();
+    m += std::to_string(i) + "\t(0.01 0.02 0.03)\t(0.01 0.02 0.03)\t(0 0 0)\n";
+  }
+  write_file(case_dir / "postProcessing" / "forces" / "0" / "force.dat", f);
+  write_file(case_dir / "postProcessing" / "forces" / "0" / "moment.dat", m);
+  write_file(case_dir / "log.simpleFoam",
+             log + (converged ? "SIMPLE solution converged in " + std::to_string(iterations) + " iterations\n" : ""));
+  write_file(case_dir / "freerun-status",
+             "case_id=" + cj["case_id"].get<std::string>() + " exit=" + std::to_string(exit_code) + "\n");
+}
+
+struct Written {
+  fs::path dir, out, case_dir;
+  std::string programme;
+  CaptiveCfdOptions o;
+};
+
+Written write_tow() {
+  Written w;
+  w.dir = scratch();
+  w.out = w.dir / "campaign";
+  w.programme = programme(w.dir, tow);
+  w.o = options(w.programme, w.out);
+  w.o.write_only = true;
+  std::ostringstream log;
+  run_captive_campaign(w.o, log);
+  w.case_dir = w.out / "cases" / "tow";
+  w.o.write_only = false;
+  w.o.collect = true;
+  return w;
+}
+
+CampaignSummary collect(const Written& w) {
+  std::ostringstream log;
+  return run_captive_campaign(w.o, log);
+}
+
+TEST(OpenFoamCampaign, WriteOnlyWritesCompleteCasesWithLiteralNumbersAndNeedsNoOpenFoam) {
+  ScopedEnv no_foam("WM_PROJECT_DIR", "/nonexistent-openfoam");
+  const fs::path dir = scratch();
+  auto o = options(programme(dir, R"([
+      {"type": "straight_tow", "name": "tow", "speed_mps": 1.0, "duration_s": 1.0},
+      {"type": "static_drift", "name": "drift", "speed_mps": 1.0, "drift_deg": 6, "duration_s": 1.0},
+      {"type": "pmm_pure_yaw", "name": "yaw", "speed_mps": 1.0, "amplitude_deg": 5, "frequency_Hz": 1.0, "cycles": 1}])"),
+                   dir / "out");
+  o.write_only = true;
+  o.np = 2;
+  std::ostringstream log;
+  const auto s = run_captive_campaign(o, log);
+  ASSERT_EQ(s.cases.size(), 3u);
+  EXPECT_TRUE(s.records.empty());
+  EXPECT_TRUE(fs::exists(dir / "out" / "run-all.sh"));
+  for (const auto& c : s.cases) {
+    for (const char* f : {"run.sh", "case.json", "system/controlDict", "system/fvSchemes", "system/fvSolution",
+                          "system/decomposeParDict", "constant/polyMesh/owner", "constant/transportProperties",
+                          "constant/turbulenceProperties", "initial/U", "initial/p", "initial/k", "initial/omega",
+                          "initial/nut"})
+      EXPECT_TRUE(fs::exists(fs::path(c) / f)) << c << "/" << f;
+    for (const auto& e : fs::recursive_directory_iterator(c)) {
+      if (!e.is_regular_file()) continue;
+      const std::string t = read_all(e.path());
+      for (const char* banned : {"#codeStream", "#calc", "coded"})
+        EXPECT_EQ(t.find(banned), std::string::npos) << e.path() << " uses " << banned;
+    }
+    const std::string sh = read_all(fs::path(c) / "run.sh");
+    EXPECT_NE(sh.find("decomposePar"), std::string::npos);
+    EXPECT_NE(sh.find("-np 2"), std::string::npos);
+  }
+  // the straight tow runs on the wedge, the others on a full revolution
+  EXPECT_NE(read_all(fs::path(s.cases[0]) / "constant/polyMesh/boundary").find("wedge"), std::string::npos);
+  EXPECT_EQ(read_all(fs::path(s.cases[1]) / "constant/polyMesh/boundary").find("wedge"), std::string::npos);
+  // drift: inflow (U cos b, U sin b, 0) in mesh axes (x aft): the flow comes from port
+  const auto dj = load_json_file((fs::path(s.cases[1]) / "case.json").string());
+  EXPECT_NEAR(dj["inflow_mesh_mps"][0].get<double>(), std::cos(6 * 3.14159265358979 / 180), 1e-12);
+  EXPECT_NEAR(dj["inflow_mesh_mps"][1].get<double>(), std::sin(6 * 3.14159265358979 / 180), 1e-12);
+  // the PMM case moves its mesh through a table of literal poses
+  EXPECT_NE(read_all(fs::path(s.cases[2]) / "constant/dynamicMeshDict").find("tabulated6DoFMotion"), std::string::npos);
+  EXPECT_TRUE(fs::exists(fs::path(s.cases[2]) / "constant/motion.dat"));
+}
+
+TEST(OpenFoamCampaign, MissingOpenFoamIsReportedBeforeAnythingIsWritten) {
+  ScopedEnv no_foam("WM_PROJECT_DIR", "/nonexistent-openfoam");
+  const fs::path dir = scratch();
+  const auto o = options(programme(dir, tow), dir / "out");
+  std::ostringstream log;
+  try {
+    run_captive_campaign(o, log);
+    FAIL() << "no error";
+  } catch (const FoamError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent-openfoam/etc/controlDict"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("openfoam"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(OpenFoamCampaign, ATestTheBackendCannotRunIsBadInputNamingTheRun) {
+  const fs::path dir = scratch();
+  auto o = options(programme(dir, R"([{"type": "rotating_arm", "name": "arm", "speed_mps": 1.0, "r_prime": 0.3}])"),
+                   dir / "out");
+  o.write_only = true;
+  std::ostringstream log;
+  try {
+    run_captive_campaign(o, log);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("arm"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("rotating_arm is not supported"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(OpenFoamCampaign, AVehicleThatIsNotTheProgrammesIsBadInput) {
+  const fs::path dir = scratch();
+  auto o = options(programme(dir, tow), dir / "out");
+  o.vehicle = source("cases/suboff/vehicle.json");
+  o.write_only = true;
+  std::ostringstream log;
+  EXPECT_THROW(run_captive_campaign(o, log), InputError);
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(OpenFoamCollect, AGoodRunGivesARecordInBodyAxes) {
+  const Written w = write_tow();
+  fake_run(w.case_dir, 0, 300, 0.03, "End\n", true);
+  const auto s = collect(w);
+  ASSERT_EQ(s.records.size(), 1u) << (s.failed.empty() ? "" : s.failed[0]);
+  const auto r = identification::read_record(s.records[0]);
+  // wedge of 5 deg: X = -(mesh x force) * 72; the rest zero by axisymmetry
+  EXPECT_NEAR(r.samples.back().tau(0), -0.03 * 72, 1e-9);
+  EXPECT_EQ(r.samples.back().tau(1), 0);
+  EXPECT_EQ(r.producer["name"], "openfoam");
+  EXPECT_EQ(r.producer["version"], "v1912");
+  EXPECT_EQ(r.samples.size(), 11u);
+}
+
+TEST(OpenFoamCollect, NotRunIsNamed) {
+  const Written w = write_tow();
+  const auto s = collect(w);
+  ASSERT_EQ(s.failed.size(), 1u);
+  EXPECT_NE(s.failed[0].find("not run"), std::string::npos) << s.failed[0];
+  EXPECT_TRUE(s.records.empty());
+}
+
+TEST(OpenFoamCollect, AFailedRunGivesNoRecordAndRemovesAnEarlierOne) {
+  const Written w = write_tow();
+  fake_run(w.case_dir, 0, 300, 0.03, "End\n", true);
+  ASSERT_EQ(collect(w).records.size(), 1u);
+  ASSERT_TRUE(fs::exists(w.out / "tow.json"));
+  fake_run(w.case_dir, 1, 40, 0.03,
+           "--> FOAM FATAL IO ERROR: \nEntry 'divSchemes' not found in dictionary \"system/fvSchemes\"\n");
+  const auto s = collect(w);
+  ASSERT_EQ(s.failed.size(), 1u);
+  EXPECT_NE(s.failed[0].find("exit 1"), std::string::npos) << s.failed[0];
+  EXPECT_NE(s.failed[0].find("divSchemes"), std::string::npos) << s.failed[0];
+  EXPECT_FALSE(fs::exists(w.out / "tow.json"));
+  EXPECT_FALSE(fs::exists(w.out / "tow.csv"));
+}
+
+TEST(OpenFoamCollect, ADivergedRunIsNamedWithItsIteration) {
+  const Written w = write_tow();
+  fake_run(w.case_dir, 0, 300, 1e12);
+  const auto s = collect(w);
+  ASSERT_EQ(s.failed.size(), 1u);
+  EXPECT_NE(s.failed[0].find("diverged"), std::string::npos) << s.failed[0];
+  EXPECT_NE(s.failed[0].find("iteration 1"), std::string::npos) << s.failed[0];
+  // a floating-point exception (exit 136) is named as such
+  fake_run(w.case_dir, 136, 12, 0.03);
+  const auto s2 = collect(w);
+  ASSERT_EQ(s2.failed.size(), 1u);
+  EXPECT_NE(s2.failed[0].find("floating-point exception"), std::string::npos) << s2.failed[0];
+}
+
+TEST(OpenFoamCollect, StaleOutputIsRefused) {
+  const Written w = write_tow();
+  // results of an earlier version of the case
+  fake_run(w.case_dir, 0, 300, 0.03);
+  write_file(w.case_dir / "freerun-status", "case_id=0123456789abcdef exit=0\n");
+  auto s = collect(w);
+  ASSERT_EQ(s.failed.size(), 1u);
+  EXPECT_NE(s.failed[0].find("stale results"), std::string::npos) << s.failed[0];
+  // a postProcessing folder left by a run before this one
+  fake_run(w.case_dir, 0, 300, 0.03);
+  const fs::path ff = w.case_dir / "postProcessing/forces/0/force.dat";
+  fs::last_write_time(ff, fs::last_write_time(w.case_dir / "freerun-started") - std::chrono::hours(1));
+  s = collect(w);
+  ASSERT_EQ(s.failed.size(), 1u);
+  EXPECT_NE(s.failed[0].find("stale postProcessing"), std::string::npos) << s.failed[0];
+  // two start folders
+  fake_run(w.case_dir, 0, 300, 0.03);
+  fs::copy(w.case_dir / "postProcessing/forces/0", w.case_dir / "postProcessing/forces/150");
+  s = collect(w);
+  ASSERT_EQ(s.failed.size(), 1u);
+  EXPECT_NE(s.failed[0].find("stale output"), std::string::npos) << s.failed[0];
+}
+
+TEST(OpenFoamCollect, ARunCutShortOrUnsettledGivesNoRecord) {
+  const Written w = write_tow();
+  fake_run(w.case_dir, 0, 150, 0.03);  // 150 of 2000 iterations, not converged
+  auto s = collect(w);
+  ASSERT_EQ(s.failed.size(), 1u);
+  EXPECT_NE(s.failed[0].find("ended early"), std::string::npos) << s.failed[0];
+  fake_run(w.case_dir, 0, 150, 0.03, "End\n", true);  // stopped by residualControl: fine
+  EXPECT_EQ(collect(w).records.size(), 1u);
+  fake_run(w.case_dir, 0, 2000, 0.03, "End\n", false, 0.01);  // force still wobbling by 1 %
+  s = collect(w);
+  ASSERT_EQ(s.failed.size(), 1u);
+  EXPECT_NE(s.failed[0].find("not converged"), std::string::npos) << s.failed[0];
+}
+
+}  // namespace
+}  // namespace freerun::cfd::openfoam
