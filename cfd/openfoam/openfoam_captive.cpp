@@ -277,7 +277,7 @@ CampaignSummary run_captive_campaign(const CaptiveCfdOptions& o, std::ostream& l
   const MeshLevel level = mesh_level_from_string(o.level, mesh_file);
   {
     const double Lh = make_hull(spec.hull)->length();
-    if (std::abs(Lh - veh.hull.length) > 1e-6 * Lh)
+    if (std::abs(Lh - veh.hull.length) > 1e-3 * Lh)  // SUBOFF: 4.3561 m analytic vs 4.356 m
       d.add(mesh_file, "/hull", "the hull of " + o.vehicle + " (" + veh.hull.form + ", " +
             format_number(veh.hull.length) + " m)", "'" + spec.hull + "', " + format_number(Lh) + " m long");
     d.throw_if_any();
