@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# Issue 4 benchmark: OpenFOAM's simpleFoam beside freerun's own solver on the same SUBOFF
+# polyMesh, with the same model (k-omega SST) and equivalent schemes (Gauss linear
+# gradients, linear-upwind U, upwind k and omega, non-orthogonal correction): both drags,
+# the wall time each needs to bring the drag within 0.1 % of its final value (and keep it
+# there), cell-iterations per second per core, and peak memory per cell (/usr/bin/time -v).
+#
+#   bash bench/openfoam/simplefoam_vs_freerun.sh [LEVEL] [OUT] [REPORT]
+#       LEVEL   coarse | medium (default) | fine
+#       OUT     scratch directory (default /tmp/freerun-bench-openfoam)
+#       REPORT  markdown written at the end (default OUT/benchmark-simplefoam.md)
+#
+# Needs: build/freerun (cmake --build build), OpenFOAM v1912 (setup.sh installs it),
+# /usr/bin/time (Debian package time). Both solvers run on one core (OMP_NUM_THREADS=1,
+# serial simpleFoam) one after the other, so the ratio is per core and per same machine
+# load. The OpenFOAM case is the one `freerun cfd captive --engine openfoam` writes for a
+# straight tow (bench/openfoam/tow-programme.json) with the settings of
+# bench/openfoam/openfoam-settings.json; the freerun case is bench/openfoam/native-tow.json
+# with the mesh level of the command line.
+set -u
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+level="${1:-medium}"
+out="${2:-/tmp/freerun-bench-openfoam}"
+report="${3:-$out/benchmark-simplefoam.md}"
+freerun="${FREERUN:-$root/build/freerun}"
+export WM_PROJECT_DIR="${WM_PROJECT_DIR:-/usr/share/openfoam}"
+export OMP_NUM_THREADS=1
+[ -x "$freerun" ] || { echo "no $freerun: build first" >&2; exit 2; }
+command -v simpleFoam >/dev/null || { echo "simpleFoam not found: install the Debian package openfoam" >&2; exit 2; }
+[ -x /usr/bin/time ] || { echo "/usr/bin/time not found: install the Debian package time" >&2; exit 2; }
+rm -rf "$out"; mkdir -p "$out"
+
+# 1. the OpenFOAM case (polyMesh from freerun's mesher) and the same mesh for freerun
+"$freerun" cfd captive "$here/tow-programme.json" --engine openfoam --vehicle "$root/cases/suboff/vehicle.json" \
+  --mesh "$root/cases/suboff/cfd-mesh.json" --level "$level" --settings "$here/openfoam-settings.json" \
+  --write-only -o "$out/openfoam" > "$out/write.log" || { cat "$out/write.log"; exit 2; }
+case_dir="$out/openfoam/cases/tow"
+cells=$(grep -m1 -o '"cells": [0-9]*' "$case_dir/case.json" | grep -o '[0-9]*$')
+sed "s#@MESH_SPEC@#$root/cases/suboff/cfd-mesh.json#; s#@LEVEL@#$level#; s#@OUT@#$out/native#" \
+  "$here/native-tow.json" > "$out/native-tow.json"
+
+# 2. simpleFoam
+/usr/bin/time -v bash "$case_dir/run.sh" > "$out/openfoam.log" 2> "$out/openfoam.time"
+of_status=$(cat "$case_dir/freerun-status" 2>/dev/null || echo "no status")
+# 3. freerun
+/usr/bin/time -v "$freerun" cfd run "$out/native-tow.json" > "$out/native.log" 2> "$out/native.time"
+nat_rc=$?
+
+peak_kb() { grep "Maximum resident set size" "$1" | grep -o '[0-9]*$'; }
+wall_s() { grep "Elapsed (wall clock)" "$1" | awk '{print $NF}' | awk -F: '{ s = 0; for (i = 1; i <= NF; ++i) s = 60 * s + $i; print s }'; }
+
+# drag history (body X, N, positive = resistance) per iteration -> converged iteration:
+# the first iteration after which every value stays within 0.1 % of the last one
+conv_iter() { awk -v tol=0.001 '{ it[NR] = $1; d[NR] = $2 } END {
+  if (NR == 0) { print "nan nan nan"; exit } last = d[NR]; k = NR;
+  for (i = NR; i >= 1; --i) { if (d[i] - last > tol * last || last - d[i] > tol * last) break; k = i }
+  print it[k], it[NR], last }'; }
+# OpenFOAM: force.dat mesh x (drag) of the wedge times 360 / wedge angle
+wedge=$(grep -o '"wedge_angle_deg": [0-9.e+-]*' "$case_dir/case.json" | grep -o '[0-9.e+-]*$')
+scale=$(awk -v a="$wedge" 'BEGIN { print (a > 0 ? 360 / a : 1) }')
+of_conv=$(grep -v '^#' "$case_dir"/postProcessing/forces/0/force.dat 2>/dev/null | tr -d '()' |
+  awk -v s="$scale" '{ print $1, $2 * s }' | conv_iter)
+# the ExecutionTime of simpleFoam at an iteration
+of_time_at() { awk -v n="$1" '/^Time = / { t = $3 } /^ExecutionTime/ { if (t == n) { print $3; exit } }' "$case_dir/log.simpleFoam"; }
+read -r of_it of_last of_drag <<< "$of_conv"
+of_t_conv=$(of_time_at "$of_it"); of_t_all=$(of_time_at "$of_last")
+# freerun: forces.csv, hull_total_X_N (body axes, negative = resistance)
+nat_csv="$out/native/forces.csv"
+col=$(head -1 "$nat_csv" 2>/dev/null | tr ',' '\n' | grep -n '^hull_total_X_N$' | cut -d: -f1)
+nat_conv=$( [ -n "$col" ] && tail -n +2 "$nat_csv" | awk -F, -v c="$col" '{ print $1, -$c }' | conv_iter || echo "nan nan nan")
+read -r nat_it nat_last nat_drag <<< "$nat_conv"
+nat_wall=$(wall_s "$out/native.time"); of_wall=$(wall_s "$out/openfoam.time")
+# freerun has no per-iteration clock: time to converge = wall x (converged iteration / iterations)
+nat_t_conv=$(awk -v w="$nat_wall" -v a="$nat_it" -v b="$nat_last" 'BEGIN { if (b > 0) print w * a / b; else print "nan" }')
+of_kb=$(peak_kb "$out/openfoam.time"); nat_kb=$(peak_kb "$out/native.time")
+
+{
+  echo "# SUBOFF $level: simpleFoam (OpenFOAM v1912) beside freerun cfd run"
+  echo
+  echo "Written by bench/openfoam/simplefoam_vs_freerun.sh on $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) cores,"
+  echo "freerun $("$freerun" --version), one core each (serial simpleFoam, OMP_NUM_THREADS=1)."
+  echo "Same polyMesh ($cells cells, wedge of $wedge deg, from freerun's mesher), 3.046 m/s, k-omega SST."
+  echo
+  echo "| | simpleFoam | freerun |"
+  echo "|---|---|---|"
+  echo "| run status | $of_status | exit $nat_rc: $(tail -1 "$out/native.log" | cut -c1-160) |"
+  echo "| drag at the end, N | $of_drag | $nat_drag |"
+  echo "| iterations run | $of_last | $nat_last |"
+  echo "| iteration from which the drag stays within 0.1 % of its final value | $of_it | $nat_it |"
+  echo "| solver time to that iteration, s | $of_t_conv (ExecutionTime) | $nat_t_conv (wall x fraction of iterations) |"
+  echo "| wall time of the whole run, s | $of_wall | $nat_wall |"
+  echo "| cell-iterations per second per core | $(awk -v c="$cells" -v n="$of_last" -v t="$of_t_all" 'BEGIN { if (t > 0) printf "%.3g", c * n / t; else print "nan" }') | $(awk -v c="$cells" -v n="$nat_last" -v t="$nat_wall" 'BEGIN { if (t > 0 && n > 0) printf "%.3g", c * n / t; else print "nan" }') |"
+  echo "| peak memory (max RSS), MB | $(awk -v k="$of_kb" 'BEGIN { printf "%.1f", k / 1024 }') | $(awk -v k="$nat_kb" 'BEGIN { printf "%.1f", k / 1024 }') |"
+  echo "| peak memory per cell, kB | $(awk -v k="$of_kb" -v c="$cells" 'BEGIN { printf "%.2f", k / c }') | $(awk -v k="$nat_kb" -v c="$cells" 'BEGIN { printf "%.2f", k / c }') |"
+  echo
+  echo "Drag difference (freerun - simpleFoam) / simpleFoam: $(awk -v a="$nat_drag" -v b="$of_drag" 'BEGIN { if (a == a + 0 && b > 0) printf "%.2f %%", 100 * (a - b) / b; else print "n/a (no freerun drag)" }')."
+  echo "Peak memory includes each program's fixed footprint (libraries, MPI for simpleFoam), which dominates on small meshes."
+} > "$report"
+cat "$report"
