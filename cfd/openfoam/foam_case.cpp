@@ -80,7 +80,8 @@ nlohmann::json FoamNumerics::to_json() const {
           {"nonorthogonal_correctors", nonorthogonal_correctors},
           {"turbulence_intensity", turbulence_intensity},
           {"viscosity_ratio", viscosity_ratio},
-          {"kinematic_viscosity_m2ps", kinematic_viscosity}};
+          {"kinematic_viscosity_m2ps", kinematic_viscosity},
+          {"turbulence_model", turbulence_model}};
 }
 
 FoamNumerics read_foam_numerics(const std::string& file) {
@@ -115,6 +116,7 @@ FoamNumerics read_foam_numerics(const std::string& file) {
   positive("turbulence_intensity", n.turbulence_intensity);
   positive("viscosity_ratio", n.viscosity_ratio);
   positive("kinematic_viscosity_m2ps", n.kinematic_viscosity);
+  if (r.has("turbulence_model")) n.turbulence_model = r.choice("turbulence_model", {"kOmegaSST", "laminar"});
   r.optional_string("note");
   r.finish();
   d.throw_if_any();
@@ -211,7 +213,9 @@ std::string write_foam_case(const FoamCase& c, const std::string& polymesh_dir, 
       all);
   put(dir / "constant" / "turbulenceProperties",
       header("dictionary", "turbulenceProperties", "constant") +
-          "simulationType  RAS;\n\nRAS\n{\n    RASModel        kOmegaSST;\n    turbulence      on;\n    printCoeffs     off;\n}\n",
+          (n.turbulence_model == "laminar"
+               ? std::string("simulationType  laminar;\n")
+               : std::string("simulationType  RAS;\n\nRAS\n{\n    RASModel        kOmegaSST;\n    turbulence      on;\n    printCoeffs     off;\n}\n")),
       all);
   if (tr) {
     const double t_end = c.end_time();

@@ -43,6 +43,7 @@ struct FoamNumerics {
   double turbulence_intensity = 0.001; ///< inflow I: k = 1.5 (I U)^2
   double viscosity_ratio = 1.0;        ///< inflow nu_t / nu: omega = k / (ratio nu)
   double kinematic_viscosity = 1.004e-6;  ///< m^2/s
+  std::string turbulence_model = "kOmegaSST";  ///< kOmegaSST | laminar
   nlohmann::json to_json() const;
 };
 
