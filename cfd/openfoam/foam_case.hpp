@@ -5,7 +5,8 @@
 //                            written by cfd/mesh_io), mesh axes x aft from the nose, y
 //                            starboard, z up: body axes are R_BM = diag(-1, 1, -1) of them
 //   initial/                 U p k omega nut (copied to 0/ by run.sh before each run)
-//   constant/                transportProperties, turbulenceProperties (kOmegaSST),
+//   constant/                transportProperties, turbulenceProperties (kOmegaSST with
+//                            wall functions valid at any y+, or laminar),
 //                            dynamicMeshDict + motion.dat (PMM only)
 //   system/                  controlDict with the `forces` function object about the
 //                            reference point, fvSchemes, fvSolution, decomposeParDict

@@ -324,6 +324,12 @@ CampaignSummary run_captive_campaign(const CaptiveCfdOptions& o, std::ostream& l
       const std::string label = mesh_label(s, o.level);
       if (!meshes.count(label)) {
         const Mesh m = make_revolution_mesh(s);
+        for (const auto& patch : m.patches)
+          if (patch.size > 0 && patch.name != "inlet" && patch.name != "outlet" && patch.name != "farfield" &&
+              patch.name != "hull" && patch.name != "wedge_neg" && patch.name != "wedge_pos")
+            throw FoamError("mesh " + label + ": patch '" + patch.name +
+                            "' has no boundary condition in the OpenFOAM backend (it knows inlet, outlet, "
+                            "farfield, hull, wedge_neg, wedge_pos)");
         const std::string pm = (out / "meshes" / label).string();
         write_polymesh(m, pm);
         meshes[label] = {pm, m.n_cells};

@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Issue 8 item 3: the same captive tests on the same polyMesh with both engines, into
+# results/openfoam-crosscheck/ (records, comparison tables, logs with wall times).
+#
+#   bash bench/openfoam/crosscheck.sh [laminar|suboff|all] [SCRATCH]
+#
+# laminar  6:1 spheroid, Re_L = 300, the 1,792-cell full mesh of the native captive tests:
+#          tow, 6 deg drift, PMM pure yaw; OpenFOAM (freerun cfd captive --engine openfoam)
+#          and the native engine (build/bench/native_captive, cfd/captive_runner); a minute.
+# suboff   bare SUBOFF, coarse level, k-omega SST at 3.046 m/s: tow (wedge), 6 deg drift
+#          and PMM pure yaw (full revolution, 11 sectors, 66,330 cells) with OpenFOAM (about
+#          25 min on one core), and the native straight tow on the same wedge (freerun cfd
+#          run results/openfoam-crosscheck/native-tow.json).
+# Needs build/freerun, build/bench/native_captive, build/bench/compare_records, OpenFOAM.
+set -u
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+what="${1:-all}"
+tmp="${2:-/tmp/freerun-crosscheck}"
+res="$root/results/openfoam-crosscheck"
+fr="$root/build/freerun"
+export OMP_NUM_THREADS=1
+mkdir -p "$tmp" "$res/records"
+
+if [[ "$what" == laminar || "$what" == all ]]; then
+  L="$res/laminar"
+  # two levels of the same mesh spec (ratio sqrt 2 in each direction): 1,792 and 5,184 cells
+  for level in medium fine; do
+    sfx=$([ $level = medium ] && echo "" || echo "-$level")
+    t="$tmp/laminar$sfx"
+    rm -rf "$t"; mkdir -p "$t"
+    "$fr" cfd captive "$L/programme.json" --engine openfoam --vehicle "$root/tests/openfoam/data/spheroid-vehicle.json" \
+      --mesh "$L/mesh.json" --level $level --settings "$L/openfoam-settings.json" -o "$t/openfoam" \
+      | tee "$L/openfoam$sfx.log"
+    "$root/build/bench/native_captive" "$L/programme.json" "$L/native-settings$sfx.json" "$t/native" \
+      | tee "$L/native$sfx.log"
+    r="$res/records/laminar$sfx"
+    rm -rf "$r"; mkdir -p "$r/openfoam" "$r/native"
+    cp "$t"/openfoam/*.{csv,json} "$r/openfoam/"; rm -f "$r/openfoam/campaign.json"
+    cp "$t"/native/*.{csv,json} "$r/native/"; rm -f "$r/native/campaign.json"
+    "$root/build/bench/compare_records" "$t/openfoam" "$t/native" OpenFOAM freerun > "$L/comparison$sfx.md"
+    cat "$L/comparison$sfx.md"
+  done
+fi
+
+if [[ "$what" == suboff || "$what" == all ]]; then
+  rm -rf "$tmp/suboff"; mkdir -p "$tmp/suboff"
+  "$fr" cfd captive "$res/programme.json" --engine openfoam --vehicle "$root/cases/suboff/vehicle.json" \
+    --level coarse --cells-theta 16 --settings "$res/openfoam-settings.json" -o "$tmp/suboff/openfoam" \
+    | tee "$res/suboff-openfoam.log"
+  rm -rf "$res/records/suboff"; mkdir -p "$res/records/suboff/openfoam"
+  cp "$tmp"/suboff/openfoam/*.{csv,json} "$res/records/suboff/openfoam/"
+  rm -f "$res/records/suboff/openfoam/campaign.json"
+  sed "s#/tmp/xc/native-tow#$tmp/suboff/native-tow#" "$res/native-tow.json" > "$tmp/suboff/native-tow.json"
+  sed -i "s#\"../../cases/suboff/cfd-mesh.json\"#\"$root/cases/suboff/cfd-mesh.json\"#" "$tmp/suboff/native-tow.json"
+  "$fr" cfd run "$tmp/suboff/native-tow.json" 2>&1 | tail -3 | tee "$res/suboff-native-tow.log"
+fi
