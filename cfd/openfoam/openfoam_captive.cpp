@@ -75,6 +75,19 @@ Vec3 interpolate(const std::vector<double>& t, const std::vector<Vec3>& v, doubl
   return (1 - w) * v[k - 1] + w * v[k];
 }
 
+std::string collect_command(std::string c) {
+  if (c.empty()) return "freerun cfd captive ... --collect";
+  const auto k = c.find(" --write-only");
+  if (k != std::string::npos) c.erase(k, 13);
+  return c + " --collect";
+}
+
+std::string exit_text(int code) {
+  if (code == 136) return "exit 136: floating-point exception (SIGFPE), the solution diverged";
+  if (code > 128) return "exit " + std::to_string(code) + ": killed by signal " + std::to_string(code - 128);
+  return "exit " + std::to_string(code);
+}
+
 std::string mesh_label(const RevolutionMeshSpec& s, const std::string& level) {
   return s.hull + "-" + level + "-" + (s.topology == "wedge" ? "wedge" : "full" + std::to_string(s.cells_theta));
 }
@@ -113,7 +126,7 @@ CaseOutcome collect_case(const std::string& case_dir, const CaptiveRecord& meta)
                 "); run run.sh again");
   const std::string fatal = fatal_message(dir);
   if (exit_code != 0)
-    return fail("OpenFOAM run failed (exit " + std::to_string(exit_code) + ")" + (fatal.empty() ? "" : ": " + fatal));
+    return fail("OpenFOAM run failed (" + exit_text(exit_code) + ")" + (fatal.empty() ? "" : ": " + fatal));
   if (!fatal.empty()) return fail("OpenFOAM reported an error: " + fatal);
 
   ForceHistory h;
@@ -264,13 +277,15 @@ CampaignSummary run_captive_campaign(const CaptiveCfdOptions& o, std::ostream& l
   const MeshLevel level = mesh_level_from_string(o.level, mesh_file);
   {
     const double Lh = make_hull(spec.hull)->length();
-    if (std::abs(Lh - veh.hull.length) > 1e-6 * Lh)
+    if (std::abs(Lh - veh.hull.length) > 1e-3 * Lh)  // SUBOFF: 4.3561 m analytic vs 4.356 m
       d.add(mesh_file, "/hull", "the hull of " + o.vehicle + " (" + veh.hull.form + ", " +
             format_number(veh.hull.length) + " m)", "'" + spec.hull + "', " + format_number(Lh) + " m long");
     d.throw_if_any();
   }
   FoamNumerics numerics = numerics_in;
-  {
+  if (!o.settings.empty()) numerics = read_foam_numerics(o.settings);
+  if (o.settings.empty() || !load_json_file(o.settings).contains("kinematic_viscosity_m2ps")) {
+    // the viscosity the mesh's first cell was sized with
     const auto j = load_json_file(mesh_file);
     if (j.contains("first_cell") && j["first_cell"].contains("kinematic_viscosity_m2ps"))
       numerics.kinematic_viscosity = j["first_cell"]["kinematic_viscosity_m2ps"].get<double>();
@@ -296,7 +311,7 @@ CampaignSummary run_captive_campaign(const CaptiveCfdOptions& o, std::ostream& l
     std::string all = "#!/usr/bin/env bash\n# Every case of the captive campaign '" + prog.name +
                       "', one after the other, written by freerun " + version() +
                       ".\n# Then collect the records with:\n#   " +
-                      (o.command.empty() ? std::string("freerun cfd captive ... --collect") : o.command + " --collect") +
+                      collect_command(o.command) +
                       "\nset -u\ncd \"$(dirname \"${BASH_SOURCE[0]}\")\"\nfailed=0\n";
     for (const auto& run : prog.runs) {
       RevolutionMeshSpec s = spec;
@@ -309,6 +324,12 @@ CampaignSummary run_captive_campaign(const CaptiveCfdOptions& o, std::ostream& l
       const std::string label = mesh_label(s, o.level);
       if (!meshes.count(label)) {
         const Mesh m = make_revolution_mesh(s);
+        for (const auto& patch : m.patches)
+          if (patch.size > 0 && patch.name != "inlet" && patch.name != "outlet" && patch.name != "farfield" &&
+              patch.name != "hull" && patch.name != "wedge_neg" && patch.name != "wedge_pos")
+            throw FoamError("mesh " + label + ": patch '" + patch.name +
+                            "' has no boundary condition in the OpenFOAM backend (it knows inlet, outlet, "
+                            "farfield, hull, wedge_neg, wedge_pos)");
         const std::string pm = (out / "meshes" / label).string();
         write_polymesh(m, pm);
         meshes[label] = {pm, m.n_cells};
