@@ -1,10 +1,33 @@
 #include "cfd/actuator_surface.hpp"
 
+#include "freerun/json_input.hpp"
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
 namespace freerun::cfd {
+
+LiftingPlane read_lifting_plane(JsonObjectReader& pr) {
+  LiftingPlane p;
+  p.name = pr.string("name");
+  p.root = pr.quantity3("root", Dimension::length);
+  const auto ax = pr.number_array("spanwise_direction");
+  if (ax.size() == 3 && Vec3(ax[0], ax[1], ax[2]).norm() > 0) p.span_axis = Vec3(ax[0], ax[1], ax[2]).normalized();
+  else pr.error("spanwise_direction", "3 components of a non-zero vector", std::to_string(ax.size()) + " components");
+  p.span = pr.quantity("span", Dimension::length);
+  p.root_chord = pr.quantity("root_chord", Dimension::length);
+  p.tip_chord = pr.quantity("tip_chord", Dimension::length);
+  p.hinge_fraction = pr.number("hinge_fraction");
+  p.thickness = pr.quantity("thickness", Dimension::length);
+  p.aspect_ratio_factor = pr.number("aspect_ratio_factor");
+  p.cd0 = pr.number("cd0");
+  p.oswald = pr.number("oswald");
+  p.alpha_stall = pr.quantity("alpha_stall", Dimension::angle);
+  p.alpha_width = pr.quantity("alpha_width", Dimension::angle);
+  p.strips = pr.integer("strips");
+  return p;
+}
 namespace {
 constexpr double pi = 3.14159265358979323846;
 

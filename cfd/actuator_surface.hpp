@@ -32,6 +32,10 @@
 
 #include "cfd/incompressible_flow.hpp"
 
+namespace freerun {
+class JsonObjectReader;
+}
+
 namespace freerun::cfd {
 
 struct LiftingPlane {
@@ -56,6 +60,13 @@ struct LiftingPlane {
   double lift_slope() const;
   bool IsValid(std::string* error) const;
 };
+
+/// The geometry and section keys of a plane in a settings file: "name", "root_m" (hinge
+/// root, body axes), "spanwise_direction", "span_m", "root_chord_m", "tip_chord_m",
+/// "hinge_fraction", "thickness_m", "aspect_ratio_factor", "cd0", "oswald",
+/// "alpha_stall_deg", "alpha_width_deg", "strips". Errors go to the reader's diagnostics;
+/// the caller checks IsValid() and finishes the reader (other keys may follow).
+LiftingPlane read_lifting_plane(JsonObjectReader& r);
 
 /// Section coefficients of a plane at angle of attack alpha.
 struct SectionCoefficients {

@@ -576,30 +576,14 @@ CaptiveCfdSettings read_captive_cfd_settings(const std::string& file) {
   if (r.has("planes")) plane_readers = r.object_array("planes");
   for (auto& pr : plane_readers) {
     CaptivePlane cp;
-    LiftingPlane& p = cp.plane;
-    p.name = pr.string("name");
-    p.root = pr.quantity3("root", Dimension::length);
-    const auto ax = pr.number_array("spanwise_direction");
-    if (ax.size() == 3 && Vec3(ax[0], ax[1], ax[2]).norm() > 0) p.span_axis = Vec3(ax[0], ax[1], ax[2]).normalized();
-    else pr.error("spanwise_direction", "3 components of a non-zero vector", std::to_string(ax.size()) + " components");
-    p.span = pr.quantity("span", Dimension::length);
-    p.root_chord = pr.quantity("root_chord", Dimension::length);
-    p.tip_chord = pr.quantity("tip_chord", Dimension::length);
-    p.hinge_fraction = pr.number("hinge_fraction");
-    p.thickness = pr.quantity("thickness", Dimension::length);
-    p.aspect_ratio_factor = pr.number("aspect_ratio_factor");
-    p.cd0 = pr.number("cd0");
-    p.oswald = pr.number("oswald");
-    p.alpha_stall = pr.quantity("alpha_stall", Dimension::angle);
-    p.alpha_width = pr.quantity("alpha_width", Dimension::angle);
-    p.strips = pr.integer("strips");
+    cp.plane = read_lifting_plane(pr);
     auto mx = pr.object("mixing");
     cp.rudder = mx.optional_number("rudder").value_or(0.0);
     cp.sternplane = mx.optional_number("sternplane").value_or(0.0);
     cp.sailplane = mx.optional_number("sailplane").value_or(0.0);
     mx.finish();
     std::string e;
-    if (pr.valid() && !p.IsValid(&e)) pr.error("name", "a valid lifting plane", e);
+    if (pr.valid() && !cp.plane.IsValid(&e)) pr.error("name", "a valid lifting plane", e);
     pr.finish();
     s.planes.push_back(cp);
   }
