@@ -42,6 +42,23 @@ CfdFreeRunSettings read_cfd_free_run_settings(const std::string& file) {
       }
     c.finish();
   }
+  if (r.has("planes")) {
+    auto p = r.object("planes");
+    s.have_planes = true;
+    s.planes.hinge_fraction = p.number("hinge_fraction");
+    s.planes.thickness = p.quantity("thickness", Dimension::length);
+    s.planes.aspect_ratio_factor = p.number("aspect_ratio_factor");
+    s.planes.cd0 = p.number("cd0");
+    s.planes.oswald = p.number("oswald");
+    s.planes.alpha_stall = p.quantity("alpha_stall", Dimension::angle);
+    s.planes.alpha_width = p.quantity("alpha_width", Dimension::angle);
+    s.planes.strips = p.integer("strips");
+    if (const auto* o = p.raw("omit"); o && o->is_array())
+      for (const auto& x : *o) s.planes.omit.push_back(x.get<std::string>());
+    else
+      p.error("omit", "an array of plane names (may be empty)", "none");
+    p.finish();
+  }
   s.run_up = r.quantity("run_up", Dimension::time);
   s.checkpoint_interval = r.integer("checkpoint_interval_steps");
   r.require(s.run_up >= 0, "run_up_s", "a run-up time >= 0", format_number(s.run_up));
@@ -79,8 +96,10 @@ void write_atomic(const std::string& path, const std::function<void(std::ostream
   fs::rename(tmp, path);
 }
 
-std::string force_header(const std::vector<std::string>& patches) {
+std::string force_header(const std::vector<std::string>& planes, const std::vector<std::string>& patches) {
   std::string h = "step,t_s,subiterations,residual,disk_thrust_N,disk_torque_Nm,disk_J";
+  for (const auto& p : planes)
+    for (const char* c : {"X_N", "Y_N", "Z_N", "K_Nm", "M_Nm", "N_Nm", "alpha_deg"}) h += "," + p + "_" + c;
   for (const auto& p : patches)
     for (const char* c : {"X_N", "Y_N", "Z_N", "K_Nm", "M_Nm", "N_Nm", "X_pressure_N", "X_viscous_N"})
       h += "," + p + "_" + c;
@@ -103,6 +122,11 @@ CfdFreeRunSummary run_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v
   // a turning propeller is an actuator disk in the flow; a prescribed thrust a body force
   const bool disk = prop.rps > 0 && m.propulsion.mode != PropulsionMode::thrust;
   CfdFreeRunningFlow flow(c, origin_M, v, disk);
+  if (!v.planes.planes.empty() && !s.have_planes)
+    throw InputError(s.file, "/planes", "the section model of the actuator-surface planes (" + v.name + " has " +
+                                            std::to_string(v.planes.planes.size()) + " control planes)",
+                     "none");
+  if (s.have_planes) flow.attach_planes(v, s.planes);
   if (m.propulsion.mode == PropulsionMode::rpm_for_speed)
     throw InputError(m.file, "/propulsion/mode",
                      "\"thrust\", \"fixed_rpm\" or \"none\" for a CFD free run (the self-propulsion rpm comes from a "
@@ -137,7 +161,7 @@ CfdFreeRunSummary run_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v
   } else {
     stepper.start();
     flow.start(0.0, stepper.state().nu, run_up_steps);
-    std::ofstream(forces_csv) << force_header(patch_names) << '\n';
+    std::ofstream(forces_csv) << force_header(flow.report().plane_names, patch_names) << '\n';
   }
   std::ofstream forces(forces_csv, std::ios::app);
   forces.precision(10);
@@ -177,6 +201,9 @@ CfdFreeRunSummary run_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v
     ++step;
     forces << step << ',' << stepper.time() << ',' << rep.subiterations << ',' << rep.residual << ','
            << flow.report().thrust_N << ',' << flow.report().torque_Nm << ',' << flow.report().J;
+    for (const auto& l : flow.report().plane_loads)
+      forces << ',' << l.force.x() << ',' << l.force.y() << ',' << l.force.z() << ',' << l.moment.x() << ',' << l.moment.y()
+             << ',' << l.moment.z() << ',' << to_deg(l.mean_alpha);
     for (const auto& pf : flow.report().forces) {
       const Vec3 F = pf.total_N(), M = pf.total_moment_Nm();
       forces << ',' << F.x() << ',' << F.y() << ',' << F.z() << ',' << M.x() << ',' << M.y() << ',' << M.z() << ','

@@ -15,6 +15,12 @@
 //                 "max_subiterations": 20, "relaxation": 1.0, "divergence_window": 3,
 //                 "added_mass_estimate_kg": [m11, m22, m33],       diagonal of M_est
 //                 "added_inertia_estimate_kgm2": [m44, m55, m66]},
+//    "planes": {"hinge_fraction": 0.25, "thickness_m": 0.02, "aspect_ratio_factor": 2.0,
+//               "cd0": 0.008, "oswald": 0.9, "alpha_stall_deg": 18, "alpha_width_deg": 4,
+//               "strips": 8, "omit": ["sail_stbd", "sail_port"]},
+//                                              the vehicle's control planes as actuator
+//                                              surfaces (required when it has planes;
+//                                              geometry from the vehicle file)
 //    "run_up_s": 1.0,                          captive run-up at the initial velocity
 //    "checkpoint_interval_steps": 50}
 //
@@ -29,6 +35,7 @@
 #include <string>
 
 #include "cfd/cfd_case.hpp"
+#include "cfd/free_running_flow.hpp"
 #include "freerun/coupled_stepper.hpp"
 
 namespace freerun::cfd {
@@ -37,6 +44,8 @@ struct CfdFreeRunSettings {
   std::string file;
   CfdCase flow_case;
   CouplingSettings coupling;  ///< dt = the case's time step
+  bool have_planes = false;
+  PlaneSurfaceModel planes;
   double run_up = 0;          ///< s
   int checkpoint_interval = 0;
   nlohmann::json resolved;

@@ -167,6 +167,48 @@ CfdFreeRunningFlow::CfdFreeRunningFlow(const CfdCase& c, const Vec3& body_origin
   impl_->flow->add_source(disk_.get());
 }
 
+void CfdFreeRunningFlow::attach_planes(const Vehicle& v, const PlaneSurfaceModel& model) {
+  const std::string file = v.file.empty() ? v.name : v.file;
+  std::vector<LiftingPlane> lp;
+  plane_index_.clear();
+  for (std::size_t i = 0; i < v.planes.planes.size(); ++i) {
+    const ControlPlane& cp = v.planes.planes[i];
+    if (std::find(model.omit.begin(), model.omit.end(), cp.name) != model.omit.end()) continue;
+    if (!(cp.span > 0) || !(cp.chord > 0))
+      throw InputError(file, "/planes/" + cp.name,
+                       "a span and a chord for the plane's actuator surface (or the plane in the free-run settings' "
+                       "planes.omit)",
+                       "span " + format_number(cp.span) + " m, chord " + format_number(cp.chord) + " m");
+    LiftingPlane p;
+    p.name = cp.name;
+    p.root = cp.position;
+    p.span_axis = Vec3(0, std::cos(cp.dihedral), -std::sin(cp.dihedral));
+    p.span = cp.span;
+    p.root_chord = p.tip_chord = cp.chord;
+    p.hinge_fraction = model.hinge_fraction;
+    p.thickness = model.thickness;
+    p.aspect_ratio_factor = model.aspect_ratio_factor;
+    p.cd0 = model.cd0;
+    p.oswald = model.oswald;
+    p.alpha_stall = model.alpha_stall;
+    p.alpha_width = model.alpha_width;
+    p.strips = model.strips;
+    std::string e;
+    if (!p.IsValid(&e)) throw InputError(file, "/planes/" + cp.name, "a valid lifting plane", e);
+    lp.push_back(p);
+    plane_index_.push_back(static_cast<int>(i));
+  }
+  for (const auto& n : model.omit)
+    if (std::none_of(v.planes.planes.begin(), v.planes.planes.end(), [&](const auto& cp) { return cp.name == n; }))
+      throw InputError(file, "/planes", "a plane named '" + n + "' (named in the free-run settings' planes.omit)", "none");
+  report_.plane_names.clear();
+  for (const auto& p : lp) report_.plane_names.push_back(p.name);
+  if (lp.empty()) return;
+  planes_ = std::make_unique<ActuatorSurfaces>(lp, case_.rho);
+  planes_->locate(impl_->mesh, BodyPose{R_BM_.transpose(), origin_M_});
+  impl_->flow->add_source(planes_.get());
+}
+
 int CfdFreeRunningFlow::n_cells() const { return impl_->mesh.n_cells; }
 
 bool CfdFreeRunningFlow::surge_only(const Vec6& nu) const {
@@ -216,7 +258,9 @@ void CfdFreeRunningFlow::start(double t0, const Vec6& nu0, int hold_steps) {
     I.nut_acc = I.fields.sst->nut();
     I.have_turbulence_state = true;
   }
+  const auto names = report_.plane_names;
   report_ = {};
+  report_.plane_names = names;
   report_.run_up_steps = hold_steps;
   wrench(I.accepted, t0, &report_.forces);
 }
@@ -234,6 +278,8 @@ Vec6 CfdFreeRunningFlow::wrench(const FlowState& s, double t, std::vector<PatchF
     M += pf.total_moment_Nm();
     if (per_patch) per_patch->push_back(pf);
   }
+  if (planes_)
+    for (const auto& l : planes_->loads()) F += l.force, M += l.moment;
   if (disk_) {  // the disk's reaction on the vehicle, at the propeller
     const Vec3 Fp(disk_->thrust(), 0, 0);
     F += Fp;
@@ -273,6 +319,13 @@ Vec6 CfdFreeRunningFlow::advance(const BodyMotion& m) {
     const FrameState f0 = I.frame.at(m.t0);
     const double inflow = disk_->inflow_speed(I.mesh, st.U.c, [&](const Vec3& x) { return f0.velocity_at(x); });
     report_.J = disk_->set_load_from_curves(*propeller_->curves, propeller_->diameter, m.rps, inflow);
+  }
+  if (planes_) {  // deflections at the end of the step, loads from the inflow at its start
+    std::vector<double> delta;
+    for (int i : plane_index_) delta.push_back(i < static_cast<int>(m.planes.size()) ? m.planes[i] : 0.0);
+    planes_->set_deflections(delta);
+    const FrameState f0 = I.frame.at(m.t0);
+    planes_->update(I.mesh, st.U.c, [&](const Vec3& x) { return f0.velocity_at(x); });
   }
   report_.last_residuals = I.flow->pimple_step(st);
   ++report_.pimple_steps;
@@ -392,6 +445,7 @@ void CfdFreeRunningFlow::accept() {
     report_.thrust_N = disk_->thrust();
     report_.torque_Nm = disk_->torque();
   }
+  if (planes_) report_.plane_loads = planes_->loads();
 }
 
 }  // namespace freerun::cfd

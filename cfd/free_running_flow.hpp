@@ -23,7 +23,12 @@
 // on a plane ahead of it at the start of each step): the hull then feels the propeller
 // through the flow (thrust deduction and wake come out of the solution), and the wrench
 // adds the disk's reaction on the body, +T along the shaft at the propeller position and
-// the torque reaction -sign Q about it; resolves_propeller() tells the stepper so. On a wedge (axisymmetric) mesh only the axial
+// the torque reaction -sign Q about it; resolves_propeller() tells the stepper so.
+// Control planes are actuator surfaces (cfd/actuator_surface.hpp) built from the vehicle's
+// plane layout (hinge root, span axis from the dihedral, span, chord) with the section
+// model of the settings; each plane turns with the angle the stepper's actuators give at
+// the end of the step, its load comes from the inflow sampled at the start of the step
+// (lagged by one step), and its force and moment are part of the wrench. On a wedge (axisymmetric) mesh only the axial
 // force is carried (scaled to the full body); the motion must then be axial (surge only),
 // which the adapter checks.
 #include <iosfwd>
@@ -32,6 +37,7 @@
 #include <vector>
 
 #include "cfd/actuator_disk.hpp"
+#include "cfd/actuator_surface.hpp"
 #include "cfd/cfd_case.hpp"
 #include "cfd/forces.hpp"
 #include "cfd/incompressible_flow.hpp"
@@ -61,6 +67,15 @@ class SteppedFrameMotion final : public FrameMotion {
   std::pair<double, FrameState> trial_;
 };
 
+/// Section model and numerics shared by the actuator-surface planes of a free run (the
+/// geometry comes from the vehicle's plane layout).
+struct PlaneSurfaceModel {
+  double hinge_fraction = 0.25, thickness = 0, aspect_ratio_factor = 2, cd0 = 0, oswald = 0.9;
+  double alpha_stall = 0, alpha_width = 0;  ///< rad
+  int strips = 8;
+  std::vector<std::string> omit;  ///< vehicle planes the flow does not carry (held, or no geometry)
+};
+
 struct FreeRunningFlowReport {
   int run_up_steps = 0;               ///< captive run-up before the release
   int steps = 0;                      ///< accepted PIMPLE steps
@@ -68,6 +83,8 @@ struct FreeRunningFlowReport {
   IterationResiduals last_residuals;
   std::vector<PatchForces> forces;    ///< per force patch, last accepted step, body axes
   double thrust_N = 0, torque_Nm = 0, J = 0;  ///< actuator disk, last accepted step
+  std::vector<std::string> plane_names;       ///< the planes carried as actuator surfaces
+  std::vector<PlaneLoad> plane_loads;         ///< their loads, last accepted step
 };
 
 class CfdFreeRunningFlow final : public CoupledFlow {
@@ -80,6 +97,9 @@ class CfdFreeRunningFlow final : public CoupledFlow {
   /// curves, hub radius and disk thickness).
   CfdFreeRunningFlow(const CfdCase& c, const Vec3& body_origin_M, const Vehicle& v, bool actuator_disk);
   bool resolves_propeller() const override { return disk_ != nullptr; }
+  /// Carry the vehicle's control planes as actuator surfaces (all but model.omit). Throws
+  /// InputError for a plane without span or chord that is not omitted.
+  void attach_planes(const Vehicle& v, const PlaneSurfaceModel& model);
   ~CfdFreeRunningFlow() override;
 
   /// Start at t0 with the body moving at nu0 through water at rest. hold_steps > 0: a
@@ -117,6 +137,8 @@ class CfdFreeRunningFlow final : public CoupledFlow {
   const Propeller* propeller_ = nullptr;
   Vec3 disk_centre_M_ = Vec3::Zero();
   double density_ = 0;
+  std::unique_ptr<ActuatorSurfaces> planes_;
+  std::vector<int> plane_index_;  ///< vehicle plane of each actuator surface
 };
 
 }  // namespace freerun::cfd

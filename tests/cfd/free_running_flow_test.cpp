@@ -260,3 +260,77 @@ TEST(CfdFreeRunning, SelfPropelledByAnActuatorDiskWithAPositiveThrustDeduction) 
   EXPECT_GT(t_ded, 0.0);
   EXPECT_LT(t_ded, 0.4);
 }
+
+// The vehicle's control planes as actuator surfaces in a free run: a spheroid with a
+// cruciform stern, pushed by a constant thrust, puts its rudders over to port at t = 0.5 s.
+// The planes' side force must push the stern to starboard and turn the body to port
+// (heading decreasing, yaw rate negative), as the convention of the shared core says
+// (delta_r of a port turn is negative: the rudder trailing edge to port); the sternplanes,
+// at zero, carry no side force.
+TEST(CfdFreeRunning, RuddersAsActuatorSurfacesTurnTheBodyToPort) {
+  Files f;
+  nlohmann::json vj = load_json_file(src("cases/spheroid/vehicle.json"));
+  vj["stern"] = {{"configuration", "cruciform"}, {"x_m", -0.55}, {"root_radius_m", 0.085}, {"span_m", 0.15},
+                 {"chord_m", 0.15}, {"angle_limit_deg", 30.0}, {"rate_limit_degps", 200.0}};
+  vj["servo_time_constant_s"] = 0.05;
+  Diagnostics dv;
+  const Vehicle v = parse_vehicle(vj, "spheroid with a cruciform stern", dv);
+  dv.throw_if_any();
+  nlohmann::json mj = load_json_file(src("cases/bb2/manoeuvres/turn-port-20.json"));
+  mj["propulsion"] = {{"mode", "thrust"}, {"thrust_N", 60.0}};
+  mj["initial"]["speed_mps"] = 0.9;
+  mj["execute_time_s"] = 0.5;
+  mj["duration_s"] = 2.0;
+  mj["output_interval_s"] = 0.1;
+  Diagnostics d;
+  const Manoeuvre m = parse_manoeuvre(mj, "turn with rudders", d);
+  d.throw_if_any();
+  CfdFreeRunSettings s = read_cfd_free_run_settings((f.dir / "freerun.json").string());
+  s.have_planes = true;
+  s.planes.thickness = 0.2;  // the coarse test mesh has 8 cells round: cell centres 22.5 deg off the rudder plane
+  s.planes.strips = 1;
+  s.planes.cd0 = 0.01;
+  s.planes.alpha_stall = 20 * pi / 180;
+  s.planes.alpha_width = 4 * pi / 180;
+  CfdFreeRunOptions o;
+  o.quiet = true;
+  o.output_dir = (f.dir / "turn").string();
+  const auto r = run_cfd_free_run(s, v, m, o);
+  ASSERT_TRUE(r.finished) << r.last.message;
+  std::ifstream in(f.dir / "turn" / "trajectory.csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string a;
+    std::vector<double> row;
+    while (std::getline(ss, a, ',')) row.push_back(std::stod(a));
+    rows.push_back(row);
+  }
+  ASSERT_GE(rows.size(), 20u);
+  const auto& last = rows.back();
+  const double psi = last[6], r_degps = last[12], delta_r = last[18];
+  std::printf("spheroid with rudders, port turn: after 1.5 s heading %.4f deg, yaw rate %.4f deg/s, delta_r %.2f deg\n", psi,
+              r_degps, delta_r);
+  EXPECT_LT(delta_r, -5.0);  // rudders over to port
+  EXPECT_LT(psi, -0.05);
+  EXPECT_LT(r_degps, 0.0);
+  // the plane loads: rudders carry the side force, to starboard (+Y) at the stern
+  std::ifstream fin(f.dir / "turn" / "forces.csv");
+  std::string header, lastrow, l;
+  std::getline(fin, header);
+  while (std::getline(fin, l)) lastrow = l;
+  std::vector<std::string> cols, vals;
+  for (std::stringstream hs(header); std::getline(hs, l, ',');) cols.push_back(l);
+  for (std::stringstream vs(lastrow); std::getline(vs, l, ',');) vals.push_back(l);
+  ASSERT_EQ(cols.size(), vals.size());
+  double Y_rudders = 0, Y_sternplanes = 0;
+  for (std::size_t i = 0; i < cols.size(); ++i) {
+    if (cols[i].find("rudder_Y_N") != std::string::npos) Y_rudders += std::stod(vals[i]);
+    if (cols[i].find("stern") != std::string::npos && cols[i].find("_Y_N") != std::string::npos)
+      Y_sternplanes += std::stod(vals[i]);
+  }
+  std::printf("  rudder side force %.4f N, sternplane side force %.4f N\n", Y_rudders, Y_sternplanes);
+  EXPECT_GT(Y_rudders, 0.0);
+}
