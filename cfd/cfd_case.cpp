@@ -65,6 +65,7 @@ CfdCase read_cfd_case(const std::string& file) {
     const auto dir = f.number_array("direction");
     if (dir.size() == 3) c.flow_direction = Vec3(dir[0], dir[1], dir[2]).normalized();
     else f.error("direction", "3 components", std::to_string(dir.size()));
+    c.initial_field = f.choice("initial_field", {"uniform", "potential"});
     f.finish();
   }
   {
@@ -99,6 +100,7 @@ CfdCase read_cfd_case(const std::string& file) {
     c.flow.grad_U = read_grad(s, "grad_U", "grad_U_limited");
     c.flow.grad_p = read_grad(s, "grad_p", "grad_p_limited");
     c.flow.div_U = read_conv(s, "div_U");
+    c.flow.bounded_convection = s.boolean("div_U_bounded");
     if (c.turbulence != "laminar") {
       c.div_turbulence = read_conv(s, "div_turbulence");
       c.grad_turbulence = read_grad(s, "grad_turbulence", "grad_turbulence_limited");

@@ -35,6 +35,7 @@ struct CfdCase {
   Vec3 flow_direction = Vec3::UnitX();  ///< mesh axes
   std::string turbulence;               ///< laminar | kOmegaSST
   double turbulence_intensity = 0, viscosity_ratio = 0;
+  std::string initial_field;  ///< uniform | potential (potentialFoam-like, see IncompressibleFlow)
   std::vector<std::pair<std::string, PhysicalBc>> boundaries;
   // numerics
   FlowSettings flow;

@@ -104,6 +104,7 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
   }
   IncompressibleFlow flow(fm, c.flow, *turb);
   flow.initialise(st);
+  if (c.initial_field == "potential" && !o.restart) flow.potential_initialise(st, Uinf, 3);
   fs::create_directories(c.output_dir);
   const std::string ckp = c.output_dir + "/checkpoint.bin";
   int start_it = 0;

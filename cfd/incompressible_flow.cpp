@@ -65,6 +65,10 @@ FvMatrix<Vec3> IncompressibleFlow::momentum_predictor(FlowState& s, double alpha
   FvMatrix<Vec3> UEqn = fvm::ddt(m, s_.ddt, s_.dt, s.U_old, s.U_old_old) +
                         fvm::div(fm_, s.phi, s.U, s_.div_U, gradU) -
                         fvm::laplacian(fm_, nuEff, s.U, gradU, s_.nonorthogonal_correction);
+  if (s_.bounded_convection && s_.ddt == DdtScheme::steady) {
+    const auto divphi = fvc::div(m, s.phi);  // integrated: the diagonal coefficient itself
+    for (int c = 0; c < m.n_cells; ++c) UEqn.diag[c] -= divphi[c];
+  }
   if (s_.include_transpose_stress) {
     // fvc::div(nu_eff dev2(grad U^T)): explicit, per face with interpolated gradient
     const int ni = m.n_internal_faces();
@@ -205,6 +209,53 @@ void IncompressibleFlow::pressure_corrector(FlowState& s, const FvMatrix<Vec3>& 
   const auto gradp = fvc::grad(fm_, s.p, s_.grad_p);
   for (int c = 0; c < m.n_cells; ++c) s.U.c[c] = HbyA.c[c] - rAU[c] * gradp[c];
   update_velocity_boundaries(s);
+}
+
+double IncompressibleFlow::potential_initialise(FlowState& s, const Vec3& U_ref, int nonorthogonal_correctors) {
+  const Mesh& m = fm_.mesh();
+  const int ni = m.n_internal_faces();
+  update_velocity_boundaries(s);
+  std::vector<double> phi0(m.n_faces()), one(m.n_faces(), 1.0);
+  for (int f = 0; f < ni; ++f) {
+    const double w = m.weight[f];
+    phi0[f] = (w * s.U.c[m.owner[f]] + (1 - w) * s.U.c[m.neighbour[f]]).dot(m.Sf[f]);
+  }
+  for (int f = ni; f < m.n_faces(); ++f) phi0[f] = s.U.b[f - ni].dot(m.Sf[f]);
+  ScalarField Phi = s.p;  // the pressure's boundary kinds: fixed where p is fixed
+  std::fill(Phi.c.begin(), Phi.c.end(), 0.0);
+  std::fill(Phi.fixed.begin(), Phi.fixed.end(), 0.0);
+  double res = 0;
+  std::vector<double> flux;
+  const auto divPhi = fvc::div(m, phi0);
+  for (int nc = 0; nc <= nonorthogonal_correctors; ++nc) {
+    update_boundary(m, fm_.face_patch(), Phi, phi0);
+    const auto g = fvc::grad(fm_, Phi, s_.grad_p);
+    FvMatrix<double> eq = fvm::laplacian(fm_, one, Phi, g, s_.nonorthogonal_correction);
+    for (int c = 0; c < m.n_cells; ++c) eq.source[c] += divPhi[c];
+    if (p_ref_cell_ >= 0) eq.diag[p_ref_cell_] += eq.diag[p_ref_cell_];
+    FvMatrix<double> neg = -eq;
+    res = neg.solve(fm_, Phi.c, *p_solver_).final_residual;
+    update_boundary(m, fm_.face_patch(), Phi, phi0);
+    if (nc == nonorthogonal_correctors) flux = laplacian_flux(fm_, one, Phi, g, s_.nonorthogonal_correction);
+  }
+  for (int f = 0; f < m.n_faces(); ++f) s.phi[f] = phi0[f] - flux[f];
+  // U from the conservative fluxes (fvc::reconstruct): U_c = (sum S S / |S|)^-1 sum S phi / |S|,
+  // so that wall cells at a stagnation point get no velocity into the wall
+  for (int c = 0; c < m.n_cells; ++c) {
+    Mat3 T = Mat3::Zero();
+    Vec3 r = Vec3::Zero();
+    for (int k = m.cell_face_offsets[c]; k < m.cell_face_offsets[c + 1]; ++k) {
+      const int f = m.cell_faces[k];
+      if (m.magSf[f] <= 0) continue;
+      T += m.Sf[f] * m.Sf[f].transpose() / m.magSf[f];
+      r += m.Sf[f] * (s.phi[f] / m.magSf[f]);  // the orientation of S cancels
+    }
+    s.U.c[c] = T.colPivHouseholderQr().solve(r);
+    s.p.c[c] = 0.5 * (U_ref.squaredNorm() - s.U.c[c].squaredNorm());
+  }
+  update_velocity_boundaries(s);
+  update_boundary(m, fm_.face_patch(), s.p, s.phi);
+  return res;
 }
 
 IterationResiduals IncompressibleFlow::simple_iteration(FlowState& s) {

@@ -91,6 +91,9 @@ struct FlowSettings {
   int outer_correctors = 1, pressure_correctors = 1;  ///< PIMPLE
   LinearSolverSettings U_solver, p_solver;
   bool include_transpose_stress = true;  ///< fvc::div(nu_eff dev2(grad U^T))
+  /// steady runs: fvm::div(phi, U) - fvm::Sp(fvc::div(phi), U), OpenFOAM's "bounded Gauss":
+  /// keeps the momentum matrix diagonally dominant while phi is not yet conservative
+  bool bounded_convection = false;
 };
 
 struct IterationResiduals {
@@ -110,6 +113,13 @@ class IncompressibleFlow {
 
   /// Boundary values and face fluxes consistent with the initial fields.
   void initialise(FlowState& s) const;
+  /// Potential-flow initial field (OpenFOAM potentialFoam): solve laplacian(Phi) =
+  /// div(phi0) for the flux phi0 of the current U (fixed-value Phi = 0 where p is fixed,
+  /// zero gradient elsewhere), phi = phi0 - grad(Phi) . S, U -= grad(Phi), and the
+  /// Bernoulli pressure p = (|U_ref|^2 - |U|^2) / 2. Removes the flux into the body of a
+  /// uniform start, which on wall cells of y+ ~ 1 makes the first SIMPLE iterations
+  /// diverge at high Reynolds number. Returns the final linear-solver residual.
+  double potential_initialise(FlowState& s, const Vec3& U_ref, int nonorthogonal_correctors);
   /// One SIMPLE iteration: momentumPredictor(); pressureCorrector(); turbulence->correct().
   IterationResiduals simple_iteration(FlowState& s);
   /// One PIMPLE time step of size settings().dt.

@@ -157,8 +157,8 @@ void RevolutionMeshSpec::validate(Diagnostics& d, const std::string& f) const {
   if (topology == "full" && cells_theta < 3) d.add(f, "/medium/cells_theta", "at least 3 for a full revolution", std::to_string(cells_theta));
   if (topology != "full" && topology != "wedge") d.add(f, "/topology", "wedge or full", topology);
   if (smoothing_iterations < 0) d.add(f, "/smoothing_iterations", "a count >= 0", std::to_string(smoothing_iterations));
-  if (smoothing_iterations > 0 && !(wall_layer_fraction > 0))
-    d.add(f, "/wall_layer_fraction", "a positive fraction of the wall spacing", format_number(wall_layer_fraction));
+  if (!(wall_layer_fraction >= 0))
+    d.add(f, "/wall_layer_fraction", "a fraction >= 0 of the wall spacing (0: none)", format_number(wall_layer_fraction));
   if (!(refinement_ratio > 1)) d.add(f, "/refinement_ratio", "a ratio > 1", format_number(refinement_ratio));
 }
 
@@ -216,7 +216,7 @@ RevolutionMeshSpec read_revolution_mesh_spec(const std::string& file) {
   if (s.meridian_topology == "o") s.normal_smoothing_passes = r.integer("normal_smoothing_passes");
   if (s.meridian_topology == "o") s.normal_extent = r.number("normal_extent");
   s.smoothing_iterations = r.integer("smoothing_iterations");
-  if (s.smoothing_iterations > 0) s.wall_layer_fraction = r.number("wall_layer_fraction");
+  s.wall_layer_fraction = r.number("wall_layer_fraction");
   auto first = r.object("first_cell");
   if (first.has_quantity("height")) {
     s.first_cell_height = first.quantity("height", Dimension::length);
@@ -449,10 +449,11 @@ Mesh make_revolution_mesh(const RevolutionMeshSpec& s) {
       gr[g(i, j)] = pr[i] + sj * ((1 - f) * H * nr[i] + f * (qr - pr[i]));
     }
   }
-  if (s.smoothing_iterations > 0) {
-    smooth_meridian_grid(gx, gr, NI, NJ, sarc, psi, s.smoothing_iterations);
-    // Near the wall the elliptic grid is neither orthogonal nor has the designed first
-    // cell height (Dirichlet walls): on the hull, within delta of the wall the lines follow the wall
+  if (s.smoothing_iterations > 0) smooth_meridian_grid(gx, gr, NI, NJ, sarc, psi, s.smoothing_iterations);
+  if (s.wall_layer_fraction > 0) {
+    // Near the wall the elliptic grid (or the one with smoothed normals) is neither
+    // orthogonal nor has the designed first cell height: on the hull, within delta of
+    // the wall the lines follow the exact wall
     // normal with the designed distances, and blend into the elliptic grid between delta
     // and 2 delta; delta is a fraction of the local wall spacing, so that neighbouring
     // normals at the axis corners cannot cross inside the blend.

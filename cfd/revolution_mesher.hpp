@@ -45,7 +45,7 @@ struct RevolutionMeshSpec {
   double normal_extent = 0.1;  ///< "o": lines follow the wall normal for this fraction of their length, then turn to their outer point
   int normal_smoothing_passes = 0;  ///< "o": averaging passes of the wall normals (kinks of the profile)
   int smoothing_iterations = 0;  ///< elliptic smoothing sweeps of the meridian grid (0: algebraic grid)
-  double wall_layer_fraction = 0.5;  ///< wall-normal layer kept from the wall: this fraction of the local wall spacing
+  double wall_layer_fraction = 0;  ///< wall-normal layer kept from the wall: this fraction of the local wall spacing
   /// Check; one Diagnostic per bad field.
   void validate(Diagnostics& d, const std::string& file) const;
 };
