@@ -84,7 +84,29 @@ void smooth_meridian_grid(std::vector<double>& gx, std::vector<double>& gr, int 
     }
   }
 }
+// A hull form stretched to a given length and maximum diameter (x and r scaled separately,
+// e.g. the 1.44 m x 0.181 m scaled SUBOFF of the thesis, which is not geometrically similar).
+class StretchedHull final : public HullForm {
+ public:
+  StretchedHull(std::unique_ptr<HullForm> base, double length, double diameter)
+      : base_(std::move(base)), sx_(length > 0 ? length / base_->length() : 1.0),
+        sr_(diameter > 0 ? 0.5 * diameter / base_->max_radius() : 1.0) {}
+  std::string name() const override { return base_->name() + " (stretched)"; }
+  double length() const override { return sx_ * base_->length(); }
+  double radius(double x) const override { return sr_ * base_->radius(x / sx_); }
+  double max_radius() const override { return sr_ * base_->max_radius(); }
+
+ private:
+  std::unique_ptr<HullForm> base_;
+  double sx_, sr_;
+};
 }  // namespace
+
+std::unique_ptr<HullForm> make_mesh_hull(const RevolutionMeshSpec& s) {
+  auto h = make_hull(s.hull);
+  if (s.hull_length <= 0 && s.hull_diameter <= 0) return h;
+  return std::make_unique<StretchedHull>(std::move(h), s.hull_length, s.hull_diameter);
+}
 
 std::vector<double> vinokur_distribution(int n, double ds0, double ds1) {
   std::vector<double> t(n + 1);
@@ -204,6 +226,8 @@ RevolutionMeshSpec read_revolution_mesh_spec(const std::string& file) {
   const std::string tag = r.string("freerun");
   r.require(tag == "cfd_mesh", "freerun", "the file type \"cfd_mesh\"", "\"" + tag + "\"");
   s.hull = r.choice("hull", {"suboff", "spheroid6", "bb2"});
+  if (r.has_quantity("hull_length")) s.hull_length = r.quantity("hull_length", Dimension::length);
+  if (r.has_quantity("hull_diameter")) s.hull_diameter = r.quantity("hull_diameter", Dimension::length);
   s.topology = r.choice("topology", {"wedge", "full"});
   if (s.topology == "wedge") s.wedge_angle = r.quantity("wedge_angle", Dimension::angle);
   s.upstream = r.quantity("upstream", Dimension::length);
@@ -224,7 +248,7 @@ RevolutionMeshSpec read_revolution_mesh_spec(const std::string& file) {
     const double yp = first.number("yplus");
     const double U = first.quantity("speed", Dimension::velocity);
     const double nu = first.number("kinematic_viscosity_m2ps");
-    if (d.empty()) s.first_cell_height = first_cell_height_for_yplus(yp, U, make_hull(s.hull)->length(), nu);
+    if (d.empty()) s.first_cell_height = first_cell_height_for_yplus(yp, U, make_mesh_hull(s)->length(), nu);
   }
   first.finish();
   auto med = r.object("medium");
@@ -245,7 +269,7 @@ Mesh make_revolution_mesh(const RevolutionMeshSpec& s) {
   Diagnostics d;
   s.validate(d, "mesh spec");
   d.throw_if_any();
-  const auto hull = make_hull(s.hull);
+  const auto hull = make_mesh_hull(s);
   const double L = hull->length();
   // arc-length table of the profile
   const int nt = 20000;

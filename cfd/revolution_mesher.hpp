@@ -29,6 +29,9 @@ namespace freerun::cfd {
 struct RevolutionMeshSpec {
   std::string hull = "suboff";     ///< make_hull() name
   std::string topology = "wedge";  ///< wedge | full
+  /// optional: stretch the named hull to this length and maximum diameter (x and r
+  /// scaled separately; <= 0: the hull's own), keys hull_length_m, hull_diameter_m
+  double hull_length = 0, hull_diameter = 0;
   double wedge_angle = 5.0 * 3.14159265358979 / 180.0;  ///< rad
   double upstream = 0, downstream = 0, radius = 0;      ///< m: domain extents from nose/tail/axis
   int cells_upstream = 0, cells_body = 0, cells_downstream = 0, cells_normal = 0, cells_theta = 1;
@@ -65,6 +68,9 @@ double first_cell_height_for_yplus(double yplus, double speed, double length, do
 RevolutionMeshSpec read_revolution_mesh_spec(const std::string& file);
 
 Mesh make_revolution_mesh(const RevolutionMeshSpec& spec);
+
+/// The hull of a spec: make_hull(spec.hull), stretched to hull_length / hull_diameter if given.
+std::unique_ptr<HullForm> make_mesh_hull(const RevolutionMeshSpec& spec);
 
 /// Vinokur (1983) stretching: n+1 points in [0,1] with first spacing ds0 and last ds1
 /// (either may be <= 0 for "free").

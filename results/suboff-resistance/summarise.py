@@ -1,0 +1,110 @@
+#!/usr/bin/env python3
+"""Summarise the SUBOFF (and cfd-validation) runs: resistance from the last 500 SIMPLE
+iterations of each run (mean, and the min-max band as the iterative uncertainty),
+GCI per speed with `freerun cfd gci` (cells, dim 2), a coarse force history every 50
+iterations. Standard library only.
+
+Usage: python3 results/suboff-resistance/summarise.py build/freerun
+"""
+import csv, json, os, re, subprocess, sys
+
+FR = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else "build/freerun")
+HERE = os.path.dirname(os.path.abspath(__file__))
+RUNS = os.path.join(HERE, "runs")
+MEASURED = {5.92: 87.40, 10.0: 242.2, 11.84: 332.9, 13.92: 451.5, 16.0: 576.9, 17.78: 697.0}  # reference.md 2.1
+WINDOW = 500
+
+
+def read_run(d):
+    meta = json.load(open(os.path.join(d, "forces.json")))
+    log = open(os.path.join(d, "log.txt")).read() if os.path.exists(os.path.join(d, "log.txt")) else ""
+    if "Exit status" not in log:  # still running (or not run by run_cases.sh)
+        return None
+    rows = list(csv.DictReader(open(os.path.join(d, "forces.csv"))))
+    if not rows:
+        return None
+    tail = rows[-WINDOW:]
+    tot = [-float(r["hull_total_X_N"]) for r in tail]
+    pre = [-float(r["hull_pressure_X_N"]) for r in tail]
+    vis = [-float(r["hull_viscous_X_N"]) for r in tail]
+    mem = re.search(r"Maximum resident set size \(kbytes\): (\d+)", log)
+    wall = re.search(r"after (\d+) iterations, ([0-9.]+) s, (\d+) cells", log)
+    status = "converged" if "below tolerance" in log else "diverged" if "diverged" in log else "iteration limit"
+    # coarse history
+    with open(os.path.join(d, "history-every50.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["iteration", "resistance_N", "pressure_N", "viscous_N"])
+        for r in rows:
+            if int(r["iteration"]) % 50 == 0 or r is rows[-1]:
+                w.writerow([r["iteration"], -float(r["hull_total_X_N"]), -float(r["hull_pressure_X_N"]), -float(r["hull_viscous_X_N"])])
+    mean = lambda v: sum(v) / len(v)
+    return {
+        "speed_mps": meta["reference"]["speed_mps"],
+        "cells": meta["mesh"]["cells"],
+        "version": meta["version"],
+        "resistance_N": round(mean(tot), 3),
+        "pressure_N": round(mean(pre), 3),
+        "viscous_N": round(mean(vis), 3),
+        "band_N": [round(min(tot), 3), round(max(tot), 3)],
+        "iterations": int(rows[-1]["iteration"]),
+        "status": status,
+        "wall_time_s": float(wall.group(2)) if wall else None,
+        "peak_rss_kB": int(mem.group(1)) if mem else None,
+    }
+
+
+def gci(cells, f):
+    out = subprocess.run([FR, "cfd", "gci", "--cells", "--dim", "2", "--h", *map(str, cells), "--f", *map(str, f)],
+                         capture_output=True, text=True)
+    if out.returncode != 0:
+        return {"error": (out.stdout + out.stderr).strip()}
+    g = {}
+    for line in out.stdout.splitlines():
+        if "=" not in line:
+            continue
+        k, _, v = line.partition("=")
+        g[k.strip().replace(" ", "_")] = float(v.replace("%", "").strip())
+    return g
+
+
+def main():
+    levels = {}
+    for name in sorted(os.listdir(RUNS)):
+        m = re.fullmatch(r"(coarse|medium|fine)-([0-9.]+)kn", name)
+        d = os.path.join(RUNS, name)
+        if not m or not os.path.exists(os.path.join(d, "forces.csv")):
+            continue
+        r = read_run(d)
+        if r is None:
+            continue
+        kn = float(m.group(2))
+        r = {"speed_kn": kn, **r, "measured_N": MEASURED.get(kn)}
+        if r["measured_N"]:
+            r["error_pct"] = round(100 * (r["resistance_N"] / r["measured_N"] - 1), 2)
+        levels.setdefault(m.group(1), []).append(r)
+    for rows in levels.values():
+        rows.sort(key=lambda r: r["speed_kn"])
+    gcis = []
+    for kn in sorted(MEASURED):
+        by = {lev: next((r for r in levels.get(lev, []) if r["speed_kn"] == kn), None) for lev in ("fine", "medium", "coarse")}
+        if all(by.values()):
+            g = gci([by[l]["cells"] for l in ("fine", "medium", "coarse")], [by[l]["resistance_N"] for l in ("fine", "medium", "coarse")])
+            gcis.append({"speed_kn": kn, "resistance_N": [by[l]["resistance_N"] for l in ("fine", "medium", "coarse")], **g})
+    versions = sorted({r["version"] for rows in levels.values() for r in rows})
+    summary = {
+        "freerun": "suboff_resistance_summary",
+        "produced_by": "results/suboff-resistance/summarise.py; runs by results/run_cases.sh",
+        "versions": versions,
+        "reference": "Liu & Huang 1998 Table 14 (Crook 1990), ../shared/data/reference.md section 2.1, bare hull AFF-1",
+        "resistance_definition": "-X (body axes) on patch hull, mean of the last %d SIMPLE iterations; band_N: min and max over them" % WINDOW,
+        "mesh_spec": json.load(open(os.path.join(HERE, "..", "..", "cases", "suboff", "cfd-mesh.json"))),
+        "levels": {lev: levels[lev] for lev in ("coarse", "medium", "fine") if lev in levels},
+        "gci": gcis,
+    }
+    json.dump(summary, open(os.path.join(HERE, "summary.json"), "w"), indent=1)
+    print(json.dumps({lev: [(r["speed_kn"], r["resistance_N"], r.get("error_pct"), r["status"]) for r in rows] for lev, rows in summary["levels"].items()}, indent=0))
+    print(json.dumps(gcis, indent=0))
+
+
+if __name__ == "__main__":
+    main()
