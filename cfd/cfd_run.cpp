@@ -112,6 +112,7 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
   SstModel* sst = fields.sst;
   IncompressibleFlow flow(fm, c.flow, *turb);
   flow.initialise(st);
+  if (c.initial_field == "potential" && !o.restart) flow.potential_initialise(st, Vec3(c.speed * c.flow_direction), 3);
   fs::create_directories(c.output_dir);
   const std::string ckp = c.output_dir + "/checkpoint.bin";
   int start_it = 0;

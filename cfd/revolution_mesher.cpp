@@ -84,7 +84,29 @@ void smooth_meridian_grid(std::vector<double>& gx, std::vector<double>& gr, int 
     }
   }
 }
+// A hull form stretched to a given length and maximum diameter (x and r scaled separately,
+// e.g. the 1.44 m x 0.181 m scaled SUBOFF of the thesis, which is not geometrically similar).
+class StretchedHull final : public HullForm {
+ public:
+  StretchedHull(std::unique_ptr<HullForm> base, double length, double diameter)
+      : base_(std::move(base)), sx_(length > 0 ? length / base_->length() : 1.0),
+        sr_(diameter > 0 ? 0.5 * diameter / base_->max_radius() : 1.0) {}
+  std::string name() const override { return base_->name() + " (stretched)"; }
+  double length() const override { return sx_ * base_->length(); }
+  double radius(double x) const override { return sr_ * base_->radius(x / sx_); }
+  double max_radius() const override { return sr_ * base_->max_radius(); }
+
+ private:
+  std::unique_ptr<HullForm> base_;
+  double sx_, sr_;
+};
 }  // namespace
+
+std::unique_ptr<HullForm> make_mesh_hull(const RevolutionMeshSpec& s) {
+  auto h = make_hull(s.hull);
+  if (s.hull_length <= 0 && s.hull_diameter <= 0) return h;
+  return std::make_unique<StretchedHull>(std::move(h), s.hull_length, s.hull_diameter);
+}
 
 std::vector<double> vinokur_distribution(int n, double ds0, double ds1) {
   std::vector<double> t(n + 1);
@@ -157,8 +179,8 @@ void RevolutionMeshSpec::validate(Diagnostics& d, const std::string& f) const {
   if (topology == "full" && cells_theta < 3) d.add(f, "/medium/cells_theta", "at least 3 for a full revolution", std::to_string(cells_theta));
   if (topology != "full" && topology != "wedge") d.add(f, "/topology", "wedge or full", topology);
   if (smoothing_iterations < 0) d.add(f, "/smoothing_iterations", "a count >= 0", std::to_string(smoothing_iterations));
-  if (smoothing_iterations > 0 && !(wall_layer_fraction > 0))
-    d.add(f, "/wall_layer_fraction", "a positive fraction of the wall spacing", format_number(wall_layer_fraction));
+  if (!(wall_layer_fraction >= 0))
+    d.add(f, "/wall_layer_fraction", "a fraction >= 0 of the wall spacing (0: none)", format_number(wall_layer_fraction));
   if (!(refinement_ratio > 1)) d.add(f, "/refinement_ratio", "a ratio > 1", format_number(refinement_ratio));
 }
 
@@ -204,6 +226,8 @@ RevolutionMeshSpec read_revolution_mesh_spec(const std::string& file) {
   const std::string tag = r.string("freerun");
   r.require(tag == "cfd_mesh", "freerun", "the file type \"cfd_mesh\"", "\"" + tag + "\"");
   s.hull = r.choice("hull", {"suboff", "spheroid6", "bb2"});
+  if (r.has_quantity("hull_length")) s.hull_length = r.quantity("hull_length", Dimension::length);
+  if (r.has_quantity("hull_diameter")) s.hull_diameter = r.quantity("hull_diameter", Dimension::length);
   s.topology = r.choice("topology", {"wedge", "full"});
   if (s.topology == "wedge") s.wedge_angle = r.quantity("wedge_angle", Dimension::angle);
   s.upstream = r.quantity("upstream", Dimension::length);
@@ -216,7 +240,7 @@ RevolutionMeshSpec read_revolution_mesh_spec(const std::string& file) {
   if (s.meridian_topology == "o") s.normal_smoothing_passes = r.integer("normal_smoothing_passes");
   if (s.meridian_topology == "o") s.normal_extent = r.number("normal_extent");
   s.smoothing_iterations = r.integer("smoothing_iterations");
-  if (s.smoothing_iterations > 0) s.wall_layer_fraction = r.number("wall_layer_fraction");
+  s.wall_layer_fraction = r.number("wall_layer_fraction");
   auto first = r.object("first_cell");
   if (first.has_quantity("height")) {
     s.first_cell_height = first.quantity("height", Dimension::length);
@@ -224,7 +248,7 @@ RevolutionMeshSpec read_revolution_mesh_spec(const std::string& file) {
     const double yp = first.number("yplus");
     const double U = first.quantity("speed", Dimension::velocity);
     const double nu = first.number("kinematic_viscosity_m2ps");
-    if (d.empty()) s.first_cell_height = first_cell_height_for_yplus(yp, U, make_hull(s.hull)->length(), nu);
+    if (d.empty()) s.first_cell_height = first_cell_height_for_yplus(yp, U, make_mesh_hull(s)->length(), nu);
   }
   first.finish();
   auto med = r.object("medium");
@@ -245,7 +269,7 @@ Mesh make_revolution_mesh(const RevolutionMeshSpec& s) {
   Diagnostics d;
   s.validate(d, "mesh spec");
   d.throw_if_any();
-  const auto hull = make_hull(s.hull);
+  const auto hull = make_mesh_hull(s);
   const double L = hull->length();
   // arc-length table of the profile
   const int nt = 20000;
@@ -449,10 +473,11 @@ Mesh make_revolution_mesh(const RevolutionMeshSpec& s) {
       gr[g(i, j)] = pr[i] + sj * ((1 - f) * H * nr[i] + f * (qr - pr[i]));
     }
   }
-  if (s.smoothing_iterations > 0) {
-    smooth_meridian_grid(gx, gr, NI, NJ, sarc, psi, s.smoothing_iterations);
-    // Near the wall the elliptic grid is neither orthogonal nor has the designed first
-    // cell height (Dirichlet walls): on the hull, within delta of the wall the lines follow the wall
+  if (s.smoothing_iterations > 0) smooth_meridian_grid(gx, gr, NI, NJ, sarc, psi, s.smoothing_iterations);
+  if (s.wall_layer_fraction > 0) {
+    // Near the wall the elliptic grid (or the one with smoothed normals) is neither
+    // orthogonal nor has the designed first cell height: on the hull, within delta of
+    // the wall the lines follow the exact wall
     // normal with the designed distances, and blend into the elliptic grid between delta
     // and 2 delta; delta is a fraction of the local wall spacing, so that neighbouring
     // normals at the axis corners cannot cross inside the blend.
