@@ -123,6 +123,9 @@ CfdFreeRunningFlow::CfdFreeRunningFlow(const CfdCase& c, const Vec3& body_origin
                          format_number(body_origin_M.y()) + ", " + format_number(body_origin_M.z()) + "] m",
                      "[" + format_number(c.reference_point.x()) + ", " + format_number(c.reference_point.y()) + ", " +
                          format_number(c.reference_point.z()) + "] m");
+  if (c.initial_field != "uniform")
+    throw InputError(file, "/flow/initial_field", "\"uniform\" (a free run starts from water at rest; run_up_s develops the flow)",
+                     "\"" + c.initial_field + "\"");
   R_BM_ = c.mesh_axes == "x_aft" ? Eigen::Matrix3d(Eigen::Vector3d(-1, 1, -1).asDiagonal())
                                  : Eigen::Matrix3d::Identity();
   Impl& I = *impl_;

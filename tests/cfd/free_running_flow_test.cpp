@@ -30,7 +30,7 @@ std::string src(const std::string& p) { return std::string(FREERUN_SOURCE_DIR) +
 const double kNu = 1.5 / 300.0;
 
 nlohmann::json mesh_spec() {
-  return {{"freerun", "cfd_mesh"},  {"hull", "spheroid6"},    {"topology", "full"}, {"meridian_topology", "c"}, {"smoothing_iterations", 0},
+  return {{"freerun", "cfd_mesh"},  {"hull", "spheroid6"},    {"topology", "full"}, {"meridian_topology", "c"}, {"smoothing_iterations", 0}, {"wall_layer_fraction", 0.0},
           {"upstream_m", 1.5},      {"downstream_m", 3.0},    {"radius_m", 1.5},
           {"nose_spacing_m", 0.05}, {"tail_spacing_m", 0.05}, {"refinement_ratio", 1.4142135623730951},
           {"first_cell", {{"height_m", 0.02}}},
@@ -43,7 +43,7 @@ nlohmann::json flow_case(bool transient, const std::string& out) {
       {"freerun", "cfd_case"},
       {"mesh", {{"kind", "generate"}, {"path", "mesh.json"}, {"level", "medium"}}},
       {"fluid", {{"density_kgpm3", 998.0}, {"kinematic_viscosity_m2ps", kNu}}},
-      {"flow", {{"speed_mps", 1.0}, {"direction", {1.0, 0.0, 0.0}}}},
+      {"flow", {{"speed_mps", 1.0}, {"direction", {1.0, 0.0, 0.0}}, {"initial_field", "uniform"}}},
       {"turbulence", {{"model", "laminar"}}},
       {"boundaries",
        {{"inlet", {{"type", "velocity_inlet"}}},
@@ -52,7 +52,7 @@ nlohmann::json flow_case(bool transient, const std::string& out) {
         {"hull", {{"type", "no_slip_wall"}}}}},
       {"schemes",
        {{"grad_U", "gauss_linear"}, {"grad_U_limited", false}, {"grad_p", "gauss_linear"}, {"grad_p_limited", false},
-        {"div_U", "linear_upwind"}, {"nonorthogonal_correction", true}, {"nonorthogonal_correctors", 0},
+        {"div_U", "linear_upwind"}, {"div_U_bounded", false}, {"nonorthogonal_correction", true}, {"nonorthogonal_correctors", 0},
         {"ddt", transient ? "bdf2" : "steady"}}},
       {"solvers",
        {{"U", {{"type", "pbicgstab"}, {"tolerance", 1e-12}, {"rel_tol", 0.0}, {"max_iter", 200}}},
