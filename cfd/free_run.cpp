@@ -59,6 +59,12 @@ CfdFreeRunSettings read_cfd_free_run_settings(const std::string& file) {
       p.error("omit", "an array of plane names (may be empty)", "none");
     p.finish();
   }
+  std::string steady_rel;
+  if (r.has("steady_start")) {
+    auto st = r.object("steady_start");
+    steady_rel = st.string("case");
+    st.finish();
+  }
   s.run_up = r.quantity("run_up", Dimension::time);
   s.checkpoint_interval = r.integer("checkpoint_interval_steps");
   r.require(s.run_up >= 0, "run_up_s", "a run-up time >= 0", format_number(s.run_up));
@@ -72,6 +78,14 @@ CfdFreeRunSettings read_cfd_free_run_settings(const std::string& file) {
   if (!s.flow_case.transient)
     throw InputError(case_path, "/schemes/ddt", "a transient scheme (euler or bdf2) for a free run", "\"steady\"");
   s.coupling.dt = s.flow_case.flow.dt;
+  if (!steady_rel.empty()) {
+    const std::string sp = fs::path(steady_rel).is_absolute() ? steady_rel : (base / steady_rel).lexically_normal().string();
+    s.steady_case = read_cfd_case(sp);
+    s.have_steady_start = true;
+    if (s.steady_case.transient)
+      throw InputError(sp, "/schemes/ddt", "\"steady\" for the steady start of a free run", "a transient scheme");
+    s.resolved["steady_start"]["resolved"] = s.steady_case.resolved;
+  }
   std::string err;
   if (!s.coupling.IsValid(&err)) throw InputError(file, "/coupling", "valid coupling settings", err);
   const double n_run_up = s.run_up / s.coupling.dt;
@@ -160,7 +174,12 @@ CfdFreeRunSummary run_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v
     for (const auto& l : keep) fout << l << '\n';
   } else {
     stepper.start();
-    flow.start(0.0, stepper.state().nu, run_up_steps);
+    if (s.have_steady_start) {
+      const int its = flow.start_steady(0.0, stepper.state().nu, run_up_steps, s.steady_case);
+      if (!o.quiet) std::printf("  steady start: %d SIMPLE iterations\n", its);
+    } else {
+      flow.start(0.0, stepper.state().nu, run_up_steps);
+    }
     std::ofstream(forces_csv) << force_header(flow.report().plane_names, patch_names) << '\n';
   }
   std::ofstream forces(forces_csv, std::ios::app);

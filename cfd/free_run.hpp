@@ -21,6 +21,9 @@
 //                                              the vehicle's control planes as actuator
 //                                              surfaces (required when it has planes;
 //                                              geometry from the vehicle file)
+//    "steady_start": {"case": "steady.json"},  optional: the steady flow at the initial
+//                                              speed first (a steady case on the same
+//                                              mesh), carried into the moving frame
 //    "run_up_s": 1.0,                          captive run-up at the initial velocity
 //    "checkpoint_interval_steps": 50}
 //
@@ -44,6 +47,8 @@ struct CfdFreeRunSettings {
   std::string file;
   CfdCase flow_case;
   CouplingSettings coupling;  ///< dt = the case's time step
+  bool have_steady_start = false;
+  CfdCase steady_case;        ///< the steady start's numerics
   bool have_planes = false;
   PlaneSurfaceModel planes;
   double run_up = 0;          ///< s

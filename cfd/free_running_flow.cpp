@@ -233,6 +233,65 @@ FrameState CfdFreeRunningFlow::frame_of(const Vec6& nu) const {
 
 void CfdFreeRunningFlow::start(double t0, const Vec6& nu0, int hold_steps) {
   Impl& I = *impl_;
+  begin(t0, nu0, hold_steps);
+  FlowState& st = I.fields.state;
+  I.flow->initialise(st);
+  run_up(t0, hold_steps);
+}
+
+int CfdFreeRunningFlow::start_steady(double t0, const Vec6& nu0, int hold_steps, const CfdCase& steady) {
+  Impl& I = *impl_;
+  const std::string file = steady.file.empty() ? "steady case" : steady.file;
+  if (steady.transient) throw InputError(file, "/schemes/ddt", "\"steady\" for the steady start", "a transient scheme");
+  if (!surge_only(nu0) || !(nu0(0) > 0))
+    throw std::invalid_argument("the steady start needs a body moving ahead in surge only");
+  begin(t0, nu0, hold_steps);
+  // the flow past the body at rest: U_inf = -u_frame (mesh axes)
+  const Vec3 U_inf = -frame_of(nu0).v_NO_M;
+  CfdCase sc = steady;
+  sc.speed = U_inf.norm();
+  sc.flow_direction = U_inf.normalized();
+  CaseFields F = make_case_fields(sc, *I.fm, false);
+  IncompressibleFlow sflow(*I.fm, sc.flow, *F.turbulence);
+  FlowState& ss = F.state;
+  sflow.initialise(ss);
+  if (sc.initial_field == "potential") sflow.potential_initialise(ss, U_inf, 3);
+  int it = 0;
+  bool converged = false;
+  for (it = 1; it <= sc.iterations; ++it) {
+    const IterationResiduals r = sflow.simple_iteration(ss);
+    double rmax = std::max(r.U.maxCoeff(), r.p);
+    for (const auto& [n, v] : r.turbulence) rmax = std::max(rmax, v);
+    if (!std::isfinite(rmax)) break;
+    if (rmax < sc.residual_tolerance) {
+      converged = true;
+      break;
+    }
+  }
+  if (!converged)
+    throw std::runtime_error("the steady start at " + format_number(sc.speed) + " m/s did not reach the residual tolerance " +
+                             format_number(sc.residual_tolerance) + " of " + file + " in " + std::to_string(sc.iterations) +
+                             " iterations");
+  // into the moving frame: absolute velocity, same relative fluxes and turbulence
+  FlowState& st = I.fields.state;
+  st.U.c = ss.U.c;
+  for (auto& u : st.U.c) u -= U_inf;
+  st.p.c = ss.p.c;
+  st.phi = ss.phi;
+  if (I.fields.sst && F.sst) {
+    I.fields.sst->k().c = F.sst->k().c;
+    I.fields.sst->omega().c = F.sst->omega().c;
+    I.fields.sst->set_nut(F.sst->nut());
+  }
+  I.flow->initialise(st);
+  if (I.fields.sst) I.fields.sst->refresh_boundaries(st);
+  run_up(t0, hold_steps);
+  report_.steady_start_iterations = it;
+  return it;
+}
+
+void CfdFreeRunningFlow::begin(double t0, const Vec6& nu0, int hold_steps) {
+  Impl& I = *impl_;
   if (wedge() && !surge_only(nu0))
     throw std::invalid_argument("a wedge (axisymmetric) mesh carries surge only; the initial state moves in other axes");
   if (hold_steps < 0) throw std::invalid_argument("hold steps must not be negative");
@@ -245,8 +304,12 @@ void CfdFreeRunningFlow::start(double t0, const Vec6& nu0, int hold_steps) {
   st.time = t_hold;
   st.time_step = 0;
   st.iteration = 0;
-  I.flow->initialise(st);
-  // the captive run-up: the body towed at nu0 from rest, then released at t0
+}
+
+void CfdFreeRunningFlow::run_up(double t0, int hold_steps) {
+  Impl& I = *impl_;
+  FlowState& st = I.fields.state;
+  // the captive run-up: the body towed at nu0, then released at t0
   for (int i = 0; i < hold_steps; ++i) {
     I.flow->pimple_step(st);
     for (const Vec3& u : st.U.c)

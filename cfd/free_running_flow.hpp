@@ -78,6 +78,7 @@ struct PlaneSurfaceModel {
 
 struct FreeRunningFlowReport {
   int run_up_steps = 0;               ///< captive run-up before the release
+  int steady_start_iterations = 0;    ///< SIMPLE iterations of a steady start (0: none)
   int steps = 0;                      ///< accepted PIMPLE steps
   long pimple_steps = 0;              ///< including sub-iterations
   IterationResiduals last_residuals;
@@ -107,6 +108,14 @@ class CfdFreeRunningFlow final : public CoupledFlow {
   /// (ending at t0), so that the release meets a developed flow rather than an impulsive
   /// start; 0: the impulsive start itself.
   void start(double t0, const Vec6& nu0, int hold_steps);
+  /// The same after a steady start: the steady flow past the body at its initial surge
+  /// velocity is solved first with the numerics of `steady` (a steady case on the same
+  /// mesh: SIMPLE, its relaxation, tolerances and initial field, e.g. potential flow; its
+  /// speed and direction are replaced by the body's), then carried into the moving frame
+  /// (U_abs = U - U_inf, same relative fluxes, k, omega, nu_t) before the run-up. Returns
+  /// the steady iterations; throws std::runtime_error when the steady start does not
+  /// converge within the case's iterations.
+  int start_steady(double t0, const Vec6& nu0, int hold_steps, const CfdCase& steady);
 
   Vec6 advance(const BodyMotion& m) override;
   void accept() override;
@@ -124,6 +133,8 @@ class CfdFreeRunningFlow final : public CoupledFlow {
 
  private:
   FrameState frame_of(const Vec6& nu) const;
+  void begin(double t0, const Vec6& nu0, int hold_steps);
+  void run_up(double t0, int hold_steps);
   bool surge_only(const Vec6& nu) const;
   Vec6 wrench(const FlowState& s, double t, std::vector<PatchForces>* per_patch) const;
   struct Impl;

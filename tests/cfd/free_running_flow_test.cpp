@@ -334,3 +334,33 @@ TEST(CfdFreeRunning, RuddersAsActuatorSurfacesTurnTheBodyToPort) {
   std::printf("  rudder side force %.4f N, sternplane side force %.4f N\n", Y_rudders, Y_sternplanes);
   EXPECT_GT(Y_rudders, 0.0);
 }
+
+// A steady start carried into the moving frame (U_abs = U - U_inf, the same relative
+// fluxes) continues without a transient: right after the release the hull force of the
+// PIMPLE step is the steady towed resistance at the release speed.
+TEST(CfdFreeRunning, SteadyStartCarriesTheTowedFlowIntoTheMovingFrame) {
+  Files f;
+  CfdCase steady = read_cfd_case((f.dir / "steady.json").string());
+  steady.speed = 0.9;
+  RunOptions ro;
+  ro.quiet = true;
+  const RunSummary towed = run_case(steady, ro);
+  ASSERT_EQ(towed.status, RunStatus::converged) << towed.message;
+  const double R = -towed.forces.at(0).total_N().x();
+  CfdFreeRunningFlow flow(read_cfd_case((f.dir / "transient.json").string()), Vec3(0.75, 0, 0));
+  Vec6 nu0 = Vec6::Zero();
+  nu0(0) = 0.9;
+  const int its = flow.start_steady(0.0, nu0, 0, read_cfd_case((f.dir / "steady.json").string()));
+  EXPECT_GT(its, 10);
+  const double X0 = flow.report().forces.at(0).total_N().x();
+  // one PIMPLE step at the same velocity
+  BodyMotion m;
+  m.t0 = 0.0;
+  m.t1 = flow.dt();
+  m.start.nu = nu0;
+  m.end.nu = nu0;
+  const Vec6 w = flow.advance(m);
+  std::printf("steady start at 0.9 m/s: towed R = %.6f N, moving-frame X at release %.6f N, after one step %.6f N\n", R, X0, w(0));
+  EXPECT_NEAR(-X0 / R, 1.0, 1e-6);
+  EXPECT_NEAR(-w(0) / R, 1.0, 0.01);
+}
