@@ -141,6 +141,7 @@ CfdFreeRunSummary run_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v
                                             std::to_string(v.planes.planes.size()) + " control planes)",
                      "none");
   if (s.have_planes) flow.attach_planes(v, s.planes);
+  flow.set_progress(!o.quiet);
   if (m.propulsion.mode == PropulsionMode::rpm_for_speed)
     throw InputError(m.file, "/propulsion/mode",
                      "\"thrust\", \"fixed_rpm\" or \"none\" for a CFD free run (the self-propulsion rpm comes from a "

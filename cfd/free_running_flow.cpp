@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <fstream>
 
 #include "cfd/cfd_run.hpp"
@@ -256,22 +257,42 @@ int CfdFreeRunningFlow::start_steady(double t0, const Vec6& nu0, int hold_steps,
   FlowState& ss = F.state;
   sflow.initialise(ss);
   if (sc.initial_field == "potential") sflow.potential_initialise(ss, U_inf, 3);
+  // convergence as `freerun cfd run` judges it: every residual below the tolerance, or the
+  // relative change of the axial force over the force window below the force tolerance
+  ForceReference ref = I.ref;
+  std::vector<double> history;
   int it = 0;
-  bool converged = false;
+  bool converged = false, diverged = false;
   for (it = 1; it <= sc.iterations; ++it) {
     const IterationResiduals r = sflow.simple_iteration(ss);
     double rmax = std::max(r.U.maxCoeff(), r.p);
     for (const auto& [n, v] : r.turbulence) rmax = std::max(rmax, v);
-    if (!std::isfinite(rmax)) break;
-    if (rmax < sc.residual_tolerance) {
+    if (!std::isfinite(rmax)) {
+      diverged = true;
+      break;
+    }
+    const auto nueff = F.turbulence->nu_eff_faces();
+    double X = 0;
+    for (int p : I.force_patches) X += patch_forces(*I.fm, ss, nueff, p, ref).total_N().x();
+    history.push_back(X);
+    double dF = 1e300;
+    if (sc.force_window > 0 && static_cast<int>(history.size()) > sc.force_window) {
+      const auto [lo, hi] = std::minmax_element(history.end() - sc.force_window, history.end());
+      dF = (*hi - *lo) / std::max(std::abs(X), 1e-300);
+    }
+    if (progress_ && (it % std::max(1, sc.progress_interval) == 0))
+      std::printf("  steady start iter %5d  residual %.2e  X %.6g N  dX/X %.1e\n", it, rmax, X, dF == 1e300 ? 0.0 : dF), std::fflush(stdout);
+    if (rmax < sc.residual_tolerance || dF < sc.force_tolerance) {
       converged = true;
       break;
     }
   }
+  if (diverged) throw std::runtime_error("the steady start at " + format_number(sc.speed) + " m/s diverged at iteration " + std::to_string(it));
   if (!converged)
-    throw std::runtime_error("the steady start at " + format_number(sc.speed) + " m/s did not reach the residual tolerance " +
-                             format_number(sc.residual_tolerance) + " of " + file + " in " + std::to_string(sc.iterations) +
-                             " iterations");
+    throw std::runtime_error("the steady start at " + format_number(sc.speed) + " m/s did not converge (residual tolerance " +
+                             format_number(sc.residual_tolerance) + ", force tolerance " + format_number(sc.force_tolerance) +
+                             " over " + std::to_string(sc.force_window) + " iterations, " + file + ") in " +
+                             std::to_string(sc.iterations) + " iterations");
   // into the moving frame: absolute velocity, same relative fluxes and turbulence
   FlowState& st = I.fields.state;
   st.U.c = ss.U.c;

@@ -116,6 +116,7 @@ class CfdFreeRunningFlow final : public CoupledFlow {
   /// the steady iterations; throws std::runtime_error when the steady start does not
   /// converge within the case's iterations.
   int start_steady(double t0, const Vec6& nu0, int hold_steps, const CfdCase& steady);
+  void set_progress(bool on) { progress_ = on; }
 
   Vec6 advance(const BodyMotion& m) override;
   void accept() override;
@@ -144,6 +145,7 @@ class CfdFreeRunningFlow final : public CoupledFlow {
   Eigen::Matrix3d R_BM_;
   double wedge_scale_ = 1.0;
   FreeRunningFlowReport report_;
+  bool progress_ = false;
   std::unique_ptr<ActuatorDisk> disk_;
   const Propeller* propeller_ = nullptr;
   Vec3 disk_centre_M_ = Vec3::Zero();
