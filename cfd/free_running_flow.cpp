@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "cfd/binary_io.hpp"
 #include "cfd/cfd_run.hpp"
 #include "freerun/json_input.hpp"
 #include "freerun/units.hpp"
@@ -58,24 +59,16 @@ void SteppedFrameMotion::reset(double t0, const FrameState& s) {
 namespace {
 constexpr std::uint64_t kCheckpointMagic = 0x6672656572756e31ULL;  // "freerun1"
 
-template <class T>
-void put(std::ostream& o, const std::vector<T>& v) {
-  const std::uint64_t n = v.size();
-  o.write(reinterpret_cast<const char*>(&n), sizeof n);
-  o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-}
+using binary::put;
+using binary::put_value;
 template <class T>
 void get(std::istream& in, std::vector<T>& v) {
-  std::uint64_t n = 0;
-  in.read(reinterpret_cast<char*>(&n), sizeof n);
-  if (!in || n > (1ULL << 34)) throw std::runtime_error("truncated");
-  v.resize(n);
-  in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
+  if (!binary::get(in, v)) throw std::runtime_error("truncated");
 }
 template <class T>
-void put_value(std::ostream& o, const T& x) { o.write(reinterpret_cast<const char*>(&x), sizeof x); }
-template <class T>
-void get_value(std::istream& in, T& x) { in.read(reinterpret_cast<char*>(&x), sizeof x); }
+void get_value(std::istream& in, T& x) {
+  binary::get_value(in, x);
+}
 template <class T>
 void put_field(std::ostream& o, const Field<T>& f) {
   put(o, f.c);
@@ -339,12 +332,7 @@ void CfdFreeRunningFlow::run_up(double t0, int hold_steps) {
   }
   st.time = t0;  // round-off of the run-up
   I.accepted = st;
-  if (I.fields.sst) {
-    I.k_acc = I.fields.sst->k();
-    I.omega_acc = I.fields.sst->omega();
-    I.nut_acc = I.fields.sst->nut();
-    I.have_turbulence_state = true;
-  }
+  save_turbulence();
   const auto names = report_.plane_names;
   report_ = {};
   report_.plane_names = names;
@@ -396,11 +384,7 @@ Vec6 CfdFreeRunningFlow::advance(const BodyMotion& m) {
   // restart the step from the accepted fields
   FlowState& st = I.fields.state;
   st = I.accepted;
-  if (I.have_turbulence_state) {
-    I.fields.sst->k() = I.k_acc;
-    I.fields.sst->omega() = I.omega_acc;
-    I.fields.sst->set_nut(I.nut_acc);
-  }
+  restore_turbulence();
   I.frame.set_trial(m.t1, frame_of(m.end.nu));
   if (disk_) {  // J from the inflow at the start of the step, relative to the moving disk
     const FrameState f0 = I.frame.at(m.t0);
@@ -506,26 +490,35 @@ void CfdFreeRunningFlow::read_checkpoint(std::istream& in, const std::string& fi
     I.frame.set_knots(std::move(knots));
     I.accepted = s;
     I.fields.state = s;
-    if (I.have_turbulence_state) {
-      I.fields.sst->k() = I.k_acc;
-      I.fields.sst->omega() = I.omega_acc;
-      I.fields.sst->set_nut(I.nut_acc);
-    }
+    restore_turbulence();
     wrench(I.accepted, I.accepted.time, &report_.forces);
   } catch (const std::runtime_error& e) {
     throw InputError(file, "", "a free-run checkpoint of this case and mesh", e.what());
   }
 }
 
+void CfdFreeRunningFlow::save_turbulence() {
+  Impl& I = *impl_;
+  if (!I.fields.sst) return;
+  I.k_acc = I.fields.sst->k();
+  I.omega_acc = I.fields.sst->omega();
+  I.nut_acc = I.fields.sst->nut();
+  I.have_turbulence_state = true;
+}
+
+void CfdFreeRunningFlow::restore_turbulence() {
+  Impl& I = *impl_;
+  if (!I.have_turbulence_state) return;
+  I.fields.sst->k() = I.k_acc;
+  I.fields.sst->omega() = I.omega_acc;
+  I.fields.sst->set_nut(I.nut_acc);
+}
+
 void CfdFreeRunningFlow::accept() {
   Impl& I = *impl_;
   I.frame.accept();
   I.accepted = I.fields.state;
-  if (I.have_turbulence_state) {
-    I.k_acc = I.fields.sst->k();
-    I.omega_acc = I.fields.sst->omega();
-    I.nut_acc = I.fields.sst->nut();
-  }
+  save_turbulence();
   ++report_.steps;
   wrench(I.accepted, I.accepted.time, &report_.forces);
   if (disk_) {

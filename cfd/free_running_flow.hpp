@@ -136,6 +136,8 @@ class CfdFreeRunningFlow final : public CoupledFlow {
   FrameState frame_of(const Vec6& nu) const;
   void begin(double t0, const Vec6& nu0, int hold_steps);
   void run_up(double t0, int hold_steps);
+  void save_turbulence();     ///< the accepted k, omega, nu_t
+  void restore_turbulence();
   bool surge_only(const Vec6& nu) const;
   Vec6 wrench(const FlowState& s, double t, std::vector<PatchForces>* per_patch) const;
   struct Impl;

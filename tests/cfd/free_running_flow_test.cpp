@@ -71,6 +71,24 @@ nlohmann::json flow_case(bool transient, const std::string& out) {
   return c;
 }
 
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+};
+Csv read_csv(const fs::path& p) {
+  Csv c;
+  std::ifstream in(p);
+  std::string line, a;
+  if (std::getline(in, line))
+    for (std::stringstream hs(line); std::getline(hs, a, ',');) c.header.push_back(a);
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    for (std::stringstream ss(line); std::getline(ss, a, ',');) row.push_back(std::stod(a));
+    c.rows.push_back(row);
+  }
+  return c;
+}
+
 struct Files {
   fs::path dir;
   Files() : dir(fs::temp_directory_path() / ("freerun-cfd-freerun-" + std::to_string(::getpid()))) {
@@ -213,18 +231,9 @@ TEST(CfdFreeRunning, SelfPropelledByAnActuatorDiskWithAPositiveThrustDeduction) 
   const auto r = run_cfd_free_run(s, v, m, o);
   ASSERT_TRUE(r.finished) << r.last.message;
   // the settled speed (Aitken over the last three seconds) and the last forces
-  std::ifstream in(f.dir / "selfprop" / "trajectory.csv");
-  std::string line;
-  std::vector<double> t, u;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::string a;
-    std::vector<double> row;
-    while (std::getline(ss, a, ',')) row.push_back(std::stod(a));
-    t.push_back(row[0]);
-    u.push_back(row[7]);
-  }
+  const Csv tr = read_csv(f.dir / "selfprop" / "trajectory.csv");
+  std::vector<double> u;
+  for (const auto& row : tr.rows) u.push_back(row.at(7));
   ASSERT_GE(u.size(), 20u);
   const double u6 = u.back(), u5 = u[u.size() - 5], u4 = u[u.size() - 9];
   const double d1 = u5 - u4, d2 = u6 - u5;
@@ -232,15 +241,7 @@ TEST(CfdFreeRunning, SelfPropelledByAnActuatorDiskWithAPositiveThrustDeduction) 
   ASSERT_GT(u_star, 0.3);
   ASSERT_LT(u_star, 3.0);
   // last row of forces.csv: disk thrust
-  std::ifstream fin(f.dir / "selfprop" / "forces.csv");
-  std::string last, l;
-  while (std::getline(fin, l)) last = l;
-  std::vector<double> fr;
-  {
-    std::stringstream ss(last);
-    std::string a;
-    while (std::getline(ss, a, ',')) fr.push_back(std::stod(a));
-  }
+  const std::vector<double> fr = read_csv(f.dir / "selfprop" / "forces.csv").rows.back();
   const double T = fr.at(4), J = fr.at(6), X_hull = fr.at(7);
   // steady towed resistance of the body without the disk at the settled speed
   nlohmann::json sc = load_json_file((f.dir / "steady.json").string());
@@ -297,17 +298,7 @@ TEST(CfdFreeRunning, RuddersAsActuatorSurfacesTurnTheBodyToPort) {
   o.output_dir = (f.dir / "turn").string();
   const auto r = run_cfd_free_run(s, v, m, o);
   ASSERT_TRUE(r.finished) << r.last.message;
-  std::ifstream in(f.dir / "turn" / "trajectory.csv");
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::string a;
-    std::vector<double> row;
-    while (std::getline(ss, a, ',')) row.push_back(std::stod(a));
-    rows.push_back(row);
-  }
+  const auto rows = read_csv(f.dir / "turn" / "trajectory.csv").rows;
   ASSERT_GE(rows.size(), 20u);
   const auto& last = rows.back();
   const double psi = last[6], r_degps = last[12], delta_r = last[18];
@@ -317,19 +308,14 @@ TEST(CfdFreeRunning, RuddersAsActuatorSurfacesTurnTheBodyToPort) {
   EXPECT_LT(psi, -0.05);
   EXPECT_LT(r_degps, 0.0);
   // the plane loads: rudders carry the side force, to starboard (+Y) at the stern
-  std::ifstream fin(f.dir / "turn" / "forces.csv");
-  std::string header, lastrow, l;
-  std::getline(fin, header);
-  while (std::getline(fin, l)) lastrow = l;
-  std::vector<std::string> cols, vals;
-  for (std::stringstream hs(header); std::getline(hs, l, ',');) cols.push_back(l);
-  for (std::stringstream vs(lastrow); std::getline(vs, l, ',');) vals.push_back(l);
+  const Csv fc = read_csv(f.dir / "turn" / "forces.csv");
+  const auto& cols = fc.header;
+  const auto& vals = fc.rows.back();
   ASSERT_EQ(cols.size(), vals.size());
   double Y_rudders = 0, Y_sternplanes = 0;
   for (std::size_t i = 0; i < cols.size(); ++i) {
-    if (cols[i].find("rudder_Y_N") != std::string::npos) Y_rudders += std::stod(vals[i]);
-    if (cols[i].find("stern") != std::string::npos && cols[i].find("_Y_N") != std::string::npos)
-      Y_sternplanes += std::stod(vals[i]);
+    if (cols[i].find("rudder_Y_N") != std::string::npos) Y_rudders += vals[i];
+    if (cols[i].find("stern") != std::string::npos && cols[i].find("_Y_N") != std::string::npos) Y_sternplanes += vals[i];
   }
   std::printf("  rudder side force %.4f N, sternplane side force %.4f N\n", Y_rudders, Y_sternplanes);
   EXPECT_GT(Y_rudders, 0.0);
