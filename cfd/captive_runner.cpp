@@ -19,6 +19,7 @@
 #include "freerun/content_hash.hpp"
 #include "freerun/json_input.hpp"
 #include "freerun/stages.hpp"
+#include "freerun/vehicle.hpp"
 #include "freerun/version.hpp"
 #include "identification/captive_record.hpp"
 
@@ -738,6 +739,34 @@ CaptiveCampaignSummary run_captive_programme(const CaptiveProgramme& prog, const
     fs::rename(path + ".tmp", path);
   }
   return sum;
+}
+
+CaptiveCampaignSummary run_native_captive(const CaptiveCfdOptions& o) {
+  if (o.write_only || o.collect)
+    throw InputError("", o.write_only ? "--write-only" : "--collect", "an option of --engine native",
+                     "an option of the OpenFOAM engine only");
+  const auto prog = identification::load_programme(o.programme);
+  const Vehicle v = load_vehicle(o.vehicle);
+  if (v.name != prog.vehicle)
+    throw InputError(o.vehicle, "/name", "the programme's vehicle \"" + prog.vehicle + "\" (" + o.programme + ")",
+                     "\"" + v.name + "\"");
+  if (std::abs(v.reference_length - prog.reference_length) > 1e-9 * prog.reference_length)
+    throw InputError(o.vehicle, "/reference_length_m",
+                     "the programme's reference length " + format_number(prog.reference_length) + " m",
+                     format_number(v.reference_length) + " m");
+  // the engine numerics: cfd-captive.json beside the vehicle (the options' settings file
+  // once the engine-neutral struct carries one)
+  const std::string settings_file = (fs::path(o.vehicle).parent_path() / "cfd-captive.json").string();
+  if (!fs::exists(settings_file))
+    throw InputError(settings_file, "", "a native captive settings file (\"freerun\": \"cfd_captive\")", "no such file");
+  const CaptiveCfdSettings settings = read_captive_cfd_settings(settings_file);
+  CaptiveRunOptions ro;
+  ro.output_dir = o.out;
+  ro.threads_per_run = o.np;
+  ro.mesh_level = o.level;
+  ro.cells_theta = o.cells_theta;
+  ro.mesh_spec = !o.mesh.empty() ? o.mesh : settings.flow_case.mesh_kind == "generate" ? settings.flow_case.mesh_path : "";
+  return run_captive_programme(prog, settings, ro);
 }
 
 }  // namespace freerun::cfd

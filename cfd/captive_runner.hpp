@@ -69,6 +69,7 @@
 #include <vector>
 
 #include "cfd/actuator_surface.hpp"
+#include "cfd/captive_options.hpp"
 #include "cfd/cfd_case.hpp"
 #include "cfd/moving_frame.hpp"
 #include "identification/captive_programme.hpp"
@@ -143,5 +144,14 @@ FrameState frame_of_motion(const identification::PrescribedMotion& m, const Eige
 /// the programme; a run that fails is reported in the summary and the campaign goes on.
 CaptiveCampaignSummary run_captive_programme(const identification::CaptiveProgramme& programme,
                                              const CaptiveCfdSettings& settings, const CaptiveRunOptions& options);
+
+/// `freerun cfd captive PROGRAMME --engine native`: the engine-neutral options mapped onto
+/// run_captive_programme. Settings: cfd-captive.json beside the vehicle. Mesh:
+/// `mesh` (a body-of-revolution spec) or, when the settings' case generates its mesh, that
+/// spec; at `level`, a full revolution of `cells_theta` sectors if the spec is a wedge. `np`
+/// is the OpenMP threads of each run (runs one after the other). The vehicle's name and
+/// reference length must be the programme's. --write-only and --collect are OpenFOAM-only
+/// (InputError).
+CaptiveCampaignSummary run_native_captive(const CaptiveCfdOptions& o);
 
 }  // namespace freerun::cfd

@@ -14,6 +14,7 @@
 
 #ifdef FREERUN_HAVE_CFD
 #include "cfd/captive_options.hpp"
+#include "cfd/captive_runner.hpp"
 #endif
 #ifdef FREERUN_HAVE_OPENFOAM
 #include "cfd/openfoam/foam_environment.hpp"
@@ -29,10 +30,17 @@ void cfd_captive_action(cfd::CaptiveCfdOptions o, const std::string& engine) {
   o.engine = engine == "native" ? cfd::CaptiveEngine::native : cfd::CaptiveEngine::openfoam;
   std::string why;
   if (!o.IsValid(&why)) throw InputError("", "freerun cfd captive", "valid options", why);
-  if (o.engine == cfd::CaptiveEngine::native)
-    throw RunFailure(
-        "--engine native: the native captive engine (moving-frame CFD, cfd/captive_runner) is not "
-        "available in this build; use --engine openfoam");
+  if (o.engine == cfd::CaptiveEngine::native) {
+    const auto summary = cfd::run_native_captive(o);
+    const int failed = summary.count(cfd::CaptiveRunStatus::failed);
+    if (failed > 0) {
+      std::string msg = std::to_string(failed) + " of " + std::to_string(summary.runs.size()) + " runs gave no record:";
+      for (const auto& r : summary.runs)
+        if (r.status == cfd::CaptiveRunStatus::failed) msg += "\n  " + r.name + ": " + r.message;
+      throw RunFailure(msg);
+    }
+    return;
+  }
 #ifdef FREERUN_HAVE_OPENFOAM
   cfd::openfoam::CampaignSummary summary;
   try {
