@@ -1,6 +1,7 @@
 // Captive CFD campaign runner (cfd/captive_runner.hpp) on a small laminar 6:1 spheroid
 // (full revolution, 1,792 cells, Re_L = 300): records that read back as captive records,
-// mirror symmetry of drift and rotating-arm runs (Y, N, K odd in beta and r', X even),
+// mirror symmetry of drift and rotating-arm runs (Y, N, K odd in beta and r', X even), the
+// horizontal and vertical planes the same turned by 90 deg (incidence = drift, q' = r'),
 // skipping of runs already done, a PMM run interrupted and resumed from its checkpoint
 // identical to the uninterrupted run, and the time-step dependence of a PMM force
 // amplitude with the GCI tool.
@@ -81,14 +82,16 @@ TEST(CaptiveRunner, StaticRunsGiveMirrorSymmetricRecordsAndAreSkippedWhenDone) {
   const auto settings = spheroid_settings(dir, 16);
   const auto prog = programme(dir, nlohmann::json::array(
       {{{"type", "static_drift"}, {"name", "drift"}, {"speed_mps", kU}, {"drift_deg", {-6, 6}}, {"duration_s", 1.0}, {"settle_s", 0.5}},
-       {{"type", "rotating_arm"}, {"name", "arm"}, {"speed_mps", kU}, {"r_prime", {-0.3, 0.3}}, {"duration_s", 1.0}, {"settle_s", 0.5}}}));
-  ASSERT_EQ(prog.runs.size(), 4u);
+       {{"type", "rotating_arm"}, {"name", "arm"}, {"speed_mps", kU}, {"r_prime", {-0.3, 0.3}}, {"duration_s", 1.0}, {"settle_s", 0.5}},
+       {{"type", "static_incidence"}, {"name", "inc"}, {"speed_mps", kU}, {"incidence_deg", 6}, {"duration_s", 1.0}, {"settle_s", 0.5}},
+       {{"type", "rotating_arm"}, {"name", "varm"}, {"speed_mps", kU}, {"q_prime", 0.3}, {"duration_s", 1.0}, {"settle_s", 0.5}}}));
+  ASSERT_EQ(prog.runs.size(), 6u);
   CaptiveRunOptions o;
   o.output_dir = (dir / "out").string();
   o.parallel_runs = 2;
   o.quiet = true;
   const auto sum = run_captive_programme(prog, settings, o);
-  ASSERT_EQ(sum.count(CaptiveRunStatus::done), 4) << sum.runs[0].message;
+  ASSERT_EQ(sum.count(CaptiveRunStatus::done), 6) << sum.runs[0].message;
   std::vector<identification::CaptiveRecord> rec;
   for (const auto& r : sum.runs) rec.push_back(identification::read_record(r.record));
   for (const auto& r : rec) {
@@ -107,6 +110,20 @@ TEST(CaptiveRunner, StaticRunsGiveMirrorSymmetricRecordsAndAreSkippedWhenDone) {
     EXPECT_LT(std::abs(a[2]), 1e-6 * F); // no vertical force in a horizontal motion
     EXPECT_GT(std::abs(a[1]), 0.05 * std::abs(a[0]));
   }
+  // a body of revolution (and this mesh, 8 sectors) is the same turned by 90 deg about x:
+  // incidence alpha (w = U sin alpha) is drift -alpha (v = U sin alpha) with Z = Y, M = -N;
+  // the vertical arm q' is the horizontal arm r' with Z = -Y, M = N
+  {
+    const auto& d = last(rec[0]).tau;  // drift -6 deg
+    const auto& i = last(rec[4]).tau;  // incidence 6 deg
+    const auto& r = last(rec[3]).tau;  // arm r' = 0.3
+    const auto& q = last(rec[5]).tau;  // vertical arm q' = 0.3
+    EXPECT_NEAR(i[2], d[1], 1e-6 * std::abs(d[1]));
+    EXPECT_NEAR(i[4], -d[5], 1e-6 * std::abs(d[5]));
+    EXPECT_NEAR(i[0], d[0], 1e-6 * std::abs(d[0]));
+    EXPECT_NEAR(q[2], -r[1], 1e-6 * std::abs(r[1]));
+    EXPECT_NEAR(q[4], r[5], 1e-6 * std::abs(r[5]));
+  }
   // the side force opposes the sway velocity: drift +6 deg is v < 0, Y > 0
   EXPECT_LT(last(rec[1]).nu[1], 0.0);
   EXPECT_GT(last(rec[1]).tau[1], 0.0);
@@ -117,7 +134,7 @@ TEST(CaptiveRunner, StaticRunsGiveMirrorSymmetricRecordsAndAreSkippedWhenDone) {
   // rerun: everything skipped, records untouched
   const auto t_before = fs::last_write_time(sum.runs[0].record);
   const auto again = run_captive_programme(prog, settings, o);
-  EXPECT_EQ(again.count(CaptiveRunStatus::skipped), 4);
+  EXPECT_EQ(again.count(CaptiveRunStatus::skipped), 6);
   EXPECT_EQ(fs::last_write_time(sum.runs[0].record), t_before);
   // a changed setting (viscosity) is a different key: the run is redone
   auto changed = settings;
