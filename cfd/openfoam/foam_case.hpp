@@ -5,7 +5,8 @@
 //                            written by cfd/mesh_io), mesh axes x aft from the nose, y
 //                            starboard, z up: body axes are R_BM = diag(-1, 1, -1) of them
 //   initial/                 U p k omega nut (copied to 0/ by run.sh before each run)
-//   constant/                transportProperties, turbulenceProperties (kOmegaSST),
+//   constant/                transportProperties, turbulenceProperties (kOmegaSST with
+//                            wall functions valid at any y+, or laminar),
 //                            dynamicMeshDict + motion.dat (PMM only)
 //   system/                  controlDict with the `forces` function object about the
 //                            reference point, fvSchemes, fvSolution, decomposeParDict
@@ -43,8 +44,13 @@ struct FoamNumerics {
   double turbulence_intensity = 0.001; ///< inflow I: k = 1.5 (I U)^2
   double viscosity_ratio = 1.0;        ///< inflow nu_t / nu: omega = k / (ratio nu)
   double kinematic_viscosity = 1.004e-6;  ///< m^2/s
+  std::string turbulence_model = "kOmegaSST";  ///< kOmegaSST | laminar
   nlohmann::json to_json() const;
 };
+
+/// Read an "openfoam_settings" JSON file: any of the FoamNumerics members by name (SI;
+/// kinematic_viscosity_m2ps), unknown keys are errors. Throws InputError.
+FoamNumerics read_foam_numerics(const std::string& file);
 
 struct FoamCase {
   identification::CaptiveRun run;

@@ -35,7 +35,7 @@ void write(const fs::path& p, const nlohmann::json& j) { std::ofstream(p) << j.d
 
 /// Settings (mesh, case, PMM numerics) for the spheroid, in `dir`.
 CaptiveCfdSettings spheroid_settings(const fs::path& dir, int steps_per_period) {
-  write(dir / "mesh.json", {{"freerun", "cfd_mesh"}, {"hull", "spheroid6"}, {"topology", "full"}, {"upstream_m", 1.5},
+  write(dir / "mesh.json", {{"freerun", "cfd_mesh"}, {"hull", "spheroid6"}, {"topology", "full"}, {"meridian_topology", "c"}, {"smoothing_iterations", 0}, {"upstream_m", 1.5},
                             {"downstream_m", 3.0}, {"radius_m", 1.5}, {"nose_spacing_m", 0.05}, {"tail_spacing_m", 0.05},
                             {"refinement_ratio", 1.4142135623730951}, {"meridian_topology", "c"}, {"smoothing_iterations", 0},
                             {"first_cell", {{"height_m", 0.02}}},
