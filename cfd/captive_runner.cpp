@@ -754,9 +754,9 @@ CaptiveCampaignSummary run_native_captive(const CaptiveCfdOptions& o) {
     throw InputError(o.vehicle, "/reference_length_m",
                      "the programme's reference length " + format_number(prog.reference_length) + " m",
                      format_number(v.reference_length) + " m");
-  // the engine numerics: cfd-captive.json beside the vehicle (the options' settings file
-  // once the engine-neutral struct carries one)
-  const std::string settings_file = (fs::path(o.vehicle).parent_path() / "cfd-captive.json").string();
+  // the engine numerics: --settings, else cfd-captive.json beside the vehicle
+  const std::string settings_file =
+      o.settings.empty() ? (fs::path(o.vehicle).parent_path() / "cfd-captive.json").string() : o.settings;
   if (!fs::exists(settings_file))
     throw InputError(settings_file, "", "a native captive settings file (\"freerun\": \"cfd_captive\")", "no such file");
   const CaptiveCfdSettings settings = read_captive_cfd_settings(settings_file);

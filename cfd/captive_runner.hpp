@@ -146,7 +146,8 @@ CaptiveCampaignSummary run_captive_programme(const identification::CaptiveProgra
                                              const CaptiveCfdSettings& settings, const CaptiveRunOptions& options);
 
 /// `freerun cfd captive PROGRAMME --engine native`: the engine-neutral options mapped onto
-/// run_captive_programme. Settings: cfd-captive.json beside the vehicle. Mesh:
+/// run_captive_programme. Settings: `settings` ("freerun": "cfd_captive") or cfd-captive.json
+/// beside the vehicle. Mesh:
 /// `mesh` (a body-of-revolution spec) or, when the settings' case generates its mesh, that
 /// spec; at `level`, a full revolution of `cells_theta` sectors if the spec is a wedge. `np`
 /// is the OpenMP threads of each run (runs one after the other). The vehicle's name and

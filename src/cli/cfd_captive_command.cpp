@@ -82,7 +82,7 @@ void add_cfd_captive_command(CLI::App& cfd_group) {
                   "sectors round the axis (medium level) for tests that need a full-revolution mesh")
       ->capture_default_str();
   cmd->add_option("--settings", o.settings,
-                  "engine numerics file (openfoam: \"freerun\": \"openfoam_settings\"); default: the engine's defaults")
+                  "engine numerics file (openfoam: \"freerun\": \"openfoam_settings\"; native: \"cfd_captive\", default cfd-captive.json beside the vehicle); default: the engine's defaults")
       ->check(CLI::ExistingFile);
   cmd->add_option("--np", o.np, "ranks per run (decomposePar + mpirun -np N)")->capture_default_str();
   cmd->add_flag("--write-only", o.write_only,
