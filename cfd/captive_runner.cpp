@@ -18,6 +18,7 @@
 #include "cfd/revolution_mesher.hpp"
 #include "freerun/content_hash.hpp"
 #include "freerun/json_input.hpp"
+#include "freerun/propulsion.hpp"
 #include "freerun/stages.hpp"
 #include "freerun/vehicle.hpp"
 #include "freerun/version.hpp"
@@ -208,6 +209,7 @@ std::string run_key(const Context& ctx, const CaptiveRun& run) {
   k["mesh"] = ctx.mesh_hash;
   k["pmm"] = ctx.settings->resolved.value("pmm", nlohmann::json());
   k["planes"] = ctx.settings->resolved.value("planes", nlohmann::json());
+  k["propeller"] = ctx.settings->resolved.value("propeller", nlohmann::json());
   k["run"] = identification::test_entry(run);
   k["sample_interval_s"] = run.sample_interval;
   k["reference"] = {ctx.prog->reference_length, ctx.prog->density, ctx.prog->reference_point.aft_of_nose,
@@ -276,6 +278,23 @@ CaptiveRunReport run_one(const Context& ctx, const CaptiveRun& run) {
     planes->locate(mesh, BodyPose{R_BM.transpose(), x_ref});
     flow.add_source(planes.get());
   }
+  // the propeller, posed in the mesh
+  std::unique_ptr<ActuatorDisk> disk;
+  const auto& cprop = ctx.settings->propeller;
+  double prop_J = 0;
+  if (cprop) {
+    ActuatorDiskGeometry g = cprop->disk;
+    g.centre = R_BM.transpose() * cprop->disk.centre + x_ref;
+    g.axis = R_BM.transpose() * Vec3::UnitX();
+    disk = std::make_unique<ActuatorDisk>(mesh, g, c.rho);
+    flow.add_source(disk.get());
+  }
+  auto update_propeller = [&](double t) {
+    if (!disk) return;
+    const FrameState fr = frame.at(t);
+    const double VA = disk->inflow_speed(mesh, st.U.c, [&fr](const Vec3& x) { return fr.velocity_at(x); });
+    prop_J = disk->set_load_from_curves(*cprop->curves, cprop->diameter, cprop->rpm / 60.0, VA);
+  };
   auto update_planes = [&](double t) {
     if (!planes) return;
     const PrescribedMotion m = identification::prescribed_motion(run, t);
@@ -311,6 +330,12 @@ CaptiveRunReport run_one(const Context& ctx, const CaptiveRun& run) {
     }
     if (planes)
       for (const auto& l : planes->loads()) Fb += l.force, Mb += l.moment;
+    if (disk) {
+      // thrust along body +x at the disk centre, torque reaction about the axis
+      const Vec3 T = disk->thrust() * Vec3::UnitX();
+      Fb += T;
+      Mb += cprop->disk.centre.cross(T) - cprop->disk.rotation_sign * disk->torque() * Vec3::UnitX();
+    }
     return std::pair{Fb, Mb};
   };
   auto say = [&](const std::string& s) {
@@ -341,6 +366,7 @@ CaptiveRunReport run_one(const Context& ctx, const CaptiveRun& run) {
       return rep;
     }
     update_planes(pmm ? st.time + dt : 0.0);
+    update_propeller(pmm ? st.time + dt : 0.0);
     last_res = pmm ? flow.pimple_step(st) : flow.simple_iteration(st);
     ++done_here;
     for (int cc = 0; cc < mesh.n_cells; ++cc) {
@@ -455,6 +481,7 @@ CaptiveRunReport run_one(const Context& ctx, const CaptiveRun& run) {
     s.delta_s = m.delta_s;
     s.delta_b = m.delta_b;
     s.eta = m.eta;
+    s.rps = cprop ? cprop->rpm / 60.0 : 0.0;
     if (!pmm) {
       for (int a = 0; a < 6; ++a) s.tau(a) = history.back().tau[a];
     } else {
@@ -496,6 +523,11 @@ CaptiveRunReport run_one(const Context& ctx, const CaptiveRun& run) {
                                     {"mean_alpha_deg", l.mean_alpha * 180.0 / kPi}});
     }
   }
+  if (disk)
+    producer["propeller"] = {{"thrust_N", disk->thrust()}, {"torque_Nm", disk->torque()}, {"J", prop_J},
+                             {"rpm", cprop->rpm}, {"curves", cprop->curves->describe()},
+                             {"disk_cells", disk->cells()},
+                             {"note", "actuator disk (Hough-Ordway), last iteration or step; thrust and torque reaction included in the wrench"}};
   r.producer = producer;
   rep.record = identification::write_record(o.output_dir, r);
   fs::remove(ckp);
@@ -603,6 +635,26 @@ CaptiveCfdSettings read_captive_cfd_settings(const std::string& file) {
     if (pr.valid() && !p.IsValid(&e)) pr.error("name", "a valid lifting plane", e);
     pr.finish();
     s.planes.push_back(cp);
+  }
+  if (auto pr = r.optional_object("propeller")) {
+    CaptivePropeller cp;
+    cp.disk.centre = pr->quantity3("position", Dimension::length);
+    cp.diameter = pr->quantity("diameter", Dimension::length);
+    cp.disk.tip_radius = 0.5 * cp.diameter;
+    cp.disk.hub_radius = pr->quantity("hub_radius", Dimension::length);
+    cp.disk.thickness = pr->quantity("disk_thickness", Dimension::length);
+    cp.disk.rotation_sign = pr->choice("rotation", {"right", "left"}) == "right" ? 1 : -1;
+    cp.disk.inflow_offset = pr->quantity("inflow_offset", Dimension::length);
+    cp.rpm = pr->number("rpm");
+    pr->require(cp.rpm >= 0, "rpm", "a rotational speed >= 0", format_number(cp.rpm));
+    pr->require(cp.diameter > 0 && cp.disk.hub_radius >= 0 && cp.disk.hub_radius < 0.5 * cp.diameter && cp.disk.thickness > 0,
+                "diameter_m", "a positive diameter, 0 <= hub radius < D/2 and a positive disk thickness",
+                format_number(cp.diameter) + " m, hub " + format_number(cp.disk.hub_radius) + " m, thickness " +
+                    format_number(cp.disk.thickness) + " m");
+    auto cr = pr->object("curves");
+    if (cr.valid()) cp.curves = parse_propeller_curves(cr);
+    pr->finish();
+    s.propeller = cp;
   }
   r.finish();
   d.throw_if_any();

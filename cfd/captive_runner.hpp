@@ -59,15 +59,26 @@
 //    one iteration or step), their force and moment about the reference point are added to
 //    the record's wrench, and each plane's force is reported (history.csv columns
 //    <plane>_X_N ..., sidecar producer.planes).
-// No propeller runs in these records (rpm 0): the programmes have no rpm channel yet; the
-// actuator disk (cfd/actuator_disk.hpp) is not attached by the runner.
+//   optional "propeller": the body-force propeller (cfd/actuator_disk.hpp) at a fixed rpm in
+//    every run: {"position_m": [x, y, z] (disk centre, body axes from the reference point),
+//    "diameter_m", "hub_radius_m", "disk_thickness_m", "rotation": "right" | "left",
+//    "inflow_offset_m" (0: 0.1 D), "rpm", "curves": {as a vehicle's propeller curves}};
+//    thrust along body +x. T and Q from K_T(J), K_Q(J) with J from the mean inflow relative
+//    to the vehicle on the plane ahead of the disk, updated before every iteration or step;
+//    the thrust and the torque reaction (-Q about the axis for a right-handed propeller) are
+//    added to the wrench (a tank balance on a self-propelled model reads them too) and the
+//    record's rpm column holds the rpm; producer.propeller has T, Q, J of the last iteration
+//    or step. No self-propulsion-point search in the runner.
 // The case's force reference point must be the programme's (for mesh_axes x_aft, a mesh
 // with the nose at x = 0: x = aft of nose, y = offset y, z = -offset z); its density must
 // be the programme's water density; the mesh must be a full 3-D mesh (no wedge).
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "cfd/actuator_disk.hpp"
 #include "cfd/actuator_surface.hpp"
 #include "cfd/captive_options.hpp"
 #include "cfd/cfd_case.hpp"
@@ -90,11 +101,19 @@ struct CaptivePlane {
   double rudder = 0, sternplane = 0, sailplane = 0;  ///< deflection = rudder delta_r + ...
 };
 
+/// A propeller running at fixed rpm in every run.
+struct CaptivePropeller {
+  ActuatorDiskGeometry disk;  ///< centre in body axes about the reference point, axis +x body
+  double diameter = 0, rpm = 0;
+  std::shared_ptr<const PropellerCurves> curves;
+};
+
 struct CaptiveCfdSettings {
   std::string file;        ///< the settings file ("" when built in memory)
   CfdCase flow_case;       ///< mesh and numerics
   CaptivePmmNumerics pmm;
   std::vector<CaptivePlane> planes;  ///< actuator-surface control planes
+  std::optional<CaptivePropeller> propeller;
   nlohmann::json resolved; ///< the settings as read, with the case resolved
 };
 

@@ -257,3 +257,44 @@ TEST(CaptiveRunner, ActuatorSurfaceRudderForcesAreReportedAndTurnTheVehicleToSta
   EXPECT_GT(std::abs(plane_Y), 0.2 * std::abs(last(pos).tau[1]));
   EXPECT_TRUE(fs::exists(dir / "out" / "runs" / pos.name / "history.csv"));
 }
+
+TEST(CaptiveRunner, BodyForcePropellerAddsItsThrustAndTorqueAndSucksOnTheHull) {
+  // an actuator disk behind the spheroid's tail at 600 rpm in a straight tow: the record's
+  // X is the hull's plus the thrust, the roll moment is the torque reaction (right-handed:
+  // -Q), the rpm column holds the rpm, and the disk's suction raises the hull's drag
+  // (thrust deduction t > 0)
+  const fs::path dir = scratch("propeller");
+  spheroid_settings(dir, 16);
+  auto j = nlohmann::json::parse(std::ifstream(dir / "captive.json"));
+  const auto bare = read_captive_cfd_settings((dir / "captive.json").string());
+  j["propeller"] = {{"position_m", {-0.80, 0.0, 0.0}}, {"diameter_m", 0.2}, {"hub_radius_m", 0.01}, {"disk_thickness_m", 0.06},
+                    {"rotation", "right"}, {"inflow_offset_m", 0.0}, {"rpm", 600.0},
+                    {"curves", {{"kind", "wageningen-b"}, {"blades", 4}, {"pitch_ratio", 1.0}, {"area_ratio", 0.55}}}};
+  write(dir / "captive.json", j);
+  const auto prop = read_captive_cfd_settings((dir / "captive.json").string());
+  ASSERT_TRUE(prop.propeller.has_value());
+  const auto prog = programme(dir, nlohmann::json::array(
+      {{{"type", "straight_tow"}, {"name", "tow"}, {"speed_mps", kU}, {"duration_s", 1.0}, {"settle_s", 0.5}}}));
+  CaptiveRunOptions o;
+  o.quiet = true;
+  o.output_dir = (dir / "bare").string();
+  const auto a = run_captive_programme(prog, bare, o);
+  o.output_dir = (dir / "prop").string();
+  const auto b = run_captive_programme(prog, prop, o);
+  ASSERT_EQ(a.count(CaptiveRunStatus::done), 1) << a.runs[0].message;
+  ASSERT_EQ(b.count(CaptiveRunStatus::done), 1) << b.runs[0].message;
+  const auto ra = identification::read_record(a.runs[0].record), rb = identification::read_record(b.runs[0].record);
+  const auto& P = rb.producer.at("propeller");
+  const double T = P.at("thrust_N").get<double>(), Q = P.at("torque_Nm").get<double>(), J = P.at("J").get<double>();
+  const double X0 = last(ra).tau[0], X1 = last(rb).tau[0];
+  const double t = -(X1 - T - X0) / T;
+  std::printf("propeller 600 rpm: J %.3f, T %.4f N, Q %.5f N m; bare hull X %.4f N, with propeller X %.4f N (hull %.4f N): "
+              "thrust deduction t = %.3f; K %.5f N m\n", J, T, Q, X0, X1, X1 - T, t, last(rb).tau[3]);
+  EXPECT_GT(T, 0.0);
+  EXPECT_GT(Q, 0.0);
+  EXPECT_NEAR(last(rb).rps * 60.0, 600.0, 1e-9);
+  EXPECT_GT(t, 0.0);
+  EXPECT_LT(t, 0.5);
+  EXPECT_LT(last(rb).tau[3], 0.0);
+  EXPECT_NEAR(last(rb).tau[3], -Q, 0.2 * Q);
+}
