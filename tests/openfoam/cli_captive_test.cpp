@@ -31,11 +31,13 @@ std::string common(const fs::path& out) {
          data("spheroid-mesh.json") + " --level coarse -o " + out.string();
 }
 
-TEST(CfdCaptiveCommand, NativeEngineIsNotAvailableYetExit3) {
+TEST(CfdCaptiveCommand, NativeEngineWithoutItsSettingsFileIsBadInputExit2) {
+  // the native engine (cfd/captive_runner) needs its numerics: --settings or
+  // cfd-captive.json beside the vehicle; the test vehicle has none
   const fs::path d = scratch();
   const Result r = run("cfd captive --engine native " + common(d / "out"));
-  EXPECT_EQ(r.status, 3) << r.output;
-  EXPECT_NE(r.output.find("not available in this build"), std::string::npos) << r.output;
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("cfd_captive"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(d / "out"));
 }
 
