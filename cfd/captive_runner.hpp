@@ -16,7 +16,10 @@
 //    to the case's convergence criteria (residuals or force change over a window); every
 //    sample of the record holds that wrench (the settled value of a tank run). A run that
 //    reaches the iteration limit unconverged, or diverges, writes no record.
-//  PMM tests: PIMPLE from the fluid at rest (an impulsive start at t = 0) through the
+//  initial field: the case's "initial_field": "uniform" (fluid at rest) or "potential" (the
+//    potential flow round the vehicle in its motion at t = 0, solved in the frame-relative
+//    velocity; IncompressibleFlow::potential_initialise).
+//  PMM tests: PIMPLE from the initial field (an impulsive start at t = 0) through the
 //    record's settling time and duration with dt = period / steps_per_period; the wrench
 //    after every step, record samples by linear interpolation in time (exact when
 //    steps_per_period is a multiple of the samples per period; the t = 0 sample takes the

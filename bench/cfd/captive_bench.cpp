@@ -139,18 +139,18 @@ void BM_CaptiveRunnerStatic(benchmark::State& state) {
   auto write = [&](const char* name, const nlohmann::json& j) { std::ofstream(dir / name) << j.dump(); };
   write("mesh.json", {{"freerun", "cfd_mesh"}, {"hull", "spheroid6"}, {"topology", "full"}, {"upstream_m", 1.5},
                       {"downstream_m", 3.0}, {"radius_m", 1.5}, {"nose_spacing_m", 0.05}, {"tail_spacing_m", 0.05},
-                      {"refinement_ratio", 1.4142135623730951}, {"meridian_topology", "c"}, {"smoothing_iterations", 0},
+                      {"refinement_ratio", 1.4142135623730951}, {"meridian_topology", "c"}, {"smoothing_iterations", 0}, {"wall_layer_fraction", 0.0},
                       {"first_cell", {{"height_m", 0.02}}},
                       {"medium", {{"cells_upstream", 6}, {"cells_body", 14}, {"cells_downstream", 8}, {"cells_normal", 8}, {"cells_theta", 8}}}});
   const nlohmann::json us = {{"type", "pbicgstab"}, {"tolerance", 1e-13}, {"rel_tol", 0.01}, {"max_iter", 200}};
   const nlohmann::json ps = {{"type", "pcg"}, {"tolerance", 1e-13}, {"rel_tol", 0.01}, {"max_iter", 1000}};
   write("case.json", {{"freerun", "cfd_case"}, {"mesh", {{"kind", "generate"}, {"path", "mesh.json"}, {"level", "medium"}}},
                       {"fluid", {{"density_kgpm3", 1000.0}, {"kinematic_viscosity_m2ps", 0.005}}},
-                      {"flow", {{"speed_mps", 1.0}, {"direction", {1.0, 0.0, 0.0}}}}, {"turbulence", {{"model", "laminar"}}},
+                      {"flow", {{"speed_mps", 1.0}, {"direction", {1.0, 0.0, 0.0}}, {"initial_field", "uniform"}}}, {"turbulence", {{"model", "laminar"}}},
                       {"boundaries", {{"inlet", {{"type", "velocity_inlet"}}}, {"outlet", {{"type", "pressure_outlet"}}},
                                       {"farfield", {{"type", "far_field"}}}, {"hull", {{"type", "no_slip_wall"}}}}},
                       {"schemes", {{"grad_U", "least_squares"}, {"grad_U_limited", false}, {"grad_p", "least_squares"},
-                                   {"grad_p_limited", false}, {"div_U", "linear_upwind"}, {"nonorthogonal_correction", true},
+                                   {"grad_p_limited", false}, {"div_U", "linear_upwind"}, {"div_U_bounded", false}, {"nonorthogonal_correction", true},
                                    {"nonorthogonal_correctors", 0}, {"ddt", "steady"}}},
                       {"solvers", {{"U", us}, {"p", ps}}},
                       {"simple", {{"iterations", 2000}, {"relaxation_U", 0.7}, {"relaxation_p", 0.3}, {"residual_tolerance", 1e-9},

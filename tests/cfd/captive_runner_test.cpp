@@ -35,9 +35,9 @@ void write(const fs::path& p, const nlohmann::json& j) { std::ofstream(p) << j.d
 
 /// Settings (mesh, case, PMM numerics) for the spheroid, in `dir`.
 CaptiveCfdSettings spheroid_settings(const fs::path& dir, int steps_per_period) {
-  write(dir / "mesh.json", {{"freerun", "cfd_mesh"}, {"hull", "spheroid6"}, {"topology", "full"}, {"meridian_topology", "c"}, {"smoothing_iterations", 0}, {"upstream_m", 1.5},
+  write(dir / "mesh.json", {{"freerun", "cfd_mesh"}, {"hull", "spheroid6"}, {"topology", "full"}, {"meridian_topology", "c"}, {"smoothing_iterations", 0}, {"wall_layer_fraction", 0.0}, {"upstream_m", 1.5},
                             {"downstream_m", 3.0}, {"radius_m", 1.5}, {"nose_spacing_m", 0.05}, {"tail_spacing_m", 0.05},
-                            {"refinement_ratio", 1.4142135623730951}, {"meridian_topology", "c"}, {"smoothing_iterations", 0},
+                            {"refinement_ratio", 1.4142135623730951}, {"meridian_topology", "c"}, {"smoothing_iterations", 0}, {"wall_layer_fraction", 0.0},
                             {"first_cell", {{"height_m", 0.02}}},
                             {"medium", {{"cells_upstream", 6}, {"cells_body", 14}, {"cells_downstream", 8}, {"cells_normal", 8}, {"cells_theta", 8}}}});
   const nlohmann::json solver = {{"type", "pbicgstab"}, {"tolerance", 1e-13}, {"rel_tol", 0.01}, {"max_iter", 200}};
@@ -46,12 +46,12 @@ CaptiveCfdSettings spheroid_settings(const fs::path& dir, int steps_per_period) 
         {{"freerun", "cfd_case"},
          {"mesh", {{"kind", "generate"}, {"path", "mesh.json"}, {"level", "medium"}}},
          {"fluid", {{"density_kgpm3", 1000.0}, {"kinematic_viscosity_m2ps", kNu}}},
-         {"flow", {{"speed_mps", kU}, {"direction", {1.0, 0.0, 0.0}}}},
+         {"flow", {{"speed_mps", kU}, {"direction", {1.0, 0.0, 0.0}}, {"initial_field", "uniform"}}},
          {"turbulence", {{"model", "laminar"}}},
          {"boundaries", {{"inlet", {{"type", "velocity_inlet"}}}, {"outlet", {{"type", "pressure_outlet"}}},
                          {"farfield", {{"type", "far_field"}}}, {"hull", {{"type", "no_slip_wall"}}}}},
          {"schemes", {{"grad_U", "least_squares"}, {"grad_U_limited", false}, {"grad_p", "least_squares"}, {"grad_p_limited", false},
-                      {"div_U", "linear_upwind"}, {"nonorthogonal_correction", true}, {"nonorthogonal_correctors", 0}, {"ddt", "steady"}}},
+                      {"div_U", "linear_upwind"}, {"div_U_bounded", false}, {"nonorthogonal_correction", true}, {"nonorthogonal_correctors", 0}, {"ddt", "steady"}}},
          {"solvers", {{"U", solver}, {"p", psolver}}},
          {"simple", {{"iterations", 2000}, {"relaxation_U", 0.7}, {"relaxation_p", 0.3}, {"residual_tolerance", 1e-9},
                      {"force_tolerance", 0.0}, {"force_window", 0}}},
