@@ -314,15 +314,7 @@ CaptiveRunReport run_one(const Context& ctx, const CaptiveRun& run) {
   if (!rep.resumed && c.initial_field == "potential") {
     // potential start (the flow of an impulsive start) in the frame-relative velocity
     // U - u_frame, where the far field moves at -u_frame and the vehicle's walls are at rest
-    const FrameState fr0 = frame.at(0.0);
-    const int ni = mesh.n_internal_faces();
-    const std::vector<Vec3> fixed_abs = st.U.fixed;
-    for (int cc = 0; cc < mesh.n_cells; ++cc) st.U.c[cc] -= fr0.velocity_at(mesh.C[cc]);
-    for (std::size_t k = 0; k < st.U.fixed.size(); ++k) st.U.fixed[k] -= fr0.velocity_at(mesh.Cf[ni + k]);
-    flow.potential_initialise(st, -fr0.v_NO_M, 3);
-    for (int cc = 0; cc < mesh.n_cells; ++cc) st.U.c[cc] += fr0.velocity_at(mesh.C[cc]);
-    st.U.fixed = fixed_abs;
-    update_boundary(mesh, fm.face_patch(), st.U, st.phi);
+    flow.potential_initialise_in_frame(st, 3);
   }
 
   ForceReference ref;

@@ -301,6 +301,21 @@ double IncompressibleFlow::potential_initialise(FlowState& s, const Vec3& U_ref,
   return res;
 }
 
+double IncompressibleFlow::potential_initialise_in_frame(FlowState& s, int nonorthogonal_correctors) {
+  if (!frame_) return potential_initialise(s, Vec3::Zero(), nonorthogonal_correctors);
+  const Mesh& m = fm_.mesh();
+  const int ni = m.n_internal_faces();
+  const FrameState fr = frame_->at(s.time);
+  const std::vector<Vec3> fixed_abs = s.U.fixed;
+  for (int c = 0; c < m.n_cells; ++c) s.U.c[c] -= fr.velocity_at(m.C[c]);
+  for (std::size_t k = 0; k < s.U.fixed.size(); ++k) s.U.fixed[k] -= fr.velocity_at(m.Cf[ni + static_cast<int>(k)]);
+  const double res = potential_initialise(s, -fr.v_NO_M, nonorthogonal_correctors);
+  for (int c = 0; c < m.n_cells; ++c) s.U.c[c] += fr.velocity_at(m.C[c]);
+  s.U.fixed = fixed_abs;
+  update_velocity_boundaries(s);
+  return res;
+}
+
 IterationResiduals IncompressibleFlow::simple_iteration(FlowState& s) {
   IterationResiduals r;
   move_frame(s);

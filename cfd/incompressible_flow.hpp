@@ -134,6 +134,10 @@ class IncompressibleFlow {
   /// uniform start, which on wall cells of y+ ~ 1 makes the first SIMPLE iterations
   /// diverge at high Reynolds number. Returns the final linear-solver residual.
   double potential_initialise(FlowState& s, const Vec3& U_ref, int nonorthogonal_correctors);
+  /// The same in the moving frame (set_frame): the potential flow of the frame-relative
+  /// velocity U - u_frame at the state's time (far field moving at -u_frame, the moving walls
+  /// at rest), converted back to the earth-frame U; U_ref = -v_O.
+  double potential_initialise_in_frame(FlowState& s, int nonorthogonal_correctors);
   /// One SIMPLE iteration: momentumPredictor(); pressureCorrector(); turbulence->correct().
   IterationResiduals simple_iteration(FlowState& s);
   /// One PIMPLE time step of size settings().dt.

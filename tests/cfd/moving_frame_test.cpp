@@ -4,7 +4,8 @@
 // solved as an inclined inflow; Taylor-Couette flow solved in a rotating frame (two frame
 // rates) matches the exact velocity, pressure rise and torque, and the fixed-frame solution;
 // PMM sway as a moving body equals the relative-velocity form with the frame acceleration;
-// a spheroid swaying in still water has the potential-flow added mass.
+// a spheroid swaying in still water has the potential-flow added mass; the potential start
+// in the moving frame is that of the inclined inflow, with the Munk moment.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -201,8 +202,8 @@ TEST(MovingFrame, SteadyDriftAsMovingBodyEqualsInclinedInflow) {
   s.tail_spacing = 0.05;
   s.first_cell_height = 0.02;
   const Mesh m = make_revolution_mesh(s);
-  // mesh x runs from the nose aft: a body moving ahead at U with drift beta moves at
-  // v = U (-cos beta, sin beta, 0) in mesh axes (body y starboard = mesh y here)
+  // mesh x runs from the nose aft: a body moving ahead at U with sway U sin(beta) to
+  // starboard moves at v = U (-cos beta, sin beta, 0) in mesh axes (mesh y = body y)
   const double U = 1.0, beta = 10 * pi / 180, L = 1.5, Re = 300;
   const Vec3 v(-U * std::cos(beta), U * std::sin(beta), 0.0);
   const auto a = spheroid_drift(m, true, v, U * L / Re);
@@ -517,4 +518,81 @@ TEST(MovingFrame, SpheroidOscillatingInStillWaterHasThePotentialFlowAddedMass) {
               m.n_cells, ma, k2, k2 * rho * V, V, k2 * rho * Vmesh, Vmesh, std::abs(Fc / Fs));
   EXPECT_NEAR(ma, k2 * rho * Vmesh, 0.05 * k2 * rho * Vmesh);  // measured: -1.1 % (-4.5 % on the exact volume)
   EXPECT_LT(std::abs(Fc), 0.2 * std::abs(Fs));
+}
+
+TEST(MovingFrame, PotentialStartInTheMovingFrameIsTheInclinedInflowOneShiftedByTheFrameVelocity) {
+  // the potential start of a drifting spheroid solved in the moving frame equals the one of
+  // the inclined inflow past the fixed body: same pressure, velocity shifted by the frame's;
+  // and, potential flow, nearly no net force but the Munk moment (k2 - k1) rho V U^2 sin 2b / 2
+  RevolutionMeshSpec s;
+  s.hull = "spheroid6";
+  s.topology = "full";
+  s.upstream = 1.5;
+  s.downstream = 3.0;
+  s.radius = 1.5;
+  s.cells_upstream = 6;
+  s.cells_body = 16;
+  s.cells_downstream = 8;
+  s.cells_normal = 10;
+  s.cells_theta = 16;
+  s.nose_spacing = 0.03;
+  s.tail_spacing = 0.03;
+  s.first_cell_height = 0.01;
+  const Mesh m = make_revolution_mesh(s);
+  FvMesh fm(m);
+  const double U = 1.0, beta = 10 * pi / 180, rho = 1000;
+  const Vec3 v(-U * std::cos(beta), U * std::sin(beta), 0.0);
+  auto setup = [&](bool moving, FlowState& st, int& hull) {
+    const Vec3 Uinf = moving ? Vec3::Zero() : Vec3(-v);
+    st.U = VectorField("U", m, Uinf);
+    st.p = ScalarField("p", m, 0.0);
+    for (std::size_t p = 0; p < m.patches.size(); ++p) {
+      const auto& n = m.patches[p].name;
+      if (n == "hull") hull = static_cast<int>(p);
+      st.U.patch_bc[p] = n == "hull" || n == "inlet" ? BcKind::fixed_value : BcKind::inlet_outlet;
+      st.p.patch_bc[p] = n == "hull" || n == "inlet" ? BcKind::zero_gradient : BcKind::fixed_value;
+      for (int f = m.patches[p].start; f < m.patches[p].start + m.patches[p].size; ++f)
+        st.U.fixed[f - m.n_internal_faces()] = n == "hull" ? Vec3::Zero() : Uinf;
+    }
+  };
+  FlowState a, b;
+  int hull = -1;
+  setup(true, a, hull);
+  setup(false, b, hull);
+  LaminarModel lam(m, 1e-6);
+  IncompressibleFlow fa(fm, settings(DdtScheme::steady, 0), lam), fb(fm, settings(DdtScheme::steady, 0), lam);
+  SteadyFrameMotion frame({v, Vec3::Zero(), Vec3::Zero()});
+  fa.set_frame(&frame, {hull});
+  fa.initialise(a);
+  fb.initialise(b);
+  fa.potential_initialise_in_frame(a, 3);
+  fb.potential_initialise(b, -v, 3);
+  double dU = 0, dp = 0, pmax = 0;
+  for (int c = 0; c < m.n_cells; ++c) {
+    dU = std::max(dU, (a.U.c[c] - v - b.U.c[c]).norm());
+    dp = std::max(dp, std::abs(a.p.c[c] - b.p.c[c]));
+    pmax = std::max(pmax, std::abs(b.p.c[c]));
+  }
+  ForceReference ref;
+  ref.rho = rho;
+  ref.point = Vec3(0.75, 0, 0);
+  const auto F = patch_forces(fm, a, lam.nu_eff_faces(), hull, ref, nullptr);
+  // Munk moment on the body, N = -(m22 - m11) u v (the potential-flow couple that turns the
+  // body broadside); here u = U cos(beta), v = +U sin(beta) in body axes (mesh x runs aft,
+  // mesh y = body y), so N < 0, i.e. M_z > 0 in mesh axes (mesh z = -body z); magnitude
+  // (k2 - k1) rho V U^2 sin(beta) cos(beta)
+  const double A = 0.75, B = 0.125, e = std::sqrt(1 - B * B / (A * A)), lg = std::log((1 + e) / (1 - e));
+  const double alpha0 = 2 * (1 - e * e) / (e * e * e) * (0.5 * lg - e), beta0 = 1 / (e * e) - (1 - e * e) / (2 * e * e * e) * lg;
+  const double k1 = alpha0 / (2 - alpha0), k2 = beta0 / (2 - beta0);
+  const double V = 4.0 / 3.0 * pi * A * B * B;
+  const double munk = (k2 - k1) * rho * V * U * U * std::sin(beta) * std::cos(beta);
+  std::printf("potential start, %d cells: max |U_a - v - U_b| %.2e, max |p_a - p_b| %.2e (max |p| %.3f); pressure force "
+              "(%.3f, %.3f, %.3f) N; moment about mid-length M_z(mesh) %.4f N m, Munk |N| %.4f N m (k1 %.4f, k2 %.4f)\n",
+              m.n_cells, dU, dp, pmax, F.pressure_N.x(), F.pressure_N.y(), F.pressure_N.z(), F.pressure_moment_Nm.z(), munk, k1, k2);
+  EXPECT_LT(dU, 1e-9);
+  EXPECT_LT(dp, 1e-9 * pmax);
+  // measured: -20 % on this coarse mesh (16 sectors, 4,800 cells)
+  EXPECT_GT(F.pressure_moment_Nm.z(), 0.0);
+  EXPECT_NEAR(F.pressure_moment_Nm.z(), munk, 0.25 * munk);
+  EXPECT_LT(F.pressure_N.norm(), 0.05 * munk / A);  // d'Alembert: measured 0.21 N against the couple's scale 9.8 N
 }
