@@ -30,7 +30,7 @@ std::string src(const std::string& p) { return std::string(FREERUN_SOURCE_DIR) +
 const double kNu = 1.5 / 300.0;
 
 nlohmann::json mesh_spec() {
-  return {{"freerun", "cfd_mesh"},  {"hull", "spheroid6"},    {"topology", "full"}, {"meridian_topology", "c"}, {"smoothing_iterations", 0},
+  return {{"freerun", "cfd_mesh"},  {"hull", "spheroid6"},    {"topology", "full"}, {"meridian_topology", "c"}, {"smoothing_iterations", 0}, {"wall_layer_fraction", 0.0},
           {"upstream_m", 1.5},      {"downstream_m", 3.0},    {"radius_m", 1.5},
           {"nose_spacing_m", 0.05}, {"tail_spacing_m", 0.05}, {"refinement_ratio", 1.4142135623730951},
           {"first_cell", {{"height_m", 0.02}}},
@@ -43,7 +43,7 @@ nlohmann::json flow_case(bool transient, const std::string& out) {
       {"freerun", "cfd_case"},
       {"mesh", {{"kind", "generate"}, {"path", "mesh.json"}, {"level", "medium"}}},
       {"fluid", {{"density_kgpm3", 998.0}, {"kinematic_viscosity_m2ps", kNu}}},
-      {"flow", {{"speed_mps", 1.0}, {"direction", {1.0, 0.0, 0.0}}}},
+      {"flow", {{"speed_mps", 1.0}, {"direction", {1.0, 0.0, 0.0}}, {"initial_field", "uniform"}}},
       {"turbulence", {{"model", "laminar"}}},
       {"boundaries",
        {{"inlet", {{"type", "velocity_inlet"}}},
@@ -52,7 +52,7 @@ nlohmann::json flow_case(bool transient, const std::string& out) {
         {"hull", {{"type", "no_slip_wall"}}}}},
       {"schemes",
        {{"grad_U", "gauss_linear"}, {"grad_U_limited", false}, {"grad_p", "gauss_linear"}, {"grad_p_limited", false},
-        {"div_U", "linear_upwind"}, {"nonorthogonal_correction", true}, {"nonorthogonal_correctors", 0},
+        {"div_U", "linear_upwind"}, {"div_U_bounded", false}, {"nonorthogonal_correction", true}, {"nonorthogonal_correctors", 0},
         {"ddt", transient ? "bdf2" : "steady"}}},
       {"solvers",
        {{"U", {{"type", "pbicgstab"}, {"tolerance", 1e-12}, {"rel_tol", 0.0}, {"max_iter", 200}}},
@@ -333,4 +333,34 @@ TEST(CfdFreeRunning, RuddersAsActuatorSurfacesTurnTheBodyToPort) {
   }
   std::printf("  rudder side force %.4f N, sternplane side force %.4f N\n", Y_rudders, Y_sternplanes);
   EXPECT_GT(Y_rudders, 0.0);
+}
+
+// A steady start carried into the moving frame (U_abs = U - U_inf, the same relative
+// fluxes) continues without a transient: right after the release the hull force of the
+// PIMPLE step is the steady towed resistance at the release speed.
+TEST(CfdFreeRunning, SteadyStartCarriesTheTowedFlowIntoTheMovingFrame) {
+  Files f;
+  CfdCase steady = read_cfd_case((f.dir / "steady.json").string());
+  steady.speed = 0.9;
+  RunOptions ro;
+  ro.quiet = true;
+  const RunSummary towed = run_case(steady, ro);
+  ASSERT_EQ(towed.status, RunStatus::converged) << towed.message;
+  const double R = -towed.forces.at(0).total_N().x();
+  CfdFreeRunningFlow flow(read_cfd_case((f.dir / "transient.json").string()), Vec3(0.75, 0, 0));
+  Vec6 nu0 = Vec6::Zero();
+  nu0(0) = 0.9;
+  const int its = flow.start_steady(0.0, nu0, 0, read_cfd_case((f.dir / "steady.json").string()));
+  EXPECT_GT(its, 10);
+  const double X0 = flow.report().forces.at(0).total_N().x();
+  // one PIMPLE step at the same velocity
+  BodyMotion m;
+  m.t0 = 0.0;
+  m.t1 = flow.dt();
+  m.start.nu = nu0;
+  m.end.nu = nu0;
+  const Vec6 w = flow.advance(m);
+  std::printf("steady start at 0.9 m/s: towed R = %.6f N, moving-frame X at release %.6f N, after one step %.6f N\n", R, X0, w(0));
+  EXPECT_NEAR(-X0 / R, 1.0, 1e-6);
+  EXPECT_NEAR(-w(0) / R, 1.0, 0.01);
 }
