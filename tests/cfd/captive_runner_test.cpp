@@ -37,7 +37,7 @@ void write(const fs::path& p, const nlohmann::json& j) { std::ofstream(p) << j.d
 CaptiveCfdSettings spheroid_settings(const fs::path& dir, int steps_per_period) {
   write(dir / "mesh.json", {{"freerun", "cfd_mesh"}, {"hull", "spheroid6"}, {"topology", "full"}, {"meridian_topology", "c"}, {"smoothing_iterations", 0}, {"wall_layer_fraction", 0.0}, {"upstream_m", 1.5},
                             {"downstream_m", 3.0}, {"radius_m", 1.5}, {"nose_spacing_m", 0.05}, {"tail_spacing_m", 0.05},
-                            {"refinement_ratio", 1.4142135623730951}, {"meridian_topology", "c"}, {"smoothing_iterations", 0}, {"wall_layer_fraction", 0.0},
+                            {"refinement_ratio", 1.4142135623730951},
                             {"first_cell", {{"height_m", 0.02}}},
                             {"medium", {{"cells_upstream", 6}, {"cells_body", 14}, {"cells_downstream", 8}, {"cells_normal", 8}, {"cells_theta", 8}}}});
   const nlohmann::json solver = {{"type", "pbicgstab"}, {"tolerance", 1e-13}, {"rel_tol", 0.01}, {"max_iter", 200}};
