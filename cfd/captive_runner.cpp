@@ -18,7 +18,9 @@
 #include "cfd/revolution_mesher.hpp"
 #include "freerun/content_hash.hpp"
 #include "freerun/json_input.hpp"
+#include "freerun/propulsion.hpp"
 #include "freerun/stages.hpp"
+#include "freerun/vehicle.hpp"
 #include "freerun/version.hpp"
 #include "identification/captive_record.hpp"
 
@@ -207,6 +209,7 @@ std::string run_key(const Context& ctx, const CaptiveRun& run) {
   k["mesh"] = ctx.mesh_hash;
   k["pmm"] = ctx.settings->resolved.value("pmm", nlohmann::json());
   k["planes"] = ctx.settings->resolved.value("planes", nlohmann::json());
+  k["propeller"] = ctx.settings->resolved.value("propeller", nlohmann::json());
   k["run"] = identification::test_entry(run);
   k["sample_interval_s"] = run.sample_interval;
   k["reference"] = {ctx.prog->reference_length, ctx.prog->density, ctx.prog->reference_point.aft_of_nose,
@@ -275,6 +278,23 @@ CaptiveRunReport run_one(const Context& ctx, const CaptiveRun& run) {
     planes->locate(mesh, BodyPose{R_BM.transpose(), x_ref});
     flow.add_source(planes.get());
   }
+  // the propeller, posed in the mesh
+  std::unique_ptr<ActuatorDisk> disk;
+  const auto& cprop = ctx.settings->propeller;
+  double prop_J = 0;
+  if (cprop) {
+    ActuatorDiskGeometry g = cprop->disk;
+    g.centre = R_BM.transpose() * cprop->disk.centre + x_ref;
+    g.axis = R_BM.transpose() * Vec3::UnitX();
+    disk = std::make_unique<ActuatorDisk>(mesh, g, c.rho);
+    flow.add_source(disk.get());
+  }
+  auto update_propeller = [&](double t) {
+    if (!disk) return;
+    const FrameState fr = frame.at(t);
+    const double VA = disk->inflow_speed(mesh, st.U.c, [&fr](const Vec3& x) { return fr.velocity_at(x); });
+    prop_J = disk->set_load_from_curves(*cprop->curves, cprop->diameter, cprop->rpm / 60.0, VA);
+  };
   auto update_planes = [&](double t) {
     if (!planes) return;
     const PrescribedMotion m = identification::prescribed_motion(run, t);
@@ -291,6 +311,11 @@ CaptiveRunReport run_one(const Context& ctx, const CaptiveRun& run) {
   else history.clear(), plane_history.clear(), st.iteration = 0, st.time_step = 0, st.time = 0;
   flow.initialise(st);
   if (rep.resumed && F.sst) F.sst->refresh_boundaries(st);
+  if (!rep.resumed && c.initial_field == "potential") {
+    // potential start (the flow of an impulsive start) in the frame-relative velocity
+    // U - u_frame, where the far field moves at -u_frame and the vehicle's walls are at rest
+    flow.potential_initialise_in_frame(st, 3);
+  }
 
   ForceReference ref;
   ref.rho = c.rho;
@@ -310,6 +335,12 @@ CaptiveRunReport run_one(const Context& ctx, const CaptiveRun& run) {
     }
     if (planes)
       for (const auto& l : planes->loads()) Fb += l.force, Mb += l.moment;
+    if (disk) {
+      // thrust along body +x at the disk centre, torque reaction about the axis
+      const Vec3 T = disk->thrust() * Vec3::UnitX();
+      Fb += T;
+      Mb += cprop->disk.centre.cross(T) - cprop->disk.rotation_sign * disk->torque() * Vec3::UnitX();
+    }
     return std::pair{Fb, Mb};
   };
   auto say = [&](const std::string& s) {
@@ -340,6 +371,7 @@ CaptiveRunReport run_one(const Context& ctx, const CaptiveRun& run) {
       return rep;
     }
     update_planes(pmm ? st.time + dt : 0.0);
+    update_propeller(pmm ? st.time + dt : 0.0);
     last_res = pmm ? flow.pimple_step(st) : flow.simple_iteration(st);
     ++done_here;
     for (int cc = 0; cc < mesh.n_cells; ++cc) {
@@ -454,6 +486,7 @@ CaptiveRunReport run_one(const Context& ctx, const CaptiveRun& run) {
     s.delta_s = m.delta_s;
     s.delta_b = m.delta_b;
     s.eta = m.eta;
+    s.rps = cprop ? cprop->rpm / 60.0 : 0.0;
     if (!pmm) {
       for (int a = 0; a < 6; ++a) s.tau(a) = history.back().tau[a];
     } else {
@@ -495,6 +528,11 @@ CaptiveRunReport run_one(const Context& ctx, const CaptiveRun& run) {
                                     {"mean_alpha_deg", l.mean_alpha * 180.0 / kPi}});
     }
   }
+  if (disk)
+    producer["propeller"] = {{"thrust_N", disk->thrust()}, {"torque_Nm", disk->torque()}, {"J", prop_J},
+                             {"rpm", cprop->rpm}, {"curves", cprop->curves->describe()},
+                             {"disk_cells", disk->cells()},
+                             {"note", "actuator disk (Hough-Ordway), last iteration or step; thrust and torque reaction included in the wrench"}};
   r.producer = producer;
   rep.record = identification::write_record(o.output_dir, r);
   fs::remove(ckp);
@@ -586,6 +624,26 @@ CaptiveCfdSettings read_captive_cfd_settings(const std::string& file) {
     if (pr.valid() && !cp.plane.IsValid(&e)) pr.error("name", "a valid lifting plane", e);
     pr.finish();
     s.planes.push_back(cp);
+  }
+  if (auto pr = r.optional_object("propeller")) {
+    CaptivePropeller cp;
+    cp.disk.centre = pr->quantity3("position", Dimension::length);
+    cp.diameter = pr->quantity("diameter", Dimension::length);
+    cp.disk.tip_radius = 0.5 * cp.diameter;
+    cp.disk.hub_radius = pr->quantity("hub_radius", Dimension::length);
+    cp.disk.thickness = pr->quantity("disk_thickness", Dimension::length);
+    cp.disk.rotation_sign = pr->choice("rotation", {"right", "left"}) == "right" ? 1 : -1;
+    cp.disk.inflow_offset = pr->quantity("inflow_offset", Dimension::length);
+    cp.rpm = pr->number("rpm");
+    pr->require(cp.rpm >= 0, "rpm", "a rotational speed >= 0", format_number(cp.rpm));
+    pr->require(cp.diameter > 0 && cp.disk.hub_radius >= 0 && cp.disk.hub_radius < 0.5 * cp.diameter && cp.disk.thickness > 0,
+                "diameter_m", "a positive diameter, 0 <= hub radius < D/2 and a positive disk thickness",
+                format_number(cp.diameter) + " m, hub " + format_number(cp.disk.hub_radius) + " m, thickness " +
+                    format_number(cp.disk.thickness) + " m");
+    auto cr = pr->object("curves");
+    if (cr.valid()) cp.curves = parse_propeller_curves(cr);
+    pr->finish();
+    s.propeller = cp;
   }
   r.finish();
   d.throw_if_any();
@@ -722,6 +780,34 @@ CaptiveCampaignSummary run_captive_programme(const CaptiveProgramme& prog, const
     fs::rename(path + ".tmp", path);
   }
   return sum;
+}
+
+CaptiveCampaignSummary run_native_captive(const CaptiveCfdOptions& o) {
+  if (o.write_only || o.collect)
+    throw InputError("", o.write_only ? "--write-only" : "--collect", "an option of --engine native",
+                     "an option of the OpenFOAM engine only");
+  const auto prog = identification::load_programme(o.programme);
+  const Vehicle v = load_vehicle(o.vehicle);
+  if (v.name != prog.vehicle)
+    throw InputError(o.vehicle, "/name", "the programme's vehicle \"" + prog.vehicle + "\" (" + o.programme + ")",
+                     "\"" + v.name + "\"");
+  if (std::abs(v.reference_length - prog.reference_length) > 1e-9 * prog.reference_length)
+    throw InputError(o.vehicle, "/reference_length_m",
+                     "the programme's reference length " + format_number(prog.reference_length) + " m",
+                     format_number(v.reference_length) + " m");
+  // the engine numerics: --settings, else cfd-captive.json beside the vehicle
+  const std::string settings_file =
+      o.settings.empty() ? (fs::path(o.vehicle).parent_path() / "cfd-captive.json").string() : o.settings;
+  if (!fs::exists(settings_file))
+    throw InputError(settings_file, "", "a native captive settings file (\"freerun\": \"cfd_captive\")", "no such file");
+  const CaptiveCfdSettings settings = read_captive_cfd_settings(settings_file);
+  CaptiveRunOptions ro;
+  ro.output_dir = o.out;
+  ro.threads_per_run = o.np;
+  ro.mesh_level = o.level;
+  ro.cells_theta = o.cells_theta;
+  ro.mesh_spec = !o.mesh.empty() ? o.mesh : settings.flow_case.mesh_kind == "generate" ? settings.flow_case.mesh_path : "";
+  return run_captive_programme(prog, settings, ro);
 }
 
 }  // namespace freerun::cfd

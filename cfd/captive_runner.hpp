@@ -16,7 +16,10 @@
 //    to the case's convergence criteria (residuals or force change over a window); every
 //    sample of the record holds that wrench (the settled value of a tank run). A run that
 //    reaches the iteration limit unconverged, or diverges, writes no record.
-//  PMM tests: PIMPLE from the fluid at rest (an impulsive start at t = 0) through the
+//  initial field: the case's "initial_field": "uniform" (fluid at rest) or "potential" (the
+//    potential flow round the vehicle in its motion at t = 0, solved in the frame-relative
+//    velocity; IncompressibleFlow::potential_initialise).
+//  PMM tests: PIMPLE from the initial field (an impulsive start at t = 0) through the
 //    record's settling time and duration with dt = period / steps_per_period; the wrench
 //    after every step, record samples by linear interpolation in time (exact when
 //    steps_per_period is a multiple of the samples per period; the t = 0 sample takes the
@@ -59,16 +62,28 @@
 //    one iteration or step), their force and moment about the reference point are added to
 //    the record's wrench, and each plane's force is reported (history.csv columns
 //    <plane>_X_N ..., sidecar producer.planes).
-// No propeller runs in these records (rpm 0): the programmes have no rpm channel yet; the
-// actuator disk (cfd/actuator_disk.hpp) is not attached by the runner.
+//   optional "propeller": the body-force propeller (cfd/actuator_disk.hpp) at a fixed rpm in
+//    every run: {"position_m": [x, y, z] (disk centre, body axes from the reference point),
+//    "diameter_m", "hub_radius_m", "disk_thickness_m", "rotation": "right" | "left",
+//    "inflow_offset_m" (0: 0.1 D), "rpm", "curves": {as a vehicle's propeller curves}};
+//    thrust along body +x. T and Q from K_T(J), K_Q(J) with J from the mean inflow relative
+//    to the vehicle on the plane ahead of the disk, updated before every iteration or step;
+//    the thrust and the torque reaction (-Q about the axis for a right-handed propeller) are
+//    added to the wrench (a tank balance on a self-propelled model reads them too) and the
+//    record's rpm column holds the rpm; producer.propeller has T, Q, J of the last iteration
+//    or step. No self-propulsion-point search in the runner.
 // The case's force reference point must be the programme's (for mesh_axes x_aft, a mesh
 // with the nose at x = 0: x = aft of nose, y = offset y, z = -offset z); its density must
 // be the programme's water density; the mesh must be a full 3-D mesh (no wedge).
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "cfd/actuator_disk.hpp"
 #include "cfd/actuator_surface.hpp"
+#include "cfd/captive_options.hpp"
 #include "cfd/cfd_case.hpp"
 #include "cfd/moving_frame.hpp"
 #include "identification/captive_programme.hpp"
@@ -89,11 +104,19 @@ struct CaptivePlane {
   double rudder = 0, sternplane = 0, sailplane = 0;  ///< deflection = rudder delta_r + ...
 };
 
+/// A propeller running at fixed rpm in every run.
+struct CaptivePropeller {
+  ActuatorDiskGeometry disk;  ///< centre in body axes about the reference point, axis +x body
+  double diameter = 0, rpm = 0;
+  std::shared_ptr<const PropellerCurves> curves;
+};
+
 struct CaptiveCfdSettings {
   std::string file;        ///< the settings file ("" when built in memory)
   CfdCase flow_case;       ///< mesh and numerics
   CaptivePmmNumerics pmm;
   std::vector<CaptivePlane> planes;  ///< actuator-surface control planes
+  std::optional<CaptivePropeller> propeller;
   nlohmann::json resolved; ///< the settings as read, with the case resolved
 };
 
@@ -143,5 +166,15 @@ FrameState frame_of_motion(const identification::PrescribedMotion& m, const Eige
 /// the programme; a run that fails is reported in the summary and the campaign goes on.
 CaptiveCampaignSummary run_captive_programme(const identification::CaptiveProgramme& programme,
                                              const CaptiveCfdSettings& settings, const CaptiveRunOptions& options);
+
+/// `freerun cfd captive PROGRAMME --engine native`: the engine-neutral options mapped onto
+/// run_captive_programme. Settings: `settings` ("freerun": "cfd_captive") or cfd-captive.json
+/// beside the vehicle. Mesh:
+/// `mesh` (a body-of-revolution spec) or, when the settings' case generates its mesh, that
+/// spec; at `level`, a full revolution of `cells_theta` sectors if the spec is a wedge. `np`
+/// is the OpenMP threads of each run (runs one after the other). The vehicle's name and
+/// reference length must be the programme's. --write-only and --collect are OpenFOAM-only
+/// (InputError).
+CaptiveCampaignSummary run_native_captive(const CaptiveCfdOptions& o);
 
 }  // namespace freerun::cfd

@@ -1,6 +1,7 @@
 // Captive CFD campaign runner (cfd/captive_runner.hpp) on a small laminar 6:1 spheroid
 // (full revolution, 1,792 cells, Re_L = 300): records that read back as captive records,
-// mirror symmetry of drift and rotating-arm runs (Y, N, K odd in beta and r', X even),
+// mirror symmetry of drift and rotating-arm runs (Y, N, K odd in beta and r', X even), the
+// horizontal and vertical planes the same turned by 90 deg (incidence = drift, q' = r'),
 // skipping of runs already done, a PMM run interrupted and resumed from its checkpoint
 // identical to the uninterrupted run, and the time-step dependence of a PMM force
 // amplitude with the GCI tool.
@@ -36,7 +37,8 @@ void write(const fs::path& p, const nlohmann::json& j) { std::ofstream(p) << j.d
 CaptiveCfdSettings spheroid_settings(const fs::path& dir, int steps_per_period) {
   write(dir / "mesh.json", {{"freerun", "cfd_mesh"}, {"hull", "spheroid6"}, {"topology", "full"}, {"meridian_topology", "c"}, {"smoothing_iterations", 0}, {"wall_layer_fraction", 0.0}, {"upstream_m", 1.5},
                             {"downstream_m", 3.0}, {"radius_m", 1.5}, {"nose_spacing_m", 0.05}, {"tail_spacing_m", 0.05},
-                            {"refinement_ratio", 1.4142135623730951}, {"first_cell", {{"height_m", 0.02}}},
+                            {"refinement_ratio", 1.4142135623730951},
+                            {"first_cell", {{"height_m", 0.02}}},
                             {"medium", {{"cells_upstream", 6}, {"cells_body", 14}, {"cells_downstream", 8}, {"cells_normal", 8}, {"cells_theta", 8}}}});
   const nlohmann::json solver = {{"type", "pbicgstab"}, {"tolerance", 1e-13}, {"rel_tol", 0.01}, {"max_iter", 200}};
   const nlohmann::json psolver = {{"type", "pcg"}, {"tolerance", 1e-13}, {"rel_tol", 0.01}, {"max_iter", 1000}};
@@ -80,14 +82,16 @@ TEST(CaptiveRunner, StaticRunsGiveMirrorSymmetricRecordsAndAreSkippedWhenDone) {
   const auto settings = spheroid_settings(dir, 16);
   const auto prog = programme(dir, nlohmann::json::array(
       {{{"type", "static_drift"}, {"name", "drift"}, {"speed_mps", kU}, {"drift_deg", {-6, 6}}, {"duration_s", 1.0}, {"settle_s", 0.5}},
-       {{"type", "rotating_arm"}, {"name", "arm"}, {"speed_mps", kU}, {"r_prime", {-0.3, 0.3}}, {"duration_s", 1.0}, {"settle_s", 0.5}}}));
-  ASSERT_EQ(prog.runs.size(), 4u);
+       {{"type", "rotating_arm"}, {"name", "arm"}, {"speed_mps", kU}, {"r_prime", {-0.3, 0.3}}, {"duration_s", 1.0}, {"settle_s", 0.5}},
+       {{"type", "static_incidence"}, {"name", "inc"}, {"speed_mps", kU}, {"incidence_deg", 6}, {"duration_s", 1.0}, {"settle_s", 0.5}},
+       {{"type", "rotating_arm"}, {"name", "varm"}, {"speed_mps", kU}, {"q_prime", 0.3}, {"duration_s", 1.0}, {"settle_s", 0.5}}}));
+  ASSERT_EQ(prog.runs.size(), 6u);
   CaptiveRunOptions o;
   o.output_dir = (dir / "out").string();
   o.parallel_runs = 2;
   o.quiet = true;
   const auto sum = run_captive_programme(prog, settings, o);
-  ASSERT_EQ(sum.count(CaptiveRunStatus::done), 4) << sum.runs[0].message;
+  ASSERT_EQ(sum.count(CaptiveRunStatus::done), 6) << sum.runs[0].message;
   std::vector<identification::CaptiveRecord> rec;
   for (const auto& r : sum.runs) rec.push_back(identification::read_record(r.record));
   for (const auto& r : rec) {
@@ -106,6 +110,20 @@ TEST(CaptiveRunner, StaticRunsGiveMirrorSymmetricRecordsAndAreSkippedWhenDone) {
     EXPECT_LT(std::abs(a[2]), 1e-6 * F); // no vertical force in a horizontal motion
     EXPECT_GT(std::abs(a[1]), 0.05 * std::abs(a[0]));
   }
+  // a body of revolution (and this mesh, 8 sectors) is the same turned by 90 deg about x:
+  // incidence alpha (w = U sin alpha) is drift -alpha (v = U sin alpha) with Z = Y, M = -N;
+  // the vertical arm q' is the horizontal arm r' with Z = -Y, M = N
+  {
+    const auto& d = last(rec[0]).tau;  // drift -6 deg
+    const auto& i = last(rec[4]).tau;  // incidence 6 deg
+    const auto& r = last(rec[3]).tau;  // arm r' = 0.3
+    const auto& q = last(rec[5]).tau;  // vertical arm q' = 0.3
+    EXPECT_NEAR(i[2], d[1], 1e-6 * std::abs(d[1]));
+    EXPECT_NEAR(i[4], -d[5], 1e-6 * std::abs(d[5]));
+    EXPECT_NEAR(i[0], d[0], 1e-6 * std::abs(d[0]));
+    EXPECT_NEAR(q[2], -r[1], 1e-6 * std::abs(r[1]));
+    EXPECT_NEAR(q[4], r[5], 1e-6 * std::abs(r[5]));
+  }
   // the side force opposes the sway velocity: drift +6 deg is v < 0, Y > 0
   EXPECT_LT(last(rec[1]).nu[1], 0.0);
   EXPECT_GT(last(rec[1]).tau[1], 0.0);
@@ -116,7 +134,7 @@ TEST(CaptiveRunner, StaticRunsGiveMirrorSymmetricRecordsAndAreSkippedWhenDone) {
   // rerun: everything skipped, records untouched
   const auto t_before = fs::last_write_time(sum.runs[0].record);
   const auto again = run_captive_programme(prog, settings, o);
-  EXPECT_EQ(again.count(CaptiveRunStatus::skipped), 4);
+  EXPECT_EQ(again.count(CaptiveRunStatus::skipped), 6);
   EXPECT_EQ(fs::last_write_time(sum.runs[0].record), t_before);
   // a changed setting (viscosity) is a different key: the run is redone
   auto changed = settings;
@@ -238,4 +256,45 @@ TEST(CaptiveRunner, ActuatorSurfaceRudderForcesAreReportedAndTurnTheVehicleToSta
   // the plane's force is a sizeable part of the side force
   EXPECT_GT(std::abs(plane_Y), 0.2 * std::abs(last(pos).tau[1]));
   EXPECT_TRUE(fs::exists(dir / "out" / "runs" / pos.name / "history.csv"));
+}
+
+TEST(CaptiveRunner, BodyForcePropellerAddsItsThrustAndTorqueAndSucksOnTheHull) {
+  // an actuator disk behind the spheroid's tail at 600 rpm in a straight tow: the record's
+  // X is the hull's plus the thrust, the roll moment is the torque reaction (right-handed:
+  // -Q), the rpm column holds the rpm, and the disk's suction raises the hull's drag
+  // (thrust deduction t > 0)
+  const fs::path dir = scratch("propeller");
+  spheroid_settings(dir, 16);
+  auto j = nlohmann::json::parse(std::ifstream(dir / "captive.json"));
+  const auto bare = read_captive_cfd_settings((dir / "captive.json").string());
+  j["propeller"] = {{"position_m", {-0.80, 0.0, 0.0}}, {"diameter_m", 0.2}, {"hub_radius_m", 0.01}, {"disk_thickness_m", 0.06},
+                    {"rotation", "right"}, {"inflow_offset_m", 0.0}, {"rpm", 600.0},
+                    {"curves", {{"kind", "wageningen-b"}, {"blades", 4}, {"pitch_ratio", 1.0}, {"area_ratio", 0.55}}}};
+  write(dir / "captive.json", j);
+  const auto prop = read_captive_cfd_settings((dir / "captive.json").string());
+  ASSERT_TRUE(prop.propeller.has_value());
+  const auto prog = programme(dir, nlohmann::json::array(
+      {{{"type", "straight_tow"}, {"name", "tow"}, {"speed_mps", kU}, {"duration_s", 1.0}, {"settle_s", 0.5}}}));
+  CaptiveRunOptions o;
+  o.quiet = true;
+  o.output_dir = (dir / "bare").string();
+  const auto a = run_captive_programme(prog, bare, o);
+  o.output_dir = (dir / "prop").string();
+  const auto b = run_captive_programme(prog, prop, o);
+  ASSERT_EQ(a.count(CaptiveRunStatus::done), 1) << a.runs[0].message;
+  ASSERT_EQ(b.count(CaptiveRunStatus::done), 1) << b.runs[0].message;
+  const auto ra = identification::read_record(a.runs[0].record), rb = identification::read_record(b.runs[0].record);
+  const auto& P = rb.producer.at("propeller");
+  const double T = P.at("thrust_N").get<double>(), Q = P.at("torque_Nm").get<double>(), J = P.at("J").get<double>();
+  const double X0 = last(ra).tau[0], X1 = last(rb).tau[0];
+  const double t = -(X1 - T - X0) / T;
+  std::printf("propeller 600 rpm: J %.3f, T %.4f N, Q %.5f N m; bare hull X %.4f N, with propeller X %.4f N (hull %.4f N): "
+              "thrust deduction t = %.3f; K %.5f N m\n", J, T, Q, X0, X1, X1 - T, t, last(rb).tau[3]);
+  EXPECT_GT(T, 0.0);
+  EXPECT_GT(Q, 0.0);
+  EXPECT_NEAR(last(rb).rps * 60.0, 600.0, 1e-9);
+  EXPECT_GT(t, 0.0);
+  EXPECT_LT(t, 0.5);
+  EXPECT_LT(last(rb).tau[3], 0.0);
+  EXPECT_NEAR(last(rb).tau[3], -Q, 0.2 * Q);
 }
