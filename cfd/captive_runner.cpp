@@ -1,5 +1,7 @@
 #include "cfd/captive_runner.hpp"
 
+#include "cfd/binary_io.hpp"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -37,26 +39,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::uint64_t kMagic = 0x6672656563617031ull;  // "freecap1"
 
-Eigen::Matrix3d mesh_to_body(const CfdCase& c) {
-  if (c.mesh_axes == "x_aft") return Eigen::Vector3d(-1, 1, -1).asDiagonal();
-  return Eigen::Matrix3d::Identity();
-}
-
-template <class T>
-void put(std::ostream& o, const std::vector<T>& v) {
-  const std::uint64_t n = v.size();
-  o.write(reinterpret_cast<const char*>(&n), sizeof n);
-  o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-}
-template <class T>
-bool get(std::istream& in, std::vector<T>& v) {
-  std::uint64_t n = 0;
-  in.read(reinterpret_cast<char*>(&n), sizeof n);
-  if (!in || n > (1ull << 34)) return false;
-  v.resize(n);
-  in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-  return static_cast<bool>(in);
-}
+using binary::get;
+using binary::put;
 void put_string(std::ostream& o, const std::string& s) {
   std::vector<char> v(s.begin(), s.end());
   put(o, v);

@@ -163,6 +163,11 @@ CfdCase read_cfd_case(const std::string& file) {
   return c;
 }
 
+Eigen::Matrix3d mesh_to_body(const CfdCase& c) {
+  if (c.mesh_axes == "x_aft") return Eigen::Vector3d(-1, 1, -1).asDiagonal();
+  return Eigen::Matrix3d::Identity();
+}
+
 Mesh load_case_mesh(const CfdCase& c) {
   if (c.mesh_kind == "polymesh") return read_polymesh(c.mesh_path);
   if (c.mesh_kind == "gmsh") return read_gmsh(c.mesh_path);

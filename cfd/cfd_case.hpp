@@ -64,5 +64,8 @@ CfdCase read_cfd_case(const std::string& file);
 void check_case_against_mesh(const CfdCase& c, const Mesh& m);
 /// Load or generate the case's mesh.
 Mesh load_case_mesh(const CfdCase& c);
+/// Rotation from mesh axes to body axes for the case's mesh_axes (x_aft: x from the nose
+/// aft, so body x = -mesh x, y = y, z = -z; body: identity).
+Eigen::Matrix3d mesh_to_body(const CfdCase& c);
 
 }  // namespace freerun::cfd

@@ -120,8 +120,7 @@ CfdFreeRunningFlow::CfdFreeRunningFlow(const CfdCase& c, const Vec3& body_origin
   if (c.initial_field != "uniform")
     throw InputError(file, "/flow/initial_field", "\"uniform\" (a free run starts from water at rest; run_up_s develops the flow)",
                      "\"" + c.initial_field + "\"");
-  R_BM_ = c.mesh_axes == "x_aft" ? Eigen::Matrix3d(Eigen::Vector3d(-1, 1, -1).asDiagonal())
-                                 : Eigen::Matrix3d::Identity();
+  R_BM_ = mesh_to_body(c);
   Impl& I = *impl_;
   I.mesh = load_case_mesh(c);
   check_case_against_mesh(c, I.mesh);
