@@ -106,5 +106,38 @@ def main():
     print(json.dumps(gcis, indent=0))
 
 
+THESIS_SPHEROID = {0.5: 0.646, 1.0: 2.325, 1.2: 3.251, 2.0: 8.455, 2.5: 12.851}  # spec section 8, thesis Table I-1 (CFX)
+THESIS_SCALED = {1.5: 3.391}  # spec section 8: AMC towing tank, mean of 4 runs, 4.61 % uncertainty
+
+
+def validation():
+    vdir = os.path.join(HERE, "..", "cfd-validation")
+    runs = os.path.join(vdir, "runs")
+    if not os.path.isdir(runs):
+        return
+    out = {"freerun": "cfd_validation_summary", "produced_by": "results/suboff-resistance/summarise.py",
+           "scaled_suboff": [], "spheroid": []}
+    for name in sorted(os.listdir(runs)):
+        m = re.fullmatch(r"(suboff-scaled|spheroid)-(coarse|medium|fine)-([0-9.]+)mps", name)
+        d = os.path.join(runs, name)
+        if not m or not os.path.exists(os.path.join(d, "forces.csv")):
+            continue
+        r = read_run(d)
+        if r is None:
+            continue
+        v = float(m.group(3))
+        ref = (THESIS_SCALED if m.group(1) == "suboff-scaled" else THESIS_SPHEROID).get(v)
+        row = {"level": m.group(2), "speed_mps": v, **r, "reference_N": ref}
+        if ref:
+            row["difference_pct"] = round(100 * (r["resistance_N"] / ref - 1), 2)
+        out["scaled_suboff" if m.group(1) == "suboff-scaled" else "spheroid"].append(row)
+    out["versions"] = sorted({r["version"] for k in ("scaled_suboff", "spheroid") for r in out[k]})
+    json.dump(out, open(os.path.join(vdir, "summary.json"), "w"), indent=1)
+    for k in ("scaled_suboff", "spheroid"):
+        for r in out[k]:
+            print(k, r["level"], r["speed_mps"], r["resistance_N"], r["pressure_N"], r["viscous_N"], r.get("difference_pct"), r["status"])
+
+
 if __name__ == "__main__":
     main()
+    validation()
