@@ -38,6 +38,12 @@ def read_run(d):
             if int(r["iteration"]) % 50 == 0 or r is rows[-1]:
                 w.writerow([r["iteration"], -float(r["hull_total_X_N"]), -float(r["hull_pressure_X_N"]), -float(r["hull_viscous_X_N"])])
     mean = lambda v: sum(v) / len(v)
+    if status == "diverged":  # no resistance from a diverged run
+        return {"speed_mps": meta["reference"]["speed_mps"], "cells": meta["mesh"]["cells"], "version": meta["version"],
+                "resistance_N": None, "pressure_N": None, "viscous_N": None, "band_N": None,
+                "iterations": int(rows[-1]["iteration"]), "status": status,
+                "message": next((l for l in log.splitlines() if l.startswith("diverged")), ""),
+                "wall_time_s": None, "peak_rss_kB": int(mem.group(1)) if mem else None}
     return {
         "speed_mps": meta["reference"]["speed_mps"],
         "cells": meta["mesh"]["cells"],
@@ -79,7 +85,7 @@ def main():
             continue
         kn = float(m.group(2))
         r = {"speed_kn": kn, **r, "measured_N": MEASURED.get(kn)}
-        if r["measured_N"]:
+        if r["measured_N"] and r["resistance_N"] is not None:
             r["error_pct"] = round(100 * (r["resistance_N"] / r["measured_N"] - 1), 2)
         levels.setdefault(m.group(1), []).append(r)
     for rows in levels.values():
@@ -87,7 +93,7 @@ def main():
     gcis = []
     for kn in sorted(MEASURED):
         by = {lev: next((r for r in levels.get(lev, []) if r["speed_kn"] == kn), None) for lev in ("fine", "medium", "coarse")}
-        if all(by.values()):
+        if all(by.values()) and all(by[l]["resistance_N"] is not None for l in by):
             g = gci([by[l]["cells"] for l in ("fine", "medium", "coarse")], [by[l]["resistance_N"] for l in ("fine", "medium", "coarse")])
             gcis.append({"speed_kn": kn, "resistance_N": [by[l]["resistance_N"] for l in ("fine", "medium", "coarse")], **g})
     versions = sorted({r["version"] for rows in levels.values() for r in rows})
@@ -128,7 +134,7 @@ def validation():
         v = float(m.group(3))
         ref = (THESIS_SCALED if m.group(1) == "suboff-scaled" else THESIS_SPHEROID).get(v)
         row = {"level": m.group(2), "speed_mps": v, **r, "reference_N": ref}
-        if ref:
+        if ref and r["resistance_N"] is not None:
             row["difference_pct"] = round(100 * (r["resistance_N"] / ref - 1), 2)
         out["scaled_suboff" if m.group(1) == "suboff-scaled" else "spheroid"].append(row)
     out["versions"] = sorted({r["version"] for k in ("scaled_suboff", "spheroid") for r in out[k]})
