@@ -49,6 +49,7 @@ nat_rc=$?
 
 peak_kb() { grep "Maximum resident set size" "$1" | grep -o '[0-9]*$'; }
 wall_s() { grep "Elapsed (wall clock)" "$1" | awk '{print $NF}' | awk -F: '{ s = 0; for (i = 1; i <= NF; ++i) s = 60 * s + $i; print s }'; }
+cpu_s() { awk -F': ' '/User time|System time/ { s += $2 } END { print s }' "$1"; }
 
 # drag history (body X, N, positive = resistance) per iteration -> converged iteration:
 # the first iteration after which every value stays within 0.1 % of the last one
@@ -71,14 +72,17 @@ col=$(head -1 "$nat_csv" 2>/dev/null | tr ',' '\n' | grep -n '^hull_total_X_N$' 
 nat_conv=$( [ -n "$col" ] && tail -n +2 "$nat_csv" | awk -F, -v c="$col" '{ print $1, -$c }' | conv_iter || echo "nan nan nan")
 read -r nat_it nat_last nat_drag <<< "$nat_conv"
 nat_wall=$(wall_s "$out/native.time"); of_wall=$(wall_s "$out/openfoam.time")
-# freerun has no per-iteration clock: time to converge = wall x (converged iteration / iterations)
-nat_t_conv=$(awk -v w="$nat_wall" -v a="$nat_it" -v b="$nat_last" 'BEGIN { if (b > 0) print w * a / b; else print "nan" }')
+nat_cpu=$(cpu_s "$out/native.time"); of_cpu=$(cpu_s "$out/openfoam.time")
+# freerun has no per-iteration clock: time to converge = CPU x (converged iteration / iterations)
+nat_t_conv=$(awk -v w="$nat_cpu" -v a="$nat_it" -v b="$nat_last" 'BEGIN { if (b > 0) print w * a / b; else print "nan" }')
+if [ "$nat_rc" != 0 ]; then nat_drag="n/a (diverged)"; nat_it="n/a"; nat_t_conv="n/a"; fi
 of_kb=$(peak_kb "$out/openfoam.time"); nat_kb=$(peak_kb "$out/native.time")
 
 {
   echo "# SUBOFF $level: simpleFoam (OpenFOAM v1912) beside freerun cfd run"
   echo
-  echo "Written by bench/openfoam/simplefoam_vs_freerun.sh on $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) cores,"
+  echo "Written by bench/openfoam/simplefoam_vs_freerun.sh on $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc --all) cores"
+  echo "(load average $(cut -d' ' -f1-3 /proc/loadavg) at the end: other jobs share the machine, so CPU times are the measure),"
   echo "freerun $("$freerun" --version), one core each (serial simpleFoam, OMP_NUM_THREADS=1)."
   echo "Same polyMesh ($cells cells, wedge of $wedge deg, from freerun's mesher), 3.046 m/s, k-omega SST."
   echo
@@ -88,13 +92,16 @@ of_kb=$(peak_kb "$out/openfoam.time"); nat_kb=$(peak_kb "$out/native.time")
   echo "| drag at the end, N | $of_drag | $nat_drag |"
   echo "| iterations run | $of_last | $nat_last |"
   echo "| iteration from which the drag stays within 0.1 % of its final value | $of_it | $nat_it |"
-  echo "| solver time to that iteration, s | $of_t_conv (ExecutionTime) | $nat_t_conv (wall x fraction of iterations) |"
-  echo "| wall time of the whole run, s | $of_wall | $nat_wall |"
-  echo "| cell-iterations per second per core | $(awk -v c="$cells" -v n="$of_last" -v t="$of_t_all" 'BEGIN { if (t > 0) printf "%.3g", c * n / t; else print "nan" }') | $(awk -v c="$cells" -v n="$nat_last" -v t="$nat_wall" 'BEGIN { if (t > 0 && n > 0) printf "%.3g", c * n / t; else print "nan" }') |"
+  echo "| CPU time to that iteration, s | $of_t_conv (simpleFoam ExecutionTime) | $nat_t_conv (CPU x fraction of iterations) |"
+  echo "| CPU time (user + system) of the whole run, s | $of_cpu | $nat_cpu |"
+  echo "| wall time of the whole run, s (machine shared, see the note) | $of_wall | $nat_wall |"
+  echo "| cell-iterations per CPU second (one core) | $(awk -v c="$cells" -v n="$of_last" -v t="$of_t_all" 'BEGIN { if (t > 0) printf "%.3g", c * n / t; else print "nan" }') | $(awk -v c="$cells" -v n="$nat_last" -v t="$nat_cpu" 'BEGIN { if (t > 0 && n > 0) printf "%.3g", c * n / t; else print "nan" }') |"
   echo "| peak memory (max RSS), MB | $(awk -v k="$of_kb" 'BEGIN { printf "%.1f", k / 1024 }') | $(awk -v k="$nat_kb" 'BEGIN { printf "%.1f", k / 1024 }') |"
   echo "| peak memory per cell, kB | $(awk -v k="$of_kb" -v c="$cells" 'BEGIN { printf "%.2f", k / c }') | $(awk -v k="$nat_kb" -v c="$cells" 'BEGIN { printf "%.2f", k / c }') |"
   echo
   echo "Drag difference (freerun - simpleFoam) / simpleFoam: $(awk -v a="$nat_drag" -v b="$of_drag" 'BEGIN { if (a == a + 0 && b > 0) printf "%.2f %%", 100 * (a - b) / b; else print "n/a (no freerun drag)" }')."
+  echo "simpleFoam's cell-iterations per CPU second use its own ExecutionTime of all iterations (solver loop only);"
+  echo "freerun's use the CPU time of the whole process (mesh generation included)."
   echo "Peak memory includes each program's fixed footprint (libraries, MPI for simpleFoam), which dominates on small meshes."
 } > "$report"
 cat "$report"
