@@ -21,7 +21,8 @@ TEST(OpenFoamRun, SpheroidTowSerialAndTwoRanksGiveTheSameRecord) {
   const fs::path dir = scratch();
   const std::string prog = data("spheroid-tow.json");
   FoamNumerics n;
-  n.steady_iterations = 300;  // the drag settles to 1e-4 within ~200 iterations on this mesh
+  n.steady_iterations = 200;  // the drag settles to 1e-4 within ~150 iterations on this mesh
+  n.force_window = 50;
   double X[2] = {0, 0};
   for (int np : {1, 2}) {
     auto o = options(prog, dir / ("np" + std::to_string(np)));
