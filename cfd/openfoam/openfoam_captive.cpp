@@ -346,6 +346,9 @@ CampaignSummary run_captive_campaign(const CaptiveCfdOptions& o, std::ostream& l
       c.np = o.np;
       c.numerics = numerics;
       write_foam_case(c, meshes[label].first, case_of[run.name], provenance);
+      // a record collected from an earlier version of this case is stale now
+      fs::remove((out / (run.name + ".json")).string());
+      fs::remove((out / (run.name + ".csv")).string());
       sum.cases.push_back(case_of[run.name]);
       all += "bash cases/" + run.name + "/run.sh || { echo \"" + run.name + " failed\"; failed=$((failed + 1)); }\n";
     }

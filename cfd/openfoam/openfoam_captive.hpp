@@ -18,7 +18,7 @@
 // run's start, the end time or the steady convergence reached, forces finite and
 // bounded, a steady force settled over the last window) and names every case that fails;
 // a failed case gets no record, and a record of that name left by an earlier collection
-// is removed.
+// is removed (as it is when the case is written again).
 //
 // Records of steady runs hold the converged force at every sample time of the test
 // (the steady solution of a test whose motion is steady). Wedge runs (straight tow):
