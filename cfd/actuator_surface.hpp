@@ -32,6 +32,10 @@
 
 #include "cfd/incompressible_flow.hpp"
 
+namespace freerun {
+class JsonObjectReader;
+}
+
 namespace freerun::cfd {
 
 struct LiftingPlane {
@@ -56,6 +60,13 @@ struct LiftingPlane {
   double lift_slope() const;
   bool IsValid(std::string* error) const;
 };
+
+/// The geometry and section keys of a plane in a settings file: "name", "root_m" (hinge
+/// root, body axes), "spanwise_direction", "span_m", "root_chord_m", "tip_chord_m",
+/// "hinge_fraction", "thickness_m", "aspect_ratio_factor", "cd0", "oswald",
+/// "alpha_stall_deg", "alpha_width_deg", "strips". Errors go to the reader's diagnostics;
+/// the caller checks IsValid() and finishes the reader (other keys may follow).
+LiftingPlane read_lifting_plane(JsonObjectReader& r);
 
 /// Section coefficients of a plane at angle of attack alpha.
 struct SectionCoefficients {
@@ -102,6 +113,8 @@ class ActuatorSurfaces final : public MomentumSource {
     Vec3 le_body;               ///< leading edge at mid-strip, body axes (undeflected hinge geometry)
     Vec3 mid_body;              ///< force point (quarter chord of the deflected section)
     int sample_cell = -1;
+    std::vector<int> sample_cells;  ///< the cells nearest the sample point (ties averaged: a point on a mesh symmetry plane)
+    double alpha = 0;               ///< rad, last update
     std::vector<int> candidates;  ///< cells of the box any deflection up to +-30 deg sweeps
     std::vector<int> cells;       ///< cells in the slab of the deflected plane
     double volume = 0.0;

@@ -29,12 +29,26 @@ namespace freerun::cfd {
 struct RevolutionMeshSpec {
   std::string hull = "suboff";     ///< make_hull() name
   std::string topology = "wedge";  ///< wedge | full
+  /// optional: stretch the named hull to this length and maximum diameter (x and r
+  /// scaled separately; <= 0: the hull's own), keys hull_length_m, hull_diameter_m
+  double hull_length = 0, hull_diameter = 0;
   double wedge_angle = 5.0 * 3.14159265358979 / 180.0;  ///< rad
   double upstream = 0, downstream = 0, radius = 0;      ///< m: domain extents from nose/tail/axis
   int cells_upstream = 0, cells_body = 0, cells_downstream = 0, cells_normal = 0, cells_theta = 1;
   double nose_spacing = 0, tail_spacing = 0;  ///< m, axial arc-length spacing at nose and tail
   double first_cell_height = 0;               ///< m
   double refinement_ratio = 1.4142135623730951;
+  /// Meridian grid. "c": the lower boundary runs along the upstream axis into the nose
+  /// and from the tail along the wake axis (90 deg corners at both ends, poor cells at a
+  /// blunt nose); "o": the hull alone is the lower boundary, the upstream and wake axes are
+  /// the first and last wall-normal grid lines (leaving nose and tail along the normal),
+  /// the outer boundary is a quarter ellipse (inlet), the cylinder (farfield) and a
+  /// quarter ellipse (outlet); cells_upstream and cells_downstream are then unused.
+  std::string meridian_topology = "c";
+  double normal_extent = 0.1;  ///< "o": lines follow the wall normal for this fraction of their length, then turn to their outer point
+  int normal_smoothing_passes = 0;  ///< "o": averaging passes of the wall normals (kinks of the profile)
+  int smoothing_iterations = 0;  ///< elliptic smoothing sweeps of the meridian grid (0: algebraic grid)
+  double wall_layer_fraction = 0;  ///< wall-normal layer kept from the wall: this fraction of the local wall spacing
   /// Check; one Diagnostic per bad field.
   void validate(Diagnostics& d, const std::string& file) const;
 };
@@ -54,6 +68,9 @@ double first_cell_height_for_yplus(double yplus, double speed, double length, do
 RevolutionMeshSpec read_revolution_mesh_spec(const std::string& file);
 
 Mesh make_revolution_mesh(const RevolutionMeshSpec& spec);
+
+/// The hull of a spec: make_hull(spec.hull), stretched to hull_length / hull_diameter if given.
+std::unique_ptr<HullForm> make_mesh_hull(const RevolutionMeshSpec& spec);
 
 /// Vinokur (1983) stretching: n+1 points in [0,1] with first spacing ds0 and last ds1
 /// (either may be <= 0 for "free").

@@ -1,0 +1,144 @@
+#pragma once
+// The URANS solver as the flow side of the time-stepped free-running coupling (issue 6,
+// freerun/coupled_stepper.hpp): the vehicle's own motion, as the rigid-body equations
+// give it, drives the body-fixed mesh frame (cfd/moving_frame.hpp, absolute-velocity
+// form), and the pressure and viscous forces on the vehicle's patches come back as the
+// hydrodynamic wrench. The manoeuvre logic, autopilot, mixing, actuators, propulsion and
+// hydrostatics are the shared core library's, through CoupledStepper; nothing of them is
+// here.
+//
+// One coupling step t_n -> t_n+1 is one PIMPLE time step of the case (dt of the case's
+// transient controls, which must be the coupling step). The frame motion over the step is
+// the linear interpolation of the body velocities nu between the ends of the step that the
+// stepper proposes; earlier time levels (BDF2 needs t_n-1) use the accepted history. Each
+// sub-iteration restarts the step from the accepted fields (velocity, pressure, fluxes,
+// old time levels, k, omega, nu_t), so the converged step is the one PIMPLE step for the
+// converged motion.
+//
+// Wrench: pressure + viscous force and moment on the case's force patches about the body
+// origin, body axes (R_BM from the case's mesh_axes); the case's force reference point must
+// be the body origin in mesh coordinates. With `actuator_disk`, the vehicle's propeller is
+// an actuator disk in the flow (cfd/actuator_disk.hpp: Hough-Ordway loading, T and Q from
+// K_T(J), K_Q(J) at the rps the stepper passes, J from the mean inflow relative to the disk
+// on a plane ahead of it at the start of each step): the hull then feels the propeller
+// through the flow (thrust deduction and wake come out of the solution), and the wrench
+// adds the disk's reaction on the body, +T along the shaft at the propeller position and
+// the torque reaction -sign Q about it; resolves_propeller() tells the stepper so.
+// Control planes are actuator surfaces (cfd/actuator_surface.hpp) built from the vehicle's
+// plane layout (hinge root, span axis from the dihedral, span, chord) with the section
+// model of the settings; each plane turns with the angle the stepper's actuators give at
+// the end of the step, its load comes from the inflow sampled at the start of the step
+// (lagged by one step), and its force and moment are part of the wrench. On a wedge (axisymmetric) mesh only the axial
+// force is carried (scaled to the full body); the motion must then be axial (surge only),
+// which the adapter checks.
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cfd/actuator_disk.hpp"
+#include "cfd/actuator_surface.hpp"
+#include "cfd/cfd_case.hpp"
+#include "cfd/forces.hpp"
+#include "cfd/incompressible_flow.hpp"
+#include "cfd/moving_frame.hpp"
+#include "cfd/sst_model.hpp"
+#include "freerun/coupled_stepper.hpp"
+
+namespace freerun::cfd {
+
+/// Frame motion over the accepted history plus the step being tried: piecewise linear in
+/// time through (t, FrameState) knots, held constant outside them.
+class SteppedFrameMotion final : public FrameMotion {
+ public:
+  FrameState at(double t) const override;
+  void set_trial(double t1, const FrameState& s);  ///< the end of the step being tried
+  void accept();                                   ///< the trial end becomes history
+  void reset(double t0, const FrameState& s);      ///< history = one knot
+  const std::vector<std::pair<double, FrameState>>& knots() const { return knots_; }
+  void set_knots(std::vector<std::pair<double, FrameState>> k) {
+    knots_ = std::move(k);
+    have_trial_ = false;
+  }
+
+ private:
+  std::vector<std::pair<double, FrameState>> knots_;  ///< accepted, increasing t
+  bool have_trial_ = false;
+  std::pair<double, FrameState> trial_;
+};
+
+/// Section model and numerics shared by the actuator-surface planes of a free run (the
+/// geometry comes from the vehicle's plane layout).
+struct PlaneSurfaceModel {
+  double hinge_fraction = 0.25, thickness = 0, aspect_ratio_factor = 2, cd0 = 0, oswald = 0.9;
+  double alpha_stall = 0, alpha_width = 0;  ///< rad
+  int strips = 8;
+  std::vector<std::string> omit;  ///< vehicle planes the flow does not carry (held, or no geometry)
+};
+
+struct FreeRunningFlowReport {
+  int run_up_steps = 0;               ///< captive run-up before the release
+  int steps = 0;                      ///< accepted PIMPLE steps
+  long pimple_steps = 0;              ///< including sub-iterations
+  IterationResiduals last_residuals;
+  std::vector<PatchForces> forces;    ///< per force patch, last accepted step, body axes
+  double thrust_N = 0, torque_Nm = 0, J = 0;  ///< actuator disk, last accepted step
+  std::vector<std::string> plane_names;       ///< the planes carried as actuator surfaces
+  std::vector<PlaneLoad> plane_loads;         ///< their loads, last accepted step
+};
+
+class CfdFreeRunningFlow final : public CoupledFlow {
+ public:
+  /// `c`: a transient case (the mesh, fluid, turbulence, boundaries, schemes, PIMPLE
+  /// controls, forces) whose far field is at rest in the earth frame; `body_origin_M`: the
+  /// body origin in mesh coordinates. Throws InputError for a case that does not fit.
+  CfdFreeRunningFlow(const CfdCase& c, const Vec3& body_origin_M);
+  /// With the vehicle's propeller as an actuator disk (the vehicle needs a propeller with
+  /// curves, hub radius and disk thickness).
+  CfdFreeRunningFlow(const CfdCase& c, const Vec3& body_origin_M, const Vehicle& v, bool actuator_disk);
+  bool resolves_propeller() const override { return disk_ != nullptr; }
+  /// Carry the vehicle's control planes as actuator surfaces (all but model.omit). Throws
+  /// InputError for a plane without span or chord that is not omitted.
+  void attach_planes(const Vehicle& v, const PlaneSurfaceModel& model);
+  ~CfdFreeRunningFlow() override;
+
+  /// Start at t0 with the body moving at nu0 through water at rest. hold_steps > 0: a
+  /// captive run-up first, the body towed at nu0 from rest for hold_steps time steps
+  /// (ending at t0), so that the release meets a developed flow rather than an impulsive
+  /// start; 0: the impulsive start itself.
+  void start(double t0, const Vec6& nu0, int hold_steps);
+
+  Vec6 advance(const BodyMotion& m) override;
+  void accept() override;
+
+  /// The accepted flow state (fields, old time levels, turbulence, frame history) in
+  /// binary; read_checkpoint continues from it bit for bit. InputError naming `file` for a
+  /// checkpoint of another mesh or model.
+  void write_checkpoint(std::ostream& o) const;
+  void read_checkpoint(std::istream& in, const std::string& file);
+
+  const FreeRunningFlowReport& report() const { return report_; }
+  int n_cells() const;
+  double dt() const { return case_.flow.dt; }
+  bool wedge() const { return wedge_scale_ != 1.0; }
+
+ private:
+  FrameState frame_of(const Vec6& nu) const;
+  bool surge_only(const Vec6& nu) const;
+  Vec6 wrench(const FlowState& s, double t, std::vector<PatchForces>* per_patch) const;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  CfdCase case_;
+  Vec3 origin_M_;
+  Eigen::Matrix3d R_BM_;
+  double wedge_scale_ = 1.0;
+  FreeRunningFlowReport report_;
+  std::unique_ptr<ActuatorDisk> disk_;
+  const Propeller* propeller_ = nullptr;
+  Vec3 disk_centre_M_ = Vec3::Zero();
+  double density_ = 0;
+  std::unique_ptr<ActuatorSurfaces> planes_;
+  std::vector<int> plane_index_;  ///< vehicle plane of each actuator surface
+};
+
+}  // namespace freerun::cfd
