@@ -7,10 +7,10 @@
 # laminar  6:1 spheroid, Re_L = 300, the 1,792-cell full mesh of the native captive tests:
 #          tow, 6 deg drift, PMM pure yaw; OpenFOAM (freerun cfd captive --engine openfoam)
 #          and the native engine (build/bench/native_captive, cfd/captive_runner); a minute.
-# suboff   bare SUBOFF, coarse level, k-omega SST at 3.046 m/s: tow (wedge), 6 deg drift
-#          and PMM pure yaw (full revolution, 11 sectors, 66,330 cells) with OpenFOAM (about
-#          25 min on one core), and the native straight tow on the same wedge (freerun cfd
-#          run results/openfoam-crosscheck/native-tow.json).
+# suboff   bare SUBOFF, k-omega SST at 3.046 m/s: straight tow with both engines on the same
+#          wedge polyMesh at coarse and medium (bench/openfoam/simplefoam_vs_freerun.sh);
+#          6 deg drift and PMM pure yaw with OpenFOAM on the full revolution (the native
+#          solver diverges on the full-revolution SUBOFF meshes); an hour on one core.
 # Needs build/freerun, build/bench/native_captive, build/bench/compare_records, OpenFOAM.
 set -u
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -44,14 +44,15 @@ if [[ "$what" == laminar || "$what" == all ]]; then
 fi
 
 if [[ "$what" == suboff || "$what" == all ]]; then
+  # straight tow, both engines, same wedge polyMesh (O-grid mesher): the issue-4 benchmark
+  # script at the coarse and medium levels
+  for level in coarse medium; do
+    bash "$here/simplefoam_vs_freerun.sh" $level "$tmp/suboff-tow-$level" "$res/suboff-tow-$level.md"
+  done
+  # drift and PMM yaw with OpenFOAM on the full revolution (66,330 cells at coarse with the
+  # C-topology mesher of December 2026; the native solver diverged on these meshes)
   rm -rf "$tmp/suboff"; mkdir -p "$tmp/suboff"
   "$fr" cfd captive "$res/programme.json" --engine openfoam --vehicle "$root/cases/suboff/vehicle.json" \
     --level coarse --cells-theta 16 --settings "$res/openfoam-settings.json" -o "$tmp/suboff/openfoam" \
     | tee "$res/suboff-openfoam.log"
-  rm -rf "$res/records/suboff"; mkdir -p "$res/records/suboff/openfoam"
-  cp "$tmp"/suboff/openfoam/*.{csv,json} "$res/records/suboff/openfoam/"
-  rm -f "$res/records/suboff/openfoam/campaign.json"
-  sed "s#/tmp/xc/native-tow#$tmp/suboff/native-tow#" "$res/native-tow.json" > "$tmp/suboff/native-tow.json"
-  sed -i "s#\"../../cases/suboff/cfd-mesh.json\"#\"$root/cases/suboff/cfd-mesh.json\"#" "$tmp/suboff/native-tow.json"
-  "$fr" cfd run "$tmp/suboff/native-tow.json" 2>&1 | tail -3 | tee "$res/suboff-native-tow.log"
 fi

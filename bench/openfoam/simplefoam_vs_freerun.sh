@@ -76,6 +76,9 @@ nat_cpu=$(cpu_s "$out/native.time"); of_cpu=$(cpu_s "$out/openfoam.time")
 # freerun has no per-iteration clock: time to converge = CPU x (converged iteration / iterations)
 nat_t_conv=$(awk -v w="$nat_cpu" -v a="$nat_it" -v b="$nat_last" 'BEGIN { if (b > 0) print w * a / b; else print "nan" }')
 if [ "$nat_rc" != 0 ]; then nat_drag="n/a (diverged)"; nat_it="n/a"; nat_t_conv="n/a"; fi
+# settled only if it held for the last 100 iterations at least
+if [ "$nat_it" != n/a ] && [ "$nat_it" -gt $((nat_last - 100)) ]; then nat_it="not reached in $nat_last"; nat_t_conv="n/a"; fi
+if [ "$of_it" -gt $((of_last - 100)) ]; then of_it="not reached in $of_last"; of_t_conv="n/a"; fi
 of_kb=$(peak_kb "$out/openfoam.time"); nat_kb=$(peak_kb "$out/native.time")
 
 {
