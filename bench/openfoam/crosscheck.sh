@@ -46,9 +46,8 @@ fi
 if [[ "$what" == suboff || "$what" == all ]]; then
   # straight tow, both engines, same wedge polyMesh (O-grid mesher): the issue-4 benchmark
   # script at the coarse and medium levels
-  for level in coarse medium; do
-    bash "$here/simplefoam_vs_freerun.sh" $level "$tmp/suboff-tow-$level" "$res/suboff-tow-$level.md"
-  done
+  bash "$here/simplefoam_vs_freerun.sh" coarse "$tmp/suboff-tow-coarse" "$res/suboff-tow-coarse.md"
+  bash "$here/simplefoam_vs_freerun.sh" medium "$tmp/suboff-tow-medium" "$res/benchmark-simplefoam.md"
   # drift and PMM yaw with OpenFOAM on the full revolution (66,330 cells at coarse with the
   # C-topology mesher of December 2026; the native solver diverged on these meshes)
   rm -rf "$tmp/suboff"; mkdir -p "$tmp/suboff"
