@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <fstream>
 
+#include "cfd/binary_io.hpp"
 #include "cfd/cfd_run.hpp"
 #include "freerun/json_input.hpp"
 #include "freerun/units.hpp"
@@ -57,24 +59,16 @@ void SteppedFrameMotion::reset(double t0, const FrameState& s) {
 namespace {
 constexpr std::uint64_t kCheckpointMagic = 0x6672656572756e31ULL;  // "freerun1"
 
-template <class T>
-void put(std::ostream& o, const std::vector<T>& v) {
-  const std::uint64_t n = v.size();
-  o.write(reinterpret_cast<const char*>(&n), sizeof n);
-  o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-}
+using binary::put;
+using binary::put_value;
 template <class T>
 void get(std::istream& in, std::vector<T>& v) {
-  std::uint64_t n = 0;
-  in.read(reinterpret_cast<char*>(&n), sizeof n);
-  if (!in || n > (1ULL << 34)) throw std::runtime_error("truncated");
-  v.resize(n);
-  in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
+  if (!binary::get(in, v)) throw std::runtime_error("truncated");
 }
 template <class T>
-void put_value(std::ostream& o, const T& x) { o.write(reinterpret_cast<const char*>(&x), sizeof x); }
-template <class T>
-void get_value(std::istream& in, T& x) { in.read(reinterpret_cast<char*>(&x), sizeof x); }
+void get_value(std::istream& in, T& x) {
+  binary::get_value(in, x);
+}
 template <class T>
 void put_field(std::ostream& o, const Field<T>& f) {
   put(o, f.c);
@@ -123,6 +117,9 @@ CfdFreeRunningFlow::CfdFreeRunningFlow(const CfdCase& c, const Vec3& body_origin
                          format_number(body_origin_M.y()) + ", " + format_number(body_origin_M.z()) + "] m",
                      "[" + format_number(c.reference_point.x()) + ", " + format_number(c.reference_point.y()) + ", " +
                          format_number(c.reference_point.z()) + "] m");
+  if (c.initial_field != "uniform")
+    throw InputError(file, "/flow/initial_field", "\"uniform\" (a free run starts from water at rest; run_up_s develops the flow)",
+                     "\"" + c.initial_field + "\"");
   R_BM_ = c.mesh_axes == "x_aft" ? Eigen::Matrix3d(Eigen::Vector3d(-1, 1, -1).asDiagonal())
                                  : Eigen::Matrix3d::Identity();
   Impl& I = *impl_;
@@ -230,6 +227,85 @@ FrameState CfdFreeRunningFlow::frame_of(const Vec6& nu) const {
 
 void CfdFreeRunningFlow::start(double t0, const Vec6& nu0, int hold_steps) {
   Impl& I = *impl_;
+  begin(t0, nu0, hold_steps);
+  FlowState& st = I.fields.state;
+  I.flow->initialise(st);
+  run_up(t0, hold_steps);
+}
+
+int CfdFreeRunningFlow::start_steady(double t0, const Vec6& nu0, int hold_steps, const CfdCase& steady) {
+  Impl& I = *impl_;
+  const std::string file = steady.file.empty() ? "steady case" : steady.file;
+  if (steady.transient) throw InputError(file, "/schemes/ddt", "\"steady\" for the steady start", "a transient scheme");
+  if (!surge_only(nu0) || !(nu0(0) > 0))
+    throw std::invalid_argument("the steady start needs a body moving ahead in surge only");
+  begin(t0, nu0, hold_steps);
+  // the flow past the body at rest: U_inf = -u_frame (mesh axes)
+  const Vec3 U_inf = -frame_of(nu0).v_NO_M;
+  CfdCase sc = steady;
+  sc.speed = U_inf.norm();
+  sc.flow_direction = U_inf.normalized();
+  CaseFields F = make_case_fields(sc, *I.fm, false);
+  IncompressibleFlow sflow(*I.fm, sc.flow, *F.turbulence);
+  FlowState& ss = F.state;
+  sflow.initialise(ss);
+  if (sc.initial_field == "potential") sflow.potential_initialise(ss, U_inf, 3);
+  // convergence as `freerun cfd run` judges it: every residual below the tolerance, or the
+  // relative change of the axial force over the force window below the force tolerance
+  ForceReference ref = I.ref;
+  std::vector<double> history;
+  int it = 0;
+  bool converged = false, diverged = false;
+  for (it = 1; it <= sc.iterations; ++it) {
+    const IterationResiduals r = sflow.simple_iteration(ss);
+    double rmax = std::max(r.U.maxCoeff(), r.p);
+    for (const auto& [n, v] : r.turbulence) rmax = std::max(rmax, v);
+    if (!std::isfinite(rmax)) {
+      diverged = true;
+      break;
+    }
+    const auto nueff = F.turbulence->nu_eff_faces();
+    double X = 0;
+    for (int p : I.force_patches) X += patch_forces(*I.fm, ss, nueff, p, ref).total_N().x();
+    history.push_back(X);
+    double dF = 1e300;
+    if (sc.force_window > 0 && static_cast<int>(history.size()) > sc.force_window) {
+      const auto [lo, hi] = std::minmax_element(history.end() - sc.force_window, history.end());
+      dF = (*hi - *lo) / std::max(std::abs(X), 1e-300);
+    }
+    if (progress_ && (it % std::max(1, sc.progress_interval) == 0))
+      std::printf("  steady start iter %5d  residual %.2e  X %.6g N  dX/X %.1e\n", it, rmax, X, dF == 1e300 ? 0.0 : dF), std::fflush(stdout);
+    if (rmax < sc.residual_tolerance || dF < sc.force_tolerance) {
+      converged = true;
+      break;
+    }
+  }
+  if (diverged) throw std::runtime_error("the steady start at " + format_number(sc.speed) + " m/s diverged at iteration " + std::to_string(it));
+  if (!converged)
+    throw std::runtime_error("the steady start at " + format_number(sc.speed) + " m/s did not converge (residual tolerance " +
+                             format_number(sc.residual_tolerance) + ", force tolerance " + format_number(sc.force_tolerance) +
+                             " over " + std::to_string(sc.force_window) + " iterations, " + file + ") in " +
+                             std::to_string(sc.iterations) + " iterations");
+  // into the moving frame: absolute velocity, same relative fluxes and turbulence
+  FlowState& st = I.fields.state;
+  st.U.c = ss.U.c;
+  for (auto& u : st.U.c) u -= U_inf;
+  st.p.c = ss.p.c;
+  st.phi = ss.phi;
+  if (I.fields.sst && F.sst) {
+    I.fields.sst->k().c = F.sst->k().c;
+    I.fields.sst->omega().c = F.sst->omega().c;
+    I.fields.sst->set_nut(F.sst->nut());
+  }
+  I.flow->initialise(st);
+  if (I.fields.sst) I.fields.sst->refresh_boundaries(st);
+  run_up(t0, hold_steps);
+  report_.steady_start_iterations = it;
+  return it;
+}
+
+void CfdFreeRunningFlow::begin(double t0, const Vec6& nu0, int hold_steps) {
+  Impl& I = *impl_;
   if (wedge() && !surge_only(nu0))
     throw std::invalid_argument("a wedge (axisymmetric) mesh carries surge only; the initial state moves in other axes");
   if (hold_steps < 0) throw std::invalid_argument("hold steps must not be negative");
@@ -242,8 +318,12 @@ void CfdFreeRunningFlow::start(double t0, const Vec6& nu0, int hold_steps) {
   st.time = t_hold;
   st.time_step = 0;
   st.iteration = 0;
-  I.flow->initialise(st);
-  // the captive run-up: the body towed at nu0 from rest, then released at t0
+}
+
+void CfdFreeRunningFlow::run_up(double t0, int hold_steps) {
+  Impl& I = *impl_;
+  FlowState& st = I.fields.state;
+  // the captive run-up: the body towed at nu0, then released at t0
   for (int i = 0; i < hold_steps; ++i) {
     I.flow->pimple_step(st);
     for (const Vec3& u : st.U.c)
@@ -252,12 +332,7 @@ void CfdFreeRunningFlow::start(double t0, const Vec6& nu0, int hold_steps) {
   }
   st.time = t0;  // round-off of the run-up
   I.accepted = st;
-  if (I.fields.sst) {
-    I.k_acc = I.fields.sst->k();
-    I.omega_acc = I.fields.sst->omega();
-    I.nut_acc = I.fields.sst->nut();
-    I.have_turbulence_state = true;
-  }
+  save_turbulence();
   const auto names = report_.plane_names;
   report_ = {};
   report_.plane_names = names;
@@ -309,11 +384,7 @@ Vec6 CfdFreeRunningFlow::advance(const BodyMotion& m) {
   // restart the step from the accepted fields
   FlowState& st = I.fields.state;
   st = I.accepted;
-  if (I.have_turbulence_state) {
-    I.fields.sst->k() = I.k_acc;
-    I.fields.sst->omega() = I.omega_acc;
-    I.fields.sst->set_nut(I.nut_acc);
-  }
+  restore_turbulence();
   I.frame.set_trial(m.t1, frame_of(m.end.nu));
   if (disk_) {  // J from the inflow at the start of the step, relative to the moving disk
     const FrameState f0 = I.frame.at(m.t0);
@@ -419,26 +490,35 @@ void CfdFreeRunningFlow::read_checkpoint(std::istream& in, const std::string& fi
     I.frame.set_knots(std::move(knots));
     I.accepted = s;
     I.fields.state = s;
-    if (I.have_turbulence_state) {
-      I.fields.sst->k() = I.k_acc;
-      I.fields.sst->omega() = I.omega_acc;
-      I.fields.sst->set_nut(I.nut_acc);
-    }
+    restore_turbulence();
     wrench(I.accepted, I.accepted.time, &report_.forces);
   } catch (const std::runtime_error& e) {
     throw InputError(file, "", "a free-run checkpoint of this case and mesh", e.what());
   }
 }
 
+void CfdFreeRunningFlow::save_turbulence() {
+  Impl& I = *impl_;
+  if (!I.fields.sst) return;
+  I.k_acc = I.fields.sst->k();
+  I.omega_acc = I.fields.sst->omega();
+  I.nut_acc = I.fields.sst->nut();
+  I.have_turbulence_state = true;
+}
+
+void CfdFreeRunningFlow::restore_turbulence() {
+  Impl& I = *impl_;
+  if (!I.have_turbulence_state) return;
+  I.fields.sst->k() = I.k_acc;
+  I.fields.sst->omega() = I.omega_acc;
+  I.fields.sst->set_nut(I.nut_acc);
+}
+
 void CfdFreeRunningFlow::accept() {
   Impl& I = *impl_;
   I.frame.accept();
   I.accepted = I.fields.state;
-  if (I.have_turbulence_state) {
-    I.k_acc = I.fields.sst->k();
-    I.omega_acc = I.fields.sst->omega();
-    I.nut_acc = I.fields.sst->nut();
-  }
+  save_turbulence();
   ++report_.steps;
   wrench(I.accepted, I.accepted.time, &report_.forces);
   if (disk_) {

@@ -30,7 +30,7 @@ std::string src(const std::string& p) { return std::string(FREERUN_SOURCE_DIR) +
 const double kNu = 1.5 / 300.0;
 
 nlohmann::json mesh_spec() {
-  return {{"freerun", "cfd_mesh"},  {"hull", "spheroid6"},    {"topology", "full"}, {"meridian_topology", "c"}, {"smoothing_iterations", 0},
+  return {{"freerun", "cfd_mesh"},  {"hull", "spheroid6"},    {"topology", "full"}, {"meridian_topology", "c"}, {"smoothing_iterations", 0}, {"wall_layer_fraction", 0.0},
           {"upstream_m", 1.5},      {"downstream_m", 3.0},    {"radius_m", 1.5},
           {"nose_spacing_m", 0.05}, {"tail_spacing_m", 0.05}, {"refinement_ratio", 1.4142135623730951},
           {"first_cell", {{"height_m", 0.02}}},
@@ -43,7 +43,7 @@ nlohmann::json flow_case(bool transient, const std::string& out) {
       {"freerun", "cfd_case"},
       {"mesh", {{"kind", "generate"}, {"path", "mesh.json"}, {"level", "medium"}}},
       {"fluid", {{"density_kgpm3", 998.0}, {"kinematic_viscosity_m2ps", kNu}}},
-      {"flow", {{"speed_mps", 1.0}, {"direction", {1.0, 0.0, 0.0}}}},
+      {"flow", {{"speed_mps", 1.0}, {"direction", {1.0, 0.0, 0.0}}, {"initial_field", "uniform"}}},
       {"turbulence", {{"model", "laminar"}}},
       {"boundaries",
        {{"inlet", {{"type", "velocity_inlet"}}},
@@ -52,7 +52,7 @@ nlohmann::json flow_case(bool transient, const std::string& out) {
         {"hull", {{"type", "no_slip_wall"}}}}},
       {"schemes",
        {{"grad_U", "gauss_linear"}, {"grad_U_limited", false}, {"grad_p", "gauss_linear"}, {"grad_p_limited", false},
-        {"div_U", "linear_upwind"}, {"nonorthogonal_correction", true}, {"nonorthogonal_correctors", 0},
+        {"div_U", "linear_upwind"}, {"div_U_bounded", false}, {"nonorthogonal_correction", true}, {"nonorthogonal_correctors", 0},
         {"ddt", transient ? "bdf2" : "steady"}}},
       {"solvers",
        {{"U", {{"type", "pbicgstab"}, {"tolerance", 1e-12}, {"rel_tol", 0.0}, {"max_iter", 200}}},
@@ -68,6 +68,24 @@ nlohmann::json flow_case(bool transient, const std::string& out) {
   else
     c["simple"] = {{"iterations", 1500}, {"relaxation_U", 0.7}, {"relaxation_p", 0.3}, {"residual_tolerance", 1e-9},
                    {"force_tolerance", 0.0}, {"force_window", 1}};
+  return c;
+}
+
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+};
+Csv read_csv(const fs::path& p) {
+  Csv c;
+  std::ifstream in(p);
+  std::string line, a;
+  if (std::getline(in, line))
+    for (std::stringstream hs(line); std::getline(hs, a, ',');) c.header.push_back(a);
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    for (std::stringstream ss(line); std::getline(ss, a, ',');) row.push_back(std::stod(a));
+    c.rows.push_back(row);
+  }
   return c;
 }
 
@@ -213,18 +231,9 @@ TEST(CfdFreeRunning, SelfPropelledByAnActuatorDiskWithAPositiveThrustDeduction) 
   const auto r = run_cfd_free_run(s, v, m, o);
   ASSERT_TRUE(r.finished) << r.last.message;
   // the settled speed (Aitken over the last three seconds) and the last forces
-  std::ifstream in(f.dir / "selfprop" / "trajectory.csv");
-  std::string line;
-  std::vector<double> t, u;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::string a;
-    std::vector<double> row;
-    while (std::getline(ss, a, ',')) row.push_back(std::stod(a));
-    t.push_back(row[0]);
-    u.push_back(row[7]);
-  }
+  const Csv tr = read_csv(f.dir / "selfprop" / "trajectory.csv");
+  std::vector<double> u;
+  for (const auto& row : tr.rows) u.push_back(row.at(7));
   ASSERT_GE(u.size(), 20u);
   const double u6 = u.back(), u5 = u[u.size() - 5], u4 = u[u.size() - 9];
   const double d1 = u5 - u4, d2 = u6 - u5;
@@ -232,15 +241,7 @@ TEST(CfdFreeRunning, SelfPropelledByAnActuatorDiskWithAPositiveThrustDeduction) 
   ASSERT_GT(u_star, 0.3);
   ASSERT_LT(u_star, 3.0);
   // last row of forces.csv: disk thrust
-  std::ifstream fin(f.dir / "selfprop" / "forces.csv");
-  std::string last, l;
-  while (std::getline(fin, l)) last = l;
-  std::vector<double> fr;
-  {
-    std::stringstream ss(last);
-    std::string a;
-    while (std::getline(ss, a, ',')) fr.push_back(std::stod(a));
-  }
+  const std::vector<double> fr = read_csv(f.dir / "selfprop" / "forces.csv").rows.back();
   const double T = fr.at(4), J = fr.at(6), X_hull = fr.at(7);
   // steady towed resistance of the body without the disk at the settled speed
   nlohmann::json sc = load_json_file((f.dir / "steady.json").string());
@@ -297,17 +298,7 @@ TEST(CfdFreeRunning, RuddersAsActuatorSurfacesTurnTheBodyToPort) {
   o.output_dir = (f.dir / "turn").string();
   const auto r = run_cfd_free_run(s, v, m, o);
   ASSERT_TRUE(r.finished) << r.last.message;
-  std::ifstream in(f.dir / "turn" / "trajectory.csv");
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::string a;
-    std::vector<double> row;
-    while (std::getline(ss, a, ',')) row.push_back(std::stod(a));
-    rows.push_back(row);
-  }
+  const auto rows = read_csv(f.dir / "turn" / "trajectory.csv").rows;
   ASSERT_GE(rows.size(), 20u);
   const auto& last = rows.back();
   const double psi = last[6], r_degps = last[12], delta_r = last[18];
@@ -317,20 +308,45 @@ TEST(CfdFreeRunning, RuddersAsActuatorSurfacesTurnTheBodyToPort) {
   EXPECT_LT(psi, -0.05);
   EXPECT_LT(r_degps, 0.0);
   // the plane loads: rudders carry the side force, to starboard (+Y) at the stern
-  std::ifstream fin(f.dir / "turn" / "forces.csv");
-  std::string header, lastrow, l;
-  std::getline(fin, header);
-  while (std::getline(fin, l)) lastrow = l;
-  std::vector<std::string> cols, vals;
-  for (std::stringstream hs(header); std::getline(hs, l, ',');) cols.push_back(l);
-  for (std::stringstream vs(lastrow); std::getline(vs, l, ',');) vals.push_back(l);
+  const Csv fc = read_csv(f.dir / "turn" / "forces.csv");
+  const auto& cols = fc.header;
+  const auto& vals = fc.rows.back();
   ASSERT_EQ(cols.size(), vals.size());
   double Y_rudders = 0, Y_sternplanes = 0;
   for (std::size_t i = 0; i < cols.size(); ++i) {
-    if (cols[i].find("rudder_Y_N") != std::string::npos) Y_rudders += std::stod(vals[i]);
-    if (cols[i].find("stern") != std::string::npos && cols[i].find("_Y_N") != std::string::npos)
-      Y_sternplanes += std::stod(vals[i]);
+    if (cols[i].find("rudder_Y_N") != std::string::npos) Y_rudders += vals[i];
+    if (cols[i].find("stern") != std::string::npos && cols[i].find("_Y_N") != std::string::npos) Y_sternplanes += vals[i];
   }
   std::printf("  rudder side force %.4f N, sternplane side force %.4f N\n", Y_rudders, Y_sternplanes);
   EXPECT_GT(Y_rudders, 0.0);
+}
+
+// A steady start carried into the moving frame (U_abs = U - U_inf, the same relative
+// fluxes) continues without a transient: right after the release the hull force of the
+// PIMPLE step is the steady towed resistance at the release speed.
+TEST(CfdFreeRunning, SteadyStartCarriesTheTowedFlowIntoTheMovingFrame) {
+  Files f;
+  CfdCase steady = read_cfd_case((f.dir / "steady.json").string());
+  steady.speed = 0.9;
+  RunOptions ro;
+  ro.quiet = true;
+  const RunSummary towed = run_case(steady, ro);
+  ASSERT_EQ(towed.status, RunStatus::converged) << towed.message;
+  const double R = -towed.forces.at(0).total_N().x();
+  CfdFreeRunningFlow flow(read_cfd_case((f.dir / "transient.json").string()), Vec3(0.75, 0, 0));
+  Vec6 nu0 = Vec6::Zero();
+  nu0(0) = 0.9;
+  const int its = flow.start_steady(0.0, nu0, 0, read_cfd_case((f.dir / "steady.json").string()));
+  EXPECT_GT(its, 10);
+  const double X0 = flow.report().forces.at(0).total_N().x();
+  // one PIMPLE step at the same velocity
+  BodyMotion m;
+  m.t0 = 0.0;
+  m.t1 = flow.dt();
+  m.start.nu = nu0;
+  m.end.nu = nu0;
+  const Vec6 w = flow.advance(m);
+  std::printf("steady start at 0.9 m/s: towed R = %.6f N, moving-frame X at release %.6f N, after one step %.6f N\n", R, X0, w(0));
+  EXPECT_NEAR(-X0 / R, 1.0, 1e-6);
+  EXPECT_NEAR(-w(0) / R, 1.0, 0.01);
 }
