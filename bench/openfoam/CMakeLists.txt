@@ -2,7 +2,7 @@
 #   simplefoam_vs_freerun.sh   SUBOFF straight tow, simpleFoam vs freerun cfd run (issue 4)
 #   crosscheck.sh              the cross-code cases of results/openfoam-crosscheck (issue 8)
 #   native_captive             a captive programme on the native engine (cfd/captive_runner),
-#                              which has no command of its own yet
+#                              as crosscheck.sh ran it (now also freerun cfd captive --engine native)
 if(TARGET freerun::cfd)
   add_executable(native_captive native_captive.cpp)
   target_link_libraries(native_captive PRIVATE freerun::cfd freerun::identification)

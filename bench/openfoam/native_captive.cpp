@@ -1,6 +1,7 @@
 // native_captive PROGRAMME SETTINGS OUT: a captive programme on freerun's native engine
 // (cfd/captive_runner.hpp, settings "cfd_captive"), for the cross-code comparison with the
-// OpenFOAM backend while `freerun cfd captive --engine native` is not wired. Prints one
+// OpenFOAM backend (written before `freerun cfd captive --engine native` was wired; kept
+// so that bench/openfoam/crosscheck.sh runs as it did). Prints one
 // line per run: name, status, wall time, message.
 #include <cstdio>
 #include <exception>
