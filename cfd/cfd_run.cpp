@@ -1,5 +1,7 @@
 #include "cfd/cfd_run.hpp"
 
+#include "cfd/binary_io.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -22,20 +24,10 @@ struct Checkpoint {
   static constexpr std::uint64_t magic = 0x66726565636b7031ull;  // "freeckp1"
 };
 
-template <class T>
-void put(std::ostream& o, const std::vector<T>& v) {
-  const std::uint64_t n = v.size();
-  o.write(reinterpret_cast<const char*>(&n), sizeof n);
-  o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-}
+using binary::put;
 template <class T>
 bool get(std::istream& in, std::vector<T>& v, std::size_t expect) {
-  std::uint64_t n = 0;
-  in.read(reinterpret_cast<char*>(&n), sizeof n);
-  if (!in || n != expect) return false;
-  v.resize(n);
-  in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-  return static_cast<bool>(in);
+  return binary::get_exact(in, v, expect);
 }
 
 }  // namespace
@@ -165,7 +157,7 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
   ref.area = c.reference_area;
   ref.length = c.reference_length;
   ref.point = c.reference_point;
-  if (c.mesh_axes == "x_aft") ref.R_BM = Eigen::Vector3d(-1, 1, -1).asDiagonal();
+  ref.R_BM = mesh_to_body(c);
   ref.scale = wedge_scale(mesh);
   const double q = 0.5 * c.rho * c.speed * c.speed;
   std::ofstream res_csv, frc_csv;
