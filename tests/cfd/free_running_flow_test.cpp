@@ -71,6 +71,19 @@ nlohmann::json flow_case(bool transient, const std::string& out) {
   return c;
 }
 
+Vehicle vehicle_from(const nlohmann::json& j, const std::string& name) {
+  Diagnostics d;
+  Vehicle v = parse_vehicle(j, name, d);
+  d.throw_if_any();
+  return v;
+}
+Manoeuvre manoeuvre_from(const nlohmann::json& j, const std::string& name) {
+  Diagnostics d;
+  Manoeuvre m = parse_manoeuvre(j, name, d);
+  d.throw_if_any();
+  return m;
+}
+
 struct Csv {
   std::vector<std::string> header;
   std::vector<std::vector<double>> rows;
@@ -127,9 +140,7 @@ TEST(CfdFreeRunning, SpheroidUnderConstantThrustSettlesWhereItsOwnResistanceEqua
   mj["initial"]["speed_mps"] = 0.8;
   mj["duration_s"] = 6.0;
   mj["output_interval_s"] = 0.25;
-  Diagnostics d;
-  const Manoeuvre m = parse_manoeuvre(mj, "test", d);
-  d.throw_if_any();
+  const Manoeuvre m = manoeuvre_from(mj, "test");
   const PropulsionModel prop = resolve_propulsion(v, m, {});
   CouplingSettings cs;
   cs.dt = 0.05;
@@ -169,9 +180,7 @@ TEST(CfdFreeRunning, ResumedRunGivesTheSameTrajectory) {
   mj["initial"]["speed_mps"] = 0.9;
   mj["duration_s"] = 1.0;
   mj["output_interval_s"] = 0.1;
-  Diagnostics d;
-  const Manoeuvre m = parse_manoeuvre(mj, "resume-test", d);
-  d.throw_if_any();
+  const Manoeuvre m = manoeuvre_from(mj, "resume-test");
   CfdFreeRunOptions a;
   a.quiet = true;
   a.output_dir = (f.dir / "whole").string();
@@ -212,17 +221,13 @@ TEST(CfdFreeRunning, SelfPropelledByAnActuatorDiskWithAPositiveThrustDeduction) 
                      {"position_m", {-0.84, 0.0, 0.0}}, {"wake_fraction", 0.0}, {"thrust_deduction", 0.0},
                      {"rotation", "right"},
                      {"curves", {{"kind", "wageningen-b"}, {"blades", 4}, {"pitch_ratio", 1.0}, {"area_ratio", 0.55}}}};
-  Diagnostics dv;
-  const Vehicle v = parse_vehicle(vj, "spheroid with a propeller", dv);
-  dv.throw_if_any();
+  const Vehicle v = vehicle_from(vj, "spheroid with a propeller");
   nlohmann::json mj = load_json_file(src("cases/spheroid/manoeuvres/thrust-3.251N.json"));
   mj["propulsion"] = {{"mode", "fixed_rpm"}, {"speed_rpm", 1200.0}};
   mj["initial"]["speed_mps"] = 0.8;
   mj["duration_s"] = 6.0;
   mj["output_interval_s"] = 0.25;
-  Diagnostics d;
-  const Manoeuvre m = parse_manoeuvre(mj, "self-propelled", d);
-  d.throw_if_any();
+  const Manoeuvre m = manoeuvre_from(mj, "self-propelled");
   CfdFreeRunSettings s = read_cfd_free_run_settings((f.dir / "freerun.json").string());
   s.run_up = 1.0;
   CfdFreeRunOptions o;
@@ -274,18 +279,14 @@ TEST(CfdFreeRunning, RuddersAsActuatorSurfacesTurnTheBodyToPort) {
   vj["stern"] = {{"configuration", "cruciform"}, {"x_m", -0.55}, {"root_radius_m", 0.085}, {"span_m", 0.15},
                  {"chord_m", 0.15}, {"angle_limit_deg", 30.0}, {"rate_limit_degps", 200.0}};
   vj["servo_time_constant_s"] = 0.05;
-  Diagnostics dv;
-  const Vehicle v = parse_vehicle(vj, "spheroid with a cruciform stern", dv);
-  dv.throw_if_any();
+  const Vehicle v = vehicle_from(vj, "spheroid with a cruciform stern");
   nlohmann::json mj = load_json_file(src("cases/bb2/manoeuvres/turn-port-20.json"));
   mj["propulsion"] = {{"mode", "thrust"}, {"thrust_N", 60.0}};
   mj["initial"]["speed_mps"] = 0.9;
   mj["execute_time_s"] = 0.5;
   mj["duration_s"] = 2.0;
   mj["output_interval_s"] = 0.1;
-  Diagnostics d;
-  const Manoeuvre m = parse_manoeuvre(mj, "turn with rudders", d);
-  d.throw_if_any();
+  const Manoeuvre m = manoeuvre_from(mj, "turn with rudders");
   CfdFreeRunSettings s = read_cfd_free_run_settings((f.dir / "freerun.json").string());
   s.have_planes = true;
   s.planes.thickness = 0.2;  // the coarse test mesh has 8 cells round: cell centres 22.5 deg off the rudder plane
