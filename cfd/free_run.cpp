@@ -155,12 +155,26 @@ CfdFreeRunSummary run_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v
 
   std::vector<std::string> patch_names = c.force_patches;
   int start_step = 0;
+  nlohmann::json restarted_with;
   if (o.restart && fs::exists(ckp_json) && fs::exists(ckp_bin)) {
     const nlohmann::json j = load_json_file(ckp_json);
-    if (j.value("settings", nlohmann::json()) != s.resolved || j.value("manoeuvre", nlohmann::json()) != m.resolved ||
+    // the coupling controls (tolerance, sub-iterations, relaxation, M_est) and the
+    // checkpoint interval may change on a restart, e.g. after a "not converged" stop; the
+    // flow case, start, vehicle and manoeuvre may not
+    auto fixed = [](nlohmann::json x) {
+      x.erase("coupling");
+      x.erase("checkpoint_interval_steps");
+      x.erase("note");
+      return x;
+    };
+    const nlohmann::json old_settings = j.value("settings", nlohmann::json::object());
+    if (fixed(old_settings) != fixed(s.resolved) || j.value("manoeuvre", nlohmann::json()) != m.resolved ||
         j.value("vehicle", nlohmann::json()) != v.resolved)
-      throw InputError(ckp_json, "", "a checkpoint of this vehicle, manoeuvre and settings",
+      throw InputError(ckp_json, "", "a checkpoint of this vehicle, manoeuvre, flow case and start",
                        "one written for different inputs (delete " + o.output_dir + " to start afresh)");
+    if (old_settings.value("coupling", nlohmann::json()) != s.resolved.value("coupling", nlohmann::json()) && !o.quiet)
+      std::printf("  restart with changed coupling settings (the steps before the restart keep the old ones)\n");
+    restarted_with = old_settings.value("coupling", nlohmann::json());
     stepper.restore(j.at("stepper"));
     std::ifstream in(ckp_bin, std::ios::binary);
     flow.read_checkpoint(in, ckp_bin);
@@ -257,6 +271,8 @@ CfdFreeRunSummary run_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v
   meta["manoeuvre"] = m.resolved;
   meta["settings"] = s.resolved;
   meta["mesh_cells"] = flow.n_cells();
+  if (!restarted_with.is_null() && restarted_with != s.resolved.value("coupling", nlohmann::json()))
+    meta["coupling_before_restart"] = restarted_with;
   meta["coupling_steps"] = step;
   meta["pimple_steps"] = flow.report().pimple_steps;
   tr.metadata = meta;

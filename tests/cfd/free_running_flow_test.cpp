@@ -206,6 +206,10 @@ TEST(CfdFreeRunning, ResumedRunGivesTheSameTrajectory) {
   ASSERT_FALSE(ta.empty());
   EXPECT_EQ(ta, tb);
   EXPECT_EQ(read(f.dir / "whole" / "forces.csv"), read(f.dir / "resumed" / "forces.csv"));
+  // a restart may change the coupling controls, not the flow case or the start
+  CfdFreeRunSettings changed = s;
+  changed.resolved["run_up_s"] = 0.5;
+  EXPECT_THROW(run_cfd_free_run(changed, v, m, b), InputError);
 }
 
 // Self-propelled: the vehicle's propeller as an actuator disk behind the spheroid's tail at
