@@ -449,15 +449,7 @@ CaptiveRunReport run_one(const Context& ctx, const CaptiveRun& run) {
     return rep;
   }
   // the record
-  CaptiveRecord r;
-  r.name = run.name;
-  r.vehicle = ctx.prog->vehicle;
-  r.programme = ctx.prog->name;
-  r.run = run;
-  r.reference_length = ctx.prog->reference_length;
-  r.speed = run.speed;
-  r.density = ctx.prog->density;
-  r.reference_point = ctx.prog->reference_point;
+  CaptiveRecord r = identification::record_for(*ctx.prog, run);
   const std::size_t n = run.sample_count();
   r.samples.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -591,8 +583,7 @@ CaptiveCfdSettings read_captive_cfd_settings(const std::string& file) {
   const std::string tag = r.string("freerun");
   r.require(tag == "cfd_captive", "freerun", "the file type \"cfd_captive\"", "\"" + tag + "\"");
   const std::string case_rel = r.string("case");
-  const fs::path base = fs::path(file).parent_path();
-  const std::string case_path = fs::path(case_rel).is_absolute() ? case_rel : (base / case_rel).lexically_normal().string();
+  const std::string case_path = resolve_relative(file, case_rel);
   s.pmm = read_pmm(r.object("pmm"));
   std::vector<JsonObjectReader> plane_readers;
   if (r.has("planes")) plane_readers = r.object_array("planes");

@@ -1,5 +1,7 @@
 #include "cfd/cfd_case.hpp"
 
+#include "freerun/vehicle.hpp"
+
 #include <filesystem>
 
 #include "cfd/mesh_io.hpp"
@@ -43,8 +45,7 @@ CfdCase read_cfd_case(const std::string& file) {
   JsonObjectReader r(j, file, "", d);
   const std::string tag = r.string("freerun");
   r.require(tag == "cfd_case", "freerun", "the file type \"cfd_case\"", "\"" + tag + "\"");
-  const fs::path base = fs::path(file).parent_path();
-  auto resolve = [&](const std::string& p) { return fs::path(p).is_absolute() ? p : (base / p).lexically_normal().string(); };
+  auto resolve = [&](const std::string& p) { return resolve_relative(file, p); };
   {
     auto m = r.object("mesh");
     c.mesh_kind = m.choice("kind", {"generate", "polymesh", "gmsh"});

@@ -11,6 +11,7 @@
 #include "freerun/metrics.hpp"
 #include "freerun/trajectory.hpp"
 #include "freerun/units.hpp"
+#include "freerun/vehicle.hpp"
 #include "freerun/version.hpp"
 
 namespace freerun::cfd {
@@ -72,14 +73,13 @@ CfdFreeRunSettings read_cfd_free_run_settings(const std::string& file) {
             std::to_string(s.checkpoint_interval));
   r.finish();
   d.throw_if_any();
-  const fs::path base = fs::path(file).parent_path();
-  const std::string case_path = fs::path(case_rel).is_absolute() ? case_rel : (base / case_rel).lexically_normal().string();
+  const std::string case_path = resolve_relative(file, case_rel);
   s.flow_case = read_cfd_case(case_path);
   if (!s.flow_case.transient)
     throw InputError(case_path, "/schemes/ddt", "a transient scheme (euler or bdf2) for a free run", "\"steady\"");
   s.coupling.dt = s.flow_case.flow.dt;
   if (!steady_rel.empty()) {
-    const std::string sp = fs::path(steady_rel).is_absolute() ? steady_rel : (base / steady_rel).lexically_normal().string();
+    const std::string sp = resolve_relative(file, steady_rel);
     s.steady_case = read_cfd_case(sp);
     s.have_steady_start = true;
     if (s.steady_case.transient)

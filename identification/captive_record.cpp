@@ -321,6 +321,19 @@ std::size_t CaptiveRecord::first_fitted() const {
   return i;
 }
 
+CaptiveRecord record_for(const CaptiveProgramme& prog, const CaptiveRun& run) {
+  CaptiveRecord r;
+  r.name = run.name;
+  r.vehicle = prog.vehicle;
+  r.programme = prog.name;
+  r.run = run;
+  r.reference_length = prog.reference_length;
+  r.speed = run.speed;
+  r.density = prog.density;
+  r.reference_point = prog.reference_point;
+  return r;
+}
+
 std::vector<std::string> record_columns() {
   return {"t_s",        "u_mps",       "v_mps",       "w_mps",       "p_degps",     "q_degps",
           "r_degps",    "udot_mps2",   "vdot_mps2",   "wdot_mps2",   "pdot_degps2", "qdot_degps2",

@@ -71,6 +71,10 @@ struct CaptiveRecord {
   std::string label() const { return file.empty() ? name : file; }
 };
 
+/// A record of `run` of the programme with its header filled (name, vehicle, programme,
+/// run, reference length, speed, density, reference point) and no samples yet.
+CaptiveRecord record_for(const CaptiveProgramme& prog, const CaptiveRun& run);
+
 /// Column names of the CSV, in order.
 std::vector<std::string> record_columns();
 

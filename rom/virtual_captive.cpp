@@ -55,15 +55,7 @@ std::vector<identification::CaptiveRecord> run_virtual_captive(
   std::vector<CaptiveRecord> records;
   records.reserve(prog.runs.size());
   for (const auto& run : prog.runs) {
-    CaptiveRecord r;
-    r.name = run.name;
-    r.vehicle = prog.vehicle;
-    r.programme = prog.name;
-    r.run = run;
-    r.reference_length = prog.reference_length;
-    r.speed = run.speed;
-    r.density = prog.density;
-    r.reference_point = prog.reference_point;
+    CaptiveRecord r = record_for(prog, run);
     r.producer = producer;
     const std::size_t n = run.sample_count();
     r.samples.resize(n);

@@ -374,15 +374,8 @@ CampaignSummary run_captive_campaign(const CaptiveCfdOptions& o, std::ostream& l
   }
   nlohmann::json failed = nlohmann::json::object();
   for (const auto& run : prog.runs) {
-    CaptiveRecord meta;
-    meta.name = run.name;
+    CaptiveRecord meta = identification::record_for(prog, run);
     meta.vehicle = veh.name;
-    meta.programme = prog.name;
-    meta.run = run;
-    meta.reference_length = prog.reference_length;
-    meta.speed = run.speed;
-    meta.density = prog.density;
-    meta.reference_point = prog.reference_point;
     const CaseOutcome res = collect_case(case_of[run.name], meta);
     const fs::path base = out / run.name;
     if (res.ok) {
