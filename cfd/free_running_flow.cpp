@@ -25,14 +25,16 @@ FrameState lerp(const FrameState& a, const FrameState& b, double w) {
 }  // namespace
 
 FrameState SteppedFrameMotion::at(double t) const {
-  std::vector<std::pair<double, FrameState>> k = knots_;
-  if (have_trial_) k.push_back(trial_);
-  if (k.empty()) return FrameState{};
-  if (t <= k.front().first) return k.front().second;
-  if (t >= k.back().first) return k.back().second;
-  const auto it = std::upper_bound(k.begin(), k.end(), t, [](double x, const auto& kn) { return x < kn.first; });
-  const auto& b = *it;
-  const auto& a = *(it - 1);
+  // knots_ followed by the trial end, without copying them
+  const std::size_t n = knots_.size() + (have_trial_ ? 1 : 0);
+  if (n == 0) return FrameState{};
+  auto knot = [&](std::size_t i) -> const std::pair<double, FrameState>& { return i < knots_.size() ? knots_[i] : trial_; };
+  if (t <= knot(0).first) return knot(0).second;
+  if (t >= knot(n - 1).first) return knot(n - 1).second;
+  std::size_t i = 1;
+  while (knot(i).first < t) ++i;
+  const auto& a = knot(i - 1);
+  const auto& b = knot(i);
   return lerp(a.second, b.second, (t - a.first) / (b.first - a.first));
 }
 
