@@ -56,7 +56,7 @@ Mesh flat_plate_mesh(int nup, int npl, int ny, double h1) {
 }
 }  // namespace
 
-TEST(FlatPlate, SstSkinFrictionAtRex5e6WithinThreePercentOfTheTmrReference) {
+TEST(FlatPlate, SstSkinFrictionAtRex5e6NearTheTmrReferenceThreePercentTargetMissed) {
   const double U = 1.0, nu = 2e-7;
   const int npl = getenv("PLATE_NX") ? atoi(getenv("PLATE_NX")) : 40, nyy = getenv("PLATE_NY") ? atoi(getenv("PLATE_NY")) : 40;
   Mesh m = flat_plate_mesh(12, npl, nyy, 4e-6);
