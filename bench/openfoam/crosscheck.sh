@@ -4,9 +4,11 @@
 #
 #   bash bench/openfoam/crosscheck.sh [laminar|suboff|all] [SCRATCH]
 #
-# laminar  6:1 spheroid, Re_L = 300, the 1,792-cell full mesh of the native captive tests:
-#          tow, 6 deg drift, PMM pure yaw; OpenFOAM (freerun cfd captive --engine openfoam)
-#          and the native engine (build/bench/native_captive, cfd/captive_runner); a minute.
+# laminar  6:1 spheroid, Re_L = 300, the 1,792-cell full mesh of the native captive tests
+#          and its next finer level: tow, 6 deg drift, PMM pure yaw, and rotating arm
+#          (r' = +-0.3, and 0.3 with 6 deg drift); OpenFOAM (freerun cfd captive --engine
+#          openfoam) and the native engine (build/bench/native_captive,
+#          cfd/captive_runner); two minutes.
 # suboff   bare SUBOFF, k-omega SST at 3.046 m/s: straight tow with both engines on the same
 #          wedge polyMesh at coarse and medium (bench/openfoam/simplefoam_vs_freerun.sh);
 #          6 deg drift and PMM pure yaw with OpenFOAM on the full revolution (the native
@@ -27,19 +29,22 @@ if [[ "$what" == laminar || "$what" == all ]]; then
   # two levels of the same mesh spec (ratio sqrt 2 in each direction): 1,792 and 5,184 cells
   for level in medium fine; do
     sfx=$([ $level = medium ] && echo "" || echo "-$level")
-    t="$tmp/laminar$sfx"
-    rm -rf "$t"; mkdir -p "$t"
-    "$fr" cfd captive "$L/programme.json" --engine openfoam --vehicle "$root/tests/openfoam/data/spheroid-vehicle.json" \
-      --mesh "$L/mesh.json" --level $level --settings "$L/openfoam-settings.json" -o "$t/openfoam" \
-      | tee "$L/openfoam$sfx.log"
-    "$root/build/bench/native_captive" "$L/programme.json" "$L/native-settings$sfx.json" "$t/native" \
-      | tee "$L/native$sfx.log"
-    r="$res/records/laminar$sfx"
-    rm -rf "$r"; mkdir -p "$r/openfoam" "$r/native"
-    cp "$t"/openfoam/*.{csv,json} "$r/openfoam/"; rm -f "$r/openfoam/campaign.json"
-    cp "$t"/native/*.{csv,json} "$r/native/"; rm -f "$r/native/campaign.json"
-    "$root/build/bench/compare_records" "$t/openfoam" "$t/native" OpenFOAM freerun > "$L/comparison$sfx.md"
-    cat "$L/comparison$sfx.md"
+    # programme.json: tow, drift, PMM yaw; programme-arm.json: rotating arm (SRFSimpleFoam)
+    for prog in "" -arm; do
+      t="$tmp/laminar$prog$sfx"
+      rm -rf "$t"; mkdir -p "$t"
+      "$fr" cfd captive "$L/programme$prog.json" --engine openfoam --vehicle "$root/tests/openfoam/data/spheroid-vehicle.json" \
+        --mesh "$L/mesh.json" --level $level --settings "$L/openfoam-settings.json" -o "$t/openfoam" \
+        | tee "$L/openfoam$prog$sfx.log"
+      "$root/build/bench/native_captive" "$L/programme$prog.json" "$L/native-settings$sfx.json" "$t/native" \
+        | tee "$L/native$prog$sfx.log"
+      r="$res/records/laminar$prog$sfx"
+      rm -rf "$r"; mkdir -p "$r/openfoam" "$r/native"
+      cp "$t"/openfoam/*.{csv,json} "$r/openfoam/"; rm -f "$r/openfoam/campaign.json"
+      cp "$t"/native/*.{csv,json} "$r/native/"; rm -f "$r/native/campaign.json"
+      "$root/build/bench/compare_records" "$t/openfoam" "$t/native" OpenFOAM freerun > "$L/comparison$prog$sfx.md"
+      cat "$L/comparison$prog$sfx.md"
+    done
   done
 fi
 

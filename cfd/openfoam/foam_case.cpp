@@ -134,12 +134,24 @@ Vec3 FoamCase::inflow_mesh() const {
   return R_BM().transpose() * (-m.nu.head<3>());
 }
 
+Vec3 FoamCase::arm_rotation_mesh() const {
+  // R_BM is a proper rotation (det +1), so the angular velocity maps like a vector
+  return R_BM() * identification::prescribed_motion(run, 0.0).nu.tail<3>();
+}
+
+Vec3 FoamCase::arm_centre_mesh() const {
+  const auto m = identification::prescribed_motion(run, 0.0);
+  const Vec3 W = m.nu.tail<3>(), V = m.nu.head<3>();
+  return reference_point_mesh + R_BM() * (W.cross(V) / W.squaredNorm());
+}
+
 Mat3 R_BM() { return Vec3(-1, 1, -1).asDiagonal(); }
 
 std::string unsupported_reason(const identification::CaptiveRun& run) {
-  if (run.type == TestType::rotating_arm)
-    return "rotating_arm is not supported by the OpenFOAM backend (it needs a rotating frame, SRFSimpleFoam, "
-           "not written yet)";
+  // (the programme loader has made sure exactly one of r' and q' is non-zero)
+  if (run.type == TestType::rotating_arm &&
+      ((run.r_prime != 0 && run.incidence != 0) || (run.q_prime != 0 && run.drift != 0)))
+    return "a rotating arm's velocity must be normal to its axis (drift with r', incidence with q')";
   if (run.delta_r != 0 || run.delta_s != 0 || run.delta_b != 0)
     return "plane deflections need an appended hull; the OpenFOAM backend meshes bodies of revolution only";
   if (run.eta != 1) return "eta != 1 needs a propeller; the OpenFOAM backend has none yet";
@@ -178,17 +190,27 @@ std::string write_foam_case(const FoamCase& c, const std::string& polymesh_dir, 
     return "        type            inletOutlet;\n        inletValue      uniform " + v + ";\n        value           uniform " + v + ";\n";
   };
   auto calc = [](const std::string& v) { return "        type            calculated;\n        value           uniform " + v + ";\n"; };
-  {
+  const bool arm = c.rotating();
+  if (arm) {
+    // the water at rest in the earth frame: relative velocity -Omega x (x - centre) where
+    // it enters, zero gradient where it leaves; the hull at rest in the turning frame
+    const std::string still = "        type            SRFFreestreamVelocity;\n        UInf            (0 0 0);\n"
+                              "        relative        no;\n        value           uniform " + vec(Uinf) + ";\n";
+    Field f{"Urel", "volVectorField", "[0 1 -1 0 0 0 0]", "uniform " + vec(Uinf), still, still, still,
+            "        type            noSlip;\n"};
+    put(dir / "initial" / "Urel", field_file(f, c.wedge), all);
+    // the static pressure of water at rest is uniform: p = 0 on the outer boundary
+    Field fp{"p", "volScalarField", "[0 2 -2 0 0 0 0]", "uniform 0", zg, fixed("0"), fixed("0"), zg};
+    put(dir / "initial" / "p", field_file(fp, c.wedge), all);
+  } else {
     Field f{"U", "volVectorField", "[0 1 -1 0 0 0 0]", "uniform " + vec(Uinf), fixed(vec(Uinf)), inout(vec(Uinf)),
             "        type            freestreamVelocity;\n        freestreamValue uniform " + vec(Uinf) + ";\n        value           uniform " + vec(Uinf) + ";\n",
             tr ? "        type            movingWallVelocity;\n        value           uniform (0 0 0);\n"
                : "        type            noSlip;\n"};
     put(dir / "initial" / "U", field_file(f, c.wedge), all);
-  }
-  {
-    Field f{"p", "volScalarField", "[0 2 -2 0 0 0 0]", "uniform 0", zg, fixed("0"),
-            "        type            freestreamPressure;\n        freestreamValue uniform 0;\n        value           uniform 0;\n", zg};
-    put(dir / "initial" / "p", field_file(f, c.wedge), all);
+    Field fp{"p", "volScalarField", "[0 2 -2 0 0 0 0]", "uniform 0", zg, fixed("0"),
+             "        type            freestreamPressure;\n        freestreamValue uniform 0;\n        value           uniform 0;\n", zg};
+    put(dir / "initial" / "p", field_file(fp, c.wedge), all);
   }
   {
     Field f{"k", "volScalarField", "[0 2 -2 0 0 0 0]", "uniform " + num(k), fixed(num(k)), inout(num(k)), inout(num(k)),
@@ -217,6 +239,14 @@ std::string write_foam_case(const FoamCase& c, const std::string& polymesh_dir, 
                ? std::string("simulationType  laminar;\n")
                : std::string("simulationType  RAS;\n\nRAS\n{\n    RASModel        kOmegaSST;\n    turbulence      on;\n    printCoeffs     off;\n}\n")),
       all);
+  if (arm) {
+    const Vec3 W = c.arm_rotation_mesh();
+    put(dir / "constant" / "SRFProperties",
+        header("dictionary", "SRFProperties", "constant") + "SRFModel        rpm;\n\norigin          " +
+            vec(c.arm_centre_mesh()) + ";\naxis            " + vec(W.normalized()) + ";\n\nrpmCoeffs\n{\n    rpm             " +
+            num(W.norm() * 60.0 / (2.0 * M_PI)) + ";\n}\n",
+        all);
+  }
   if (tr) {
     const double t_end = c.end_time();
     const double T = c.run.period();
@@ -264,9 +294,10 @@ std::string write_foam_case(const FoamCase& c, const std::string& polymesh_dir, 
     s += std::string("ddtSchemes\n{\n    default         ") + (tr ? "backward" : "steadyState") + ";\n}\n\n";
     s += "gradSchemes\n{\n    default         Gauss linear;\n}\n\n";
     const std::string b = tr ? "" : "bounded ";
-    s += "divSchemes\n{\n    default         none;\n    div(phi,U)      " + b + "Gauss linearUpwind grad(U);\n"
+    const std::string Uf = c.velocity_field();
+    s += "divSchemes\n{\n    default         none;\n    div(phi," + Uf + ")   " + b + "Gauss linearUpwind grad(" + Uf + ");\n"
          "    div(phi,k)      " + b + "Gauss upwind;\n    div(phi,omega)  " + b + "Gauss upwind;\n"
-         "    div((nuEff*dev2(T(grad(U))))) Gauss linear;\n}\n\n";
+         "    div((nuEff*dev2(T(grad(" + Uf + "))))) Gauss linear;\n}\n\n";
     s += "laplacianSchemes\n{\n    default         Gauss linear limited corrected 0.5;\n}\n\n"
          "interpolationSchemes\n{\n    default         linear;\n}\n\n"
          "snGradSchemes\n{\n    default         limited corrected 0.5;\n}\n\n"
@@ -282,7 +313,7 @@ std::string write_foam_case(const FoamCase& c, const std::string& polymesh_dir, 
       s += solver_dict("pcorr", "GAMG", 1e-6, 0);
       s += solver_dict("pcorrFinal", "GAMG", 1e-6, 0);
     }
-    s += solver_dict("\"(U|k|omega)\"", "smoothSolver", 1e-10, 0.1);
+    s += solver_dict("\"(" + c.velocity_field() + "|k|omega)\"", "smoothSolver", 1e-10, 0.1);
     if (tr) s += solver_dict("\"(U|k|omega)Final\"", "smoothSolver", 1e-10, 0);
     s += "}\n\n";
     if (tr) {
@@ -293,9 +324,9 @@ std::string write_foam_case(const FoamCase& c, const std::string& polymesh_dir, 
     } else {
       s += "SIMPLE\n{\n    nNonOrthogonalCorrectors " + std::to_string(n.nonorthogonal_correctors) +
            ";\n    consistent      yes;\n    residualControl\n    {\n        p               " + num(n.residual_p) +
-           ";\n        U               " + num(n.residual_U) + ";\n        \"(k|omega)\"     " +
+           ";\n        " + c.velocity_field() + "    " + num(n.residual_U) + ";\n        \"(k|omega)\"     " +
            num(n.residual_turbulence) + ";\n    }\n}\n\n"
-           "relaxationFactors\n{\n    equations\n    {\n        U               0.9;\n        \"(k|omega)\"     0.7;\n    }\n}\n";
+           "relaxationFactors\n{\n    equations\n    {\n        " + c.velocity_field() + "    0.9;\n        \"(k|omega)\"     0.7;\n    }\n}\n";
     }
     put(dir / "system" / "fvSolution", s, all);
   }

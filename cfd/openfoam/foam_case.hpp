@@ -7,7 +7,8 @@
 //   initial/                 U p k omega nut (copied to 0/ by run.sh before each run)
 //   constant/                transportProperties, turbulenceProperties (kOmegaSST with
 //                            wall functions valid at any y+, or laminar),
-//                            dynamicMeshDict + motion.dat (PMM only)
+//                            dynamicMeshDict + motion.dat (PMM only), SRFProperties
+//                            (rotating arm only)
 //   system/                  controlDict with the `forces` function object about the
 //                            reference point, fvSchemes, fvSolution, decomposeParDict
 //   run.sh                   cleans the outputs of an earlier run, runs (serial, or
@@ -19,9 +20,14 @@
 // mesh axes U = (u, -v, w). PMM tests are pimpleFoam runs on a mesh moved as a solid body
 // (solidBody motion solver, tabulated6DoFMotion: the pose of captive_path.hpp tabulated in
 // motion.dat, rotation about the reference point) through a uniform stream U along the
-// mesh x axis: the carriage frame. Every number in the dictionaries is a literal (this
-// build cannot run #codeStream). Rotating-arm tests and plane deflections are not
-// supported by this backend (checked by supported()).
+// mesh x axis: the carriage frame. Rotating-arm tests are steady SRFSimpleFoam runs in
+// the frame that turns with the arm (constant/SRFProperties: origin at the centre of the
+// turn, axis and rpm from the body's angular velocity): the solved velocity is the
+// relative one (Urel), the water far from the body is at rest in the earth frame
+// (SRFFreestreamVelocity with UInf = 0, p = 0), and the hull is a wall at rest in the
+// turning frame. Every number in the dictionaries is a literal (this build cannot run
+// #codeStream). Plane deflections are not supported by this backend (checked by
+// unsupported_reason()).
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -64,12 +70,20 @@ struct FoamCase {
   FoamNumerics numerics;
 
   bool transient() const { return identification::is_pmm(run.type); }
+  bool rotating() const { return run.type == identification::TestType::rotating_arm; }
   /// Time steps of a transient run (s) and its end time; a steady run's "time" is the iteration.
   double delta_t() const { return transient() ? run.sample_interval / numerics.steps_per_sample : 1.0; }
   double end_time() const;
   /// Freestream velocity in mesh axes, m/s.
   Vec3 inflow_mesh() const;
-  std::string solver() const { return transient() ? "pimpleFoam" : "simpleFoam"; }
+  std::string solver() const { return transient() ? "pimpleFoam" : rotating() ? "SRFSimpleFoam" : "simpleFoam"; }
+  /// The solved velocity: U, or the velocity relative to the turning frame (Urel).
+  std::string velocity_field() const { return rotating() ? "Urel" : "U"; }
+  /// Rotating arm: the body's angular velocity (rad/s) and the centre of the turn (m), in
+  /// mesh axes. The centre c is where the reference point P moves at nu_lin under the
+  /// rotation Omega: c = P + Omega x nu_lin / |Omega|^2 (nu_lin normal to Omega).
+  Vec3 arm_rotation_mesh() const;
+  Vec3 arm_centre_mesh() const;
 };
 
 /// "" if the backend can run this test, else why not.

@@ -198,7 +198,10 @@ CaseOutcome collect_case(const std::string& case_dir, const CaptiveRecord& meta)
                            "into the body axes of each instant, moments about the moving reference point, "
                            "interpolated linearly to the sample times";
   } else {
-    r.producer["forces"] = std::string("steady simpleFoam: the converged force (settled to ") +
+    const std::string solver = cj.value("solver", std::string("simpleFoam"));
+    r.producer["forces"] = "steady " + solver +
+                           (solver == "SRFSimpleFoam" ? " in the frame turning with the arm (body-fixed axes)" : "") +
+                           ": the converged force (settled to " +
                            std::to_string(100 * settled) + " % over the last window) at every sample time" +
                            (wedge ? "; wedge: X scaled by 360 / wedge angle, Y Z K M N zero by axisymmetry" : "");
     r.producer["iterations"] = h.time.back();

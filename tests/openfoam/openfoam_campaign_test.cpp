@@ -132,7 +132,8 @@ TEST(OpenFoamCampaign, MissingOpenFoamIsReportedBeforeAnythingIsWritten) {
 
 TEST(OpenFoamCampaign, ATestTheBackendCannotRunIsBadInputNamingTheRun) {
   const fs::path dir = scratch();
-  auto o = options(programme(dir, R"([{"type": "rotating_arm", "name": "arm", "speed_mps": 1.0, "r_prime": 0.3}])"),
+  auto o = options(programme(dir, R"([{"type": "plane_sweep", "name": "rudder", "speed_mps": 1.0, "rudder_deg": 10,
+                                        "duration_s": 1.0}])"),
                    dir / "out");
   o.write_only = true;
   std::ostringstream log;
@@ -140,10 +141,43 @@ TEST(OpenFoamCampaign, ATestTheBackendCannotRunIsBadInputNamingTheRun) {
     run_captive_campaign(o, log);
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("arm"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("rotating_arm is not supported"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("rudder"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("plane deflections need an appended hull"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+// A starboard turn at r' = 0.3 (r = 0.2 rad/s for L = 1.5 m, U = 1 m/s) with 6 deg drift:
+// the reference point moves at (U cos b, -U sin b, 0) in body axes, so the centre of the
+// turn lies 5 m from it, at right angles to starboard of that velocity: body (5 sin b,
+// 5 cos b, 0), mesh (0.75 - 5 sin b, 5 cos b, 0) with the reference point at mesh x = 0.75.
+// Mesh z is up, so the turn to starboard is about -z at r / (2 pi) x 60 rpm.
+TEST(OpenFoamCampaign, RotatingArmCaseTurnsAboutTheCentreOfTheTurn) {
+  const fs::path dir = scratch();
+  auto o = options(programme(dir, R"([{"type": "rotating_arm", "name": "arm", "speed_mps": 1.0, "r_prime": 0.3,
+                                        "drift_deg": 6, "duration_s": 1.0}])"),
+                   dir / "out");
+  o.write_only = true;
+  std::ostringstream log;
+  const auto s = run_captive_campaign(o, log);
+  ASSERT_EQ(s.cases.size(), 1u) << log.str();
+  const fs::path c = s.cases[0];
+  const std::string srf = read_all(c / "constant" / "SRFProperties");
+  auto triple = [&](const std::string& key) {
+    std::smatch m;
+    EXPECT_TRUE(std::regex_search(srf, m, std::regex(key + " +\\(([^ ]+) ([^ ]+) ([^ )]+)\\);"))) << srf;
+    return m.size() == 4 ? Vec3(std::stod(m[1]), std::stod(m[2]), std::stod(m[3])) : Vec3::Zero();
+  };
+  const double b = 6 * M_PI / 180;
+  EXPECT_LT((triple("origin") - Vec3(0.75 - 5 * std::sin(b), 5 * std::cos(b), 0)).norm(), 1e-8) << srf;
+  EXPECT_LT((triple("axis") - Vec3(0, 0, -1)).norm(), 1e-12) << srf;
+  std::smatch rpm;
+  ASSERT_TRUE(std::regex_search(srf, rpm, std::regex("rpm +([0-9.e+-]+);"))) << srf;
+  EXPECT_NEAR(std::stod(rpm[1]), 0.2 / (2 * M_PI) * 60, 1e-8);
+  EXPECT_NE(read_all(c / "system" / "controlDict").find("application     SRFSimpleFoam;"), std::string::npos);
+  const std::string U = read_all(c / "initial" / "Urel");
+  EXPECT_NE(U.find("SRFFreestreamVelocity"), std::string::npos) << U;
+  EXPECT_FALSE(fs::exists(c / "initial" / "U"));
 }
 
 TEST(OpenFoamCampaign, AVehicleThatIsNotTheProgrammesIsBadInput) {

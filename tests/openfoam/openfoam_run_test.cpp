@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "cfd/captive_runner.hpp"
 #include "cfd/openfoam/foam_environment.hpp"
 #include "cfd/openfoam/openfoam_captive.hpp"
 #include "freerun/vehicle.hpp"
@@ -50,6 +51,56 @@ TEST(OpenFoamRun, SpheroidTowSerialAndTwoRanksGiveTheSameRecord) {
   const double k = 1.5 * std::pow(D / L, 1.5) + 7 * std::pow(D / L, 3);
   const double R = 0.5 * rho * U * U * S * cf * (1 + k);
   EXPECT_NEAR(-X[0] / R, 1.0, 0.15) << "drag " << -X[0] << " N, ITTC-57 x (1 + k) " << R << " N";
+}
+
+/// The captive record of `run` in a campaign's records, body-axis force and moment at the end.
+Eigen::Matrix<double, 6, 1> last_tau(const std::vector<std::string>& records, const std::string& run) {
+  for (const auto& f : records) {
+    const auto r = identification::read_record(f);
+    if (r.run.name == run) return r.samples.back().tau;
+  }
+  ADD_FAILURE() << "no record of " << run;
+  return Eigen::Matrix<double, 6, 1>::Zero();
+}
+
+// The rotating arm as SRFSimpleFoam in the frame turning with the arm: turns to starboard
+// and port at r' = +-0.3 (arm radius 5 m) of the laminar spheroid (Re_L = 300, 1,792 cells).
+// The arm's centre, axis and sense are right when the two turns mirror each other and the
+// forces agree with the native engine's moving frame on the same mesh. On this mesh the
+// engines differ by 0.9 % in X, 8.4 % in N and 23 % in Y, and by 0.5, 5.3 and 16 % on the
+// next finer level (results/openfoam-crosscheck/README.md): the bounds below are these
+// differences with a margin, not a claim of agreement.
+TEST(OpenFoamRun, RotatingArmTurnsMirrorAndAgreeWithTheNativeEngine) {
+  std::string why;
+  if (!find_openfoam(&why)) GTEST_SKIP() << "OpenFOAM is not installed (" << why << "): bash setup.sh deps";
+  const fs::path dir = scratch();
+  auto o = options(data("laminar-arm/programme.json"), dir / "openfoam");
+  o.mesh = data("laminar-arm/mesh.json");
+  o.level = "medium";
+  FoamNumerics n = read_foam_numerics(data("laminar-arm/openfoam-settings.json"));
+  n.steady_iterations = 300;  // the force settles to 1e-5 within 200 iterations
+  n.force_window = 50;
+  std::ostringstream log;
+  const auto s = run_captive_campaign(o, log, n);
+  ASSERT_EQ(s.records.size(), 2u) << log.str();
+  const auto stbd = last_tau(s.records, "arm_r0.3"), port = last_tau(s.records, "arm_r-0.3");
+  const double X = stbd(0);
+  EXPECT_LT(X, 0);
+  EXPECT_NEAR(port(0) / X, 1.0, 1e-4);       // X even in r
+  EXPECT_NEAR(port(1) / stbd(1), -1.0, 1e-4);  // Y and N odd in r
+  EXPECT_NEAR(port(5) / stbd(5), -1.0, 1e-4);
+
+  auto on = o;
+  on.engine = CaptiveEngine::native;
+  on.settings = data("laminar-arm/native-settings.json");
+  on.out = (dir / "native").string();
+  const auto ns = run_native_captive(on);
+  std::vector<std::string> native;
+  for (const auto& r : ns.runs) native.push_back(r.record);
+  const auto nat = last_tau(native, "arm_r0.3");
+  EXPECT_NEAR(nat(0) / stbd(0), 1.0, 0.02) << "X: native " << nat(0) << " N, OpenFOAM " << stbd(0) << " N";
+  EXPECT_NEAR(nat(1) / stbd(1), 1.0, 0.30) << "Y: native " << nat(1) << " N, OpenFOAM " << stbd(1) << " N";
+  EXPECT_NEAR(nat(5) / stbd(5), 1.0, 0.12) << "N: native " << nat(5) << " N m, OpenFOAM " << stbd(5) << " N m";
 }
 
 }  // namespace
