@@ -341,6 +341,62 @@ CaptiveRunReport run_one(const Context& ctx, const CaptiveRun& run) {
   say(buf);
 
   const double umax = 100 * std::max(run.speed, 1e-12);
+  auto diverged_cell = [&]() {
+    for (int cc = 0; cc < mesh.n_cells; ++cc)
+      if (!std::isfinite(st.U.c[cc].squaredNorm()) || st.U.c[cc].norm() > umax || !std::isfinite(st.p.c[cc])) return cc;
+    return -1;
+  };
+  auto fail = [&](const std::string& message, int iterations) {
+    rep.status = CaptiveRunStatus::failed;
+    rep.message = message;
+    rep.iterations = iterations;
+    rep.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return rep;
+  };
+  // Steady start of a PMM run: the time steps begin from the steady flow of the motion at
+  // t = 0 (u = U and the oscillating velocity at its amplitude; every PMM acceleration is
+  // zero at t = 0), solved by SIMPLE with the case's steady numerics in the frame frozen
+  // at t = 0, instead of from the impulsive start of the initial field.
+  int steady_start_done = 0;
+  std::string steady_start_result;
+  nlohmann::json steady_start_wrench;
+  if (pmm && !rep.resumed && pn.steady_start_iterations > 0) {
+    const CfdCase& cs = ctx.settings->flow_case;  // the steady numerics of the static runs
+    FlowSettings fs_steady = cs.flow;
+    fs_steady.ddt = DdtScheme::steady;
+    IncompressibleFlow steady(fm, fs_steady, *F.turbulence);
+    FunctionFrameMotion frozen([&frame](double) { return frame.at(0.0); });
+    steady.set_frame(&frozen, F.walls);
+    if (planes) steady.add_source(planes.get());
+    if (disk) steady.add_source(disk.get());
+    if (F.sst) F.sst->set_relaxation(cs.alpha_turbulence);
+    steady.initialise(st);
+    say("  " + run.name + ": steady start, SIMPLE at the motion of t = 0");
+    steady_start_result = "stopped at the iteration limit";
+    for (int it = 1; it <= pn.steady_start_iterations; ++it) {
+      update_planes(0.0);
+      update_propeller(0.0);
+      const IterationResiduals r = steady.simple_iteration(st);
+      steady_start_done = it;
+      if (const int cc = diverged_cell(); cc >= 0) {
+        std::ostringstream msg;
+        msg << "diverged in the steady start at iteration " << it << " in cell " << cc << " at (" << mesh.C[cc].x() << ", "
+            << mesh.C[cc].y() << ", " << mesh.C[cc].z() << ") m, |U| = " << st.U.c[cc].norm() << " m/s; no record written";
+        return fail(msg.str(), 0);
+      }
+      double rmax = std::max(r.U.maxCoeff(), r.p);
+      for (const auto& [n, v] : r.turbulence) rmax = std::max(rmax, v);
+      if (rmax < cs.residual_tolerance) {
+        steady_start_result = "residuals below " + format_number(cs.residual_tolerance);
+        break;
+      }
+    }
+    const auto [Fs, Ms] = wrench(frame.at(0.0));
+    steady_start_wrench = {Fs.x(), Fs.y(), Fs.z(), Ms.x(), Ms.y(), Ms.z()};
+    if (F.sst) F.sst->set_relaxation(c.alpha_turbulence);
+    st.iteration = 0;
+    flow.initialise(st);
+  }
   std::string converged_by;
   IterationResiduals last_res;
   int done_here = 0;
@@ -358,19 +414,12 @@ CaptiveRunReport run_one(const Context& ctx, const CaptiveRun& run) {
     update_propeller(pmm ? st.time + dt : 0.0);
     last_res = pmm ? flow.pimple_step(st) : flow.simple_iteration(st);
     ++done_here;
-    for (int cc = 0; cc < mesh.n_cells; ++cc) {
-      const bool bad = !std::isfinite(st.U.c[cc].squaredNorm()) || st.U.c[cc].norm() > umax || !std::isfinite(st.p.c[cc]);
-      if (bad) {
-        std::ostringstream msg;
-        msg << "diverged at " << (pmm ? "step " : "iteration ") << it << " (t = " << st.time << " s) in cell " << cc
-            << " at (" << mesh.C[cc].x() << ", " << mesh.C[cc].y() << ", " << mesh.C[cc].z() << ") m, |U| = " << st.U.c[cc].norm()
-            << " m/s; no record written";
-        rep.status = CaptiveRunStatus::failed;
-        rep.message = msg.str();
-        rep.iterations = it;
-        rep.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        return rep;
-      }
+    if (const int cc = diverged_cell(); cc >= 0) {
+      std::ostringstream msg;
+      msg << "diverged at " << (pmm ? "step " : "iteration ") << it << " (t = " << st.time << " s) in cell " << cc
+          << " at (" << mesh.C[cc].x() << ", " << mesh.C[cc].y() << ", " << mesh.C[cc].z() << ") m, |U| = " << st.U.c[cc].norm()
+          << " m/s; no record written";
+      return fail(msg.str(), it);
     }
     const FrameState fr = frame.at(st.time);
     const auto [Fb, Mb] = wrench(fr);
@@ -485,9 +534,15 @@ CaptiveRunReport run_one(const Context& ctx, const CaptiveRun& run) {
                       "; wrench = pressure + viscous force on " + std::to_string(ctx.force_patches.size()) +
                       " patch(es) about the reference point, body axes";
   if (pmm) {
-    producer["solution"] = "PIMPLE from rest, dt = period / " + std::to_string(pn.steps_per_period) + " = " + format_number(dt) +
+    const std::string from =
+        steady_start_done > 0 ? "PIMPLE from the steady flow of the motion at t = 0 (" + std::to_string(steady_start_done) +
+                                    " SIMPLE iterations, " + steady_start_result + ")"
+        : pn.steady_start_iterations > 0 ? "PIMPLE (resumed from a checkpoint after a steady start)"
+                                         : "PIMPLE from rest";
+    producer["solution"] = from + ", dt = period / " + std::to_string(pn.steps_per_period) + " = " + format_number(dt) +
                            " s, " + std::to_string(rep.iterations) + " steps; samples interpolated linearly in time";
     producer["cycles"] = cycle_amplitudes(history, run, dt);
+    if (steady_start_done > 0) producer["steady_start_wrench"] = steady_start_wrench;  // X Y Z N, K M N N m
   } else {
     producer["solution"] = "steady SIMPLE in the moving frame, " + std::to_string(rep.iterations) +
                            " iterations, converged: " + converged_by + "; every sample holds the converged wrench";
@@ -532,6 +587,10 @@ CaptivePmmNumerics read_pmm(JsonObjectReader r) {
   p.alpha_U = r.number("relaxation_U");
   p.alpha_p = r.number("relaxation_p");
   p.alpha_turbulence = r.number("relaxation_turbulence");
+  if (const auto n = r.optional_integer("steady_start_iterations")) {
+    p.steady_start_iterations = *n;
+    r.require(*n >= 0, "steady_start_iterations", "a number of SIMPLE iterations >= 0", std::to_string(*n));
+  }
   for (const auto& [k, v] : {std::pair{"relaxation_U", p.alpha_U}, std::pair{"relaxation_p", p.alpha_p},
                              std::pair{"relaxation_turbulence", p.alpha_turbulence}})
     r.require(v > 0 && v <= 1, k, "a relaxation factor in (0, 1]", format_number(v));

@@ -19,8 +19,11 @@
 //  initial field: the case's "initial_field": "uniform" (fluid at rest) or "potential" (the
 //    potential flow round the vehicle in its motion at t = 0, solved in the frame-relative
 //    velocity; IncompressibleFlow::potential_initialise).
-//  PMM tests: PIMPLE from the initial field (an impulsive start at t = 0) through the
-//    record's settling time and duration with dt = period / steps_per_period; the wrench
+//  PMM tests: PIMPLE from the initial field (an impulsive start at t = 0), or with
+//    pmm.steady_start_iterations > 0 from the steady flow of the motion at t = 0 (SIMPLE
+//    with the case's steady numerics in the frame frozen at t = 0: u = U and the
+//    oscillating velocity at its amplitude, every PMM acceleration being zero then), through
+//    the record's settling time and duration with dt = period / steps_per_period; the wrench
 //    after every step, record samples by linear interpolation in time (exact when
 //    steps_per_period is a multiple of the samples per period; the t = 0 sample takes the
 //    first step's value). The first-harmonic amplitude of every channel over each recorded
@@ -50,7 +53,8 @@
 //                                              block are not used (each run has its own)
 //    "pmm": {"ddt": "bdf2", "steps_per_period": 96, "outer_correctors": 3,
 //            "pressure_correctors": 2, "relaxation_U": 0.9, "relaxation_p": 0.5,
-//            "relaxation_turbulence": 0.9}}   (relaxation of the non-final outer iterations)
+//            "relaxation_turbulence": 0.9,    (relaxation of the non-final outer iterations)
+//            "steady_start_iterations": 600}}  (optional; absent or 0: impulsive start)
 //   optional "planes": control planes as actuator surfaces (cfd/actuator_surface.hpp), each
 //    {"name", "root_m": [x, y, z] (hinge root, body axes from the reference point),
 //     "spanwise_direction": [..], "span_m", "root_chord_m", "tip_chord_m", "hinge_fraction",
@@ -96,6 +100,9 @@ struct CaptivePmmNumerics {
   int steps_per_period = 0;
   int outer_correctors = 0, pressure_correctors = 0;
   double alpha_U = 0, alpha_p = 0, alpha_turbulence = 0;  ///< non-final outer iterations
+  /// SIMPLE iterations of the steady start (0: the time steps start from the case's
+  /// initial field, an impulsive start)
+  int steady_start_iterations = 0;
 };
 
 /// A control plane and its share of the effective angles.

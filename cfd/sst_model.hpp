@@ -39,6 +39,8 @@ class SstModel final : public TurbulenceModel {
   /// k and omega must have their patch BCs set; walls are the patches of kind wall.
   SstModel(const FvMesh& fm, SstSettings s, ScalarField k, ScalarField omega);
   std::string name() const override { return "kOmegaSST"; }
+  /// Under-relaxation of k and omega from now on (a steady start before time steps).
+  void set_relaxation(double alpha) { s_.alpha = alpha; }
   std::vector<double> nu_eff_faces() const override;
   std::vector<double> nu_eff_cells() const override;
   void correct(const FlowState& s, const std::vector<Mat3>& gradU) override;

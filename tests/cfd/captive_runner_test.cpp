@@ -34,7 +34,7 @@ fs::path scratch(const std::string& name) {
 void write(const fs::path& p, const nlohmann::json& j) { std::ofstream(p) << j.dump(2) << '\n'; }
 
 /// Settings (mesh, case, PMM numerics) for the spheroid, in `dir`.
-CaptiveCfdSettings spheroid_settings(const fs::path& dir, int steps_per_period) {
+CaptiveCfdSettings spheroid_settings(const fs::path& dir, int steps_per_period, int steady_start_iterations = 0) {
   write(dir / "mesh.json", {{"freerun", "cfd_mesh"}, {"hull", "spheroid6"}, {"topology", "full"}, {"meridian_topology", "c"}, {"smoothing_iterations", 0}, {"wall_layer_fraction", 0.0}, {"upstream_m", 1.5},
                             {"downstream_m", 3.0}, {"radius_m", 1.5}, {"nose_spacing_m", 0.05}, {"tail_spacing_m", 0.05},
                             {"refinement_ratio", 1.4142135623730951},
@@ -61,7 +61,7 @@ CaptiveCfdSettings spheroid_settings(const fs::path& dir, int steps_per_period) 
   write(dir / "captive.json", {{"freerun", "cfd_captive"}, {"case", "case.json"},
                                {"pmm", {{"ddt", "bdf2"}, {"steps_per_period", steps_per_period}, {"outer_correctors", 3},
                                         {"pressure_correctors", 2}, {"relaxation_U", 0.9}, {"relaxation_p", 0.5},
-                                        {"relaxation_turbulence", 0.9}}}});
+                                        {"relaxation_turbulence", 0.9}, {"steady_start_iterations", steady_start_iterations}}}});
   return read_captive_cfd_settings((dir / "captive.json").string());
 }
 
@@ -297,4 +297,33 @@ TEST(CaptiveRunner, BodyForcePropellerAddsItsThrustAndTorqueAndSucksOnTheHull) {
   EXPECT_LT(t, 0.5);
   EXPECT_LT(last(rb).tau[3], 0.0);
   EXPECT_NEAR(last(rb).tau[3], -Q, 0.2 * Q);
+}
+
+// The steady start of a PMM run is the steady flow of its motion at t = 0: for pure yaw
+// (r = a omega cos omega t) that is u = U with r = a omega and no acceleration, the motion of
+// a rotating arm at r' = a omega L / U. Its wrench must be the rotating-arm run's.
+TEST(CaptiveRunner, SteadyStartOfAPureYawRunIsTheRotatingArmAtTheSameRate) {
+  const fs::path dir = scratch("steady-start");
+  const auto settings = spheroid_settings(dir, 8, 2000);
+  const double a = 5.0, f = 0.25, w = 2 * M_PI * f;
+  const double r_prime = a * M_PI / 180 * w * kL / kU;
+  const auto prog = programme(dir, nlohmann::json::array(
+      {{{"type", "pmm_pure_yaw"}, {"name", "yaw"}, {"speed_mps", kU}, {"amplitude_deg", a}, {"frequency_Hz", f}, {"cycles", 1}},
+       {{"type", "rotating_arm"}, {"name", "arm"}, {"speed_mps", kU}, {"r_prime", r_prime}, {"duration_s", 1.0}}}));
+  CaptiveRunOptions o;
+  o.output_dir = (dir / "out").string();
+  o.quiet = true;
+  const auto sum = run_captive_programme(prog, settings, o);
+  ASSERT_EQ(sum.count(CaptiveRunStatus::done), 2) << sum.runs[0].message << " / " << sum.runs[1].message;
+  const auto yaw = identification::read_record(sum.runs[0].record);
+  const auto arm = identification::read_record(sum.runs[1].record);
+  ASSERT_TRUE(yaw.producer.contains("steady_start_wrench")) << yaw.producer.dump();
+  EXPECT_NE(yaw.producer["solution"].get<std::string>().find("from the steady flow of the motion at t = 0"), std::string::npos);
+  const auto& t = last(arm).tau;
+  const double F = std::abs(t[0]) + std::abs(t[1]), M = std::abs(t[5]);
+  const auto& s0 = yaw.producer["steady_start_wrench"];
+  EXPECT_NEAR(s0[0].get<double>(), t[0], 1e-6 * F);
+  EXPECT_NEAR(s0[1].get<double>(), t[1], 1e-6 * F);
+  EXPECT_NEAR(s0[5].get<double>(), t[5], 1e-6 * M);
+  EXPECT_GT(std::abs(t[5]), 1e-3 * M + 1e-12);
 }
