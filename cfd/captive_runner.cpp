@@ -386,6 +386,11 @@ CaptiveRunReport run_one(const Context& ctx, const CaptiveRun& run) {
       }
       double rmax = std::max(r.U.maxCoeff(), r.p);
       for (const auto& [n, v] : r.turbulence) rmax = std::max(rmax, v);
+      if (!o.quiet && c.progress_interval > 0 && it % c.progress_interval == 0) {
+        std::snprintf(buf, sizeof buf, "  %s: steady start iteration %d/%d  residual %.2e", run.name.c_str(), it,
+                      pn.steady_start_iterations, rmax);
+        say(buf);
+      }
       if (rmax < cs.residual_tolerance) {
         steady_start_result = "residuals below " + format_number(cs.residual_tolerance);
         break;
