@@ -1,0 +1,210 @@
+#!/usr/bin/env python3
+"""Build results/suboff-captive/summary.json from the captive records (python3, stdlib only).
+
+    python3 make_summary.py [--histories DIR ...]
+
+Reads records/medium/*.json (+ .csv) beside this script: the static drift sweep of the bare
+hull at the medium level, written by `freerun cfd captive` (README.md). With --histories
+(the campaign's runs/ directories: runs/<run>/history.csv) it recomputes the iterative
+convergence band of each run and writes convergence.json; without, it reads convergence.json.
+Also reads, when present, records/fine/*.json (the fine level at a few angles, for the
+two-level grid difference) and fit/identify-medium.json (the `freerun identify` fit, in
+prime form on the vehicle's L = L_OA = 4.356 m), which it converts to L_BP.
+
+Prime form on L_BP = 4.261 m (reference.md 1.5): forces / (0.5 rho U^2 L^2), moments
+/ (0.5 rho U^2 L^3), U the run's speed; body axes about the point 2.013 m aft of the nose.
+"""
+import csv
+import glob
+import json
+import math
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+L_BP = 4.261
+L_OA = 4.356
+CH = ["X", "Y", "Z", "K", "M", "N"]
+COL = {"X": "X_N", "Y": "Y_N", "Z": "Z_N", "K": "K_Nm", "M": "M_Nm", "N": "N_Nm"}
+
+
+def load_records(folder):
+    rows = []
+    for side in sorted(glob.glob(os.path.join(folder, "*.json"))):
+        meta = json.load(open(side))
+        if meta.get("freerun") != "captive_record":
+            continue
+        with open(os.path.join(folder, meta["csv"])) as f:
+            last = list(csv.DictReader(f))[-1]
+        test = meta["test"]
+        U = float(meta.get("speed_mps", test.get("speed_mps")))
+        rho = float(meta.get("water_density_kgpm3", 998.0))
+        beta = float(test["drift_deg"])
+        q = 0.5 * rho * U * U
+        r = {"beta_deg": beta, "name": meta["name"], "U": U, "rho": rho,
+             "u": float(last["u_mps"]), "v": float(last["v_mps"]),
+             "dim": {c: float(last[COL[c]]) for c in CH},
+             "iterations": meta["producer"].get("solution", ""),
+             "cells": meta["producer"]["mesh"]["cells"],
+             "version": meta["producer"].get("version", meta.get("freerun_version")),
+             "settings": meta["producer"].get("settings")}
+        r["prime"] = {c: r["dim"][c] / (q * L_BP ** (2 if c in "XYZ" else 3)) for c in CH}
+        rows.append(r)
+    rows.sort(key=lambda r: r["beta_deg"])
+    return rows
+
+
+def band_from_history(path, window=100):
+    """Range (max - min) of each channel over the last `window` iterations, and the final value."""
+    with open(path) as f:
+        h = list(csv.DictReader(f))
+    tail = h[-window:]
+    out = {"iterations": len(h), "window": len(tail), "final_max_residual": float(h[-1]["max_residual"])}
+    for c in CH:
+        vals = [float(t[COL[c]]) for t in tail]
+        out[c] = {"final": vals[-1], "range": max(vals) - min(vals)}
+    return out
+
+
+def lstsq(cols, y):
+    """Least squares y ~ sum_j a_j cols[j]; returns (a, standard errors, rms residual)."""
+    n, p = len(y), len(cols)
+    A = [[sum(cols[i][k] * cols[j][k] for k in range(n)) for j in range(p)] for i in range(p)]
+    b = [sum(cols[i][k] * y[k] for k in range(n)) for i in range(p)]
+    # invert A (p <= 3) by Gauss-Jordan
+    M = [A[i][:] + [1.0 if i == j else 0.0 for j in range(p)] for i in range(p)]
+    for i in range(p):
+        piv = max(range(i, p), key=lambda r: abs(M[r][i]))
+        M[i], M[piv] = M[piv], M[i]
+        d = M[i][i]
+        M[i] = [x / d for x in M[i]]
+        for r in range(p):
+            if r != i:
+                f = M[r][i]
+                M[r] = [x - f * z for x, z in zip(M[r], M[i])]
+    inv = [row[p:] for row in M]
+    a = [sum(inv[i][j] * b[j] for j in range(p)) for i in range(p)]
+    res = [y[k] - sum(a[j] * cols[j][k] for j in range(p)) for k in range(n)]
+    dof = max(1, n - p)
+    s2 = sum(e * e for e in res) / dof
+    se = [math.sqrt(s2 * inv[i][i]) for i in range(p)]
+    return a, se, math.sqrt(sum(e * e for e in res) / n)
+
+
+def main():
+    args = sys.argv[1:]
+    hist_dirs = []
+    if args and args[0] == "--histories":
+        hist_dirs = args[1:]
+    med = load_records(os.path.join(HERE, "records", "medium"))
+    if not med:
+        sys.exit("no records in records/medium")
+    conv_file = os.path.join(HERE, "convergence.json")
+    if hist_dirs:
+        conv = {}
+        for d in hist_dirs:
+            for h in sorted(glob.glob(os.path.join(d, "*", "history.csv"))):
+                level = "fine" if "fine" in d else "medium"
+                conv.setdefault(level, {})[os.path.basename(os.path.dirname(h))] = band_from_history(h)
+        json.dump(conv, open(conv_file, "w"), indent=1)
+        open(conv_file, "a").write("\n")
+    conv = json.load(open(conv_file)) if os.path.exists(conv_file) else {}
+
+    # prime rows, iterative band (prime) per channel
+    rows = []
+    for r in med:
+        row = {"beta_deg": r["beta_deg"]}
+        row.update({c: round(r["prime"][c], 8) for c in CH})
+        b = conv.get("medium", {}).get(r["name"])
+        if b:
+            q = 0.5 * r["rho"] * r["U"] ** 2
+            row["iterative_band"] = {c: float("%.3g" % (b[c]["range"] / (q * L_BP ** (2 if c in "XYZ" else 3)))) for c in CH}
+            row["iterations"] = b["iterations"]
+        rows.append(row)
+
+    # derivatives: Y' = Yv u'v' + Yvabsv v'|v'|, N' likewise (the term table's regressors), all sweep rows
+    up = [r["u"] / r["U"] for r in med]
+    vp = [r["v"] / r["U"] for r in med]
+    uv = [a * b for a, b in zip(up, vp)]
+    vav = [b * abs(b) for b in vp]
+    own = {}
+    for ch, names in (("Y", ("Yv", "Yvabsv")), ("N", ("Nv", "Nvabsv"))):
+        a, se, rms = lstsq([uv, vav], [r["prime"][ch] for r in med])
+        for n_, v_, s_ in zip(names, a, se):
+            own[n_] = {"value": float("%.6g" % v_), "std_error": float("%.3g" % s_)}
+        own["rms_residual_" + ch] = float("%.3g" % rms)
+    # linear slope from the small angles (beta <= 4 deg), no quadratic term
+    small = [i for i, r in enumerate(med) if r["beta_deg"] <= 4.0 + 1e-9]
+    lin = {}
+    if len(small) >= 2:
+        for ch, n_ in (("Y", "Yv"), ("N", "Nv")):
+            a, se, _ = lstsq([[uv[i] for i in small]], [med[i]["prime"][ch] for i in small])
+            lin[n_] = {"value": float("%.6g" % a[0]), "std_error": float("%.3g" % se[0])}
+
+    # freerun identify (L_OA prime) converted to L_BP: a term with prime factor L^k scales by (L_OA/L_BP)^k
+    power = {"Yv": 2, "Yvabsv": 2, "Nv": 3, "Nvabsv": 3, "Yr": 3, "Nr": 4, "Yvdot": 3, "Nvdot": 4, "Yrdot": 4, "Nrdot": 5,
+             "Xuabsu": 2, "Xvv": 2}
+    ident = {}
+    ifile = os.path.join(HERE, "fit", "identify-medium.json")
+    if os.path.exists(ifile):
+        cj = json.load(open(ifile))
+        entries = cj.get("coefficients", cj.get("terms", {}))
+        if isinstance(entries, list):
+            entries = {e["name"]: e for e in entries}
+        for n_, k in power.items():
+            e = entries.get(n_)
+            if isinstance(e, dict) and e.get("value") is not None and e.get("source", "fitted") != "not identified":
+                f = (L_OA / L_BP) ** k
+                ident[n_] = {"value": float("%.6g" % (e["value"] * f)),
+                             "std_error": None if e.get("std_error") is None else float("%.3g" % (e["std_error"] * f))}
+
+    derivs = ident if ident else {k: v for k, v in own.items() if not k.startswith("rms")}
+
+    # two-level grid difference where the fine level exists
+    grid = []
+    fine = load_records(os.path.join(HERE, "records", "fine"))
+    for f in fine:
+        m = next((r for r in med if abs(r["beta_deg"] - f["beta_deg"]) < 1e-9), None)
+        if m:
+            grid.append({"beta_deg": f["beta_deg"], "cells_medium": m["cells"], "cells_fine": f["cells"],
+                         "medium": {c: round(m["prime"][c], 8) for c in CH},
+                         "fine": {c: round(f["prime"][c], 8) for c in CH},
+                         "fine_minus_medium_pct": {c: (round(100 * (f["prime"][c] - m["prime"][c]) / m["prime"][c], 2)
+                                                       if abs(m["prime"][c]) > 1e-6 else None) for c in CH}})
+
+    missing = "not obtained in this session (issue 5): no run of this configuration"
+    s = {
+        "freerun": "suboff_captive_summary",
+        "note": ("Blind CFD captive predictions for DARPA SUBOFF at 6.5 kn (3.344 m/s), freerun's native URANS engine "
+                 "(k-omega SST, steady SIMPLE in the moving frame), no propeller. Prime form on L_BP = 4.261 m "
+                 "(forces / (0.5 rho U^2 L^2), moments / (0.5 rho U^2 L^3)), body axes about 2.013 m aft of the nose. "
+                 "Not tuned to any published coefficient. Built by make_summary.py from records/."),
+        "reference": {"L_BP_m": L_BP, "speed_mps": med[0]["U"], "density_kgpm3": med[0]["rho"],
+                      "reference_point_aft_of_nose_m": 2.013},
+        "freerun_version": med[0]["version"],
+        "mesh": {"spec": "cases/suboff/cfd-captive-mesh.json", "level": "medium", "cells": med[0]["cells"]},
+        "settings": med[0]["settings"],
+        "bare": {
+            "derivatives": derivs,
+            "derivatives_source": ("freerun identify on the drift-sweep records (fit/identify-medium.json, L_OA prime) "
+                                   "converted to L_BP" if ident else
+                                   "least squares of the sweep rows on the term table's regressors (make_summary.py)"),
+            "derivatives_check": {"least_squares_Yv_Yvabsv_Nv_Nvabsv": own, "linear_beta_le_4deg": lin},
+            "not_obtained": ["Yr", "Nr", "Yvdot", "Nvdot", "Yrdot", "Nrdot"],
+            "sweep": rows,
+            "grid_two_level": grid,
+        },
+        "sail": None,
+        "sail_reason": missing + " (no sail geometry in the native mesher's body-of-revolution meshes)",
+        "planes": None,
+        "planes_reason": missing,
+    }
+    out = os.path.join(HERE, "summary.json")
+    with open(out, "w") as f:
+        json.dump(s, f, indent=1)
+        f.write("\n")
+    print("wrote", out, "with", len(rows), "sweep rows")
+
+
+if __name__ == "__main__":
+    main()
