@@ -66,6 +66,30 @@ def band_from_history(path, window=100):
     return out
 
 
+POWER = {"Xuabsu": 2, "Xvv": 2, "Xrr": 4, "Xudot": 3, "Yv": 2, "Yvabsv": 2, "Nv": 3, "Nvabsv": 3,
+         "Yr": 3, "Yrabsr": 4, "Nr": 4, "Nrabsr": 5, "Yvdot": 3, "Nvdot": 4, "Yrdot": 4, "Nrdot": 5}
+
+DERIV_NOTE = ("Linear derivatives in prime form on L_BP: Yv, Nv from `freerun identify` on the static-drift records "
+              "with beta <= 4 deg and no v|v| term (fit/identify-drift-linear.json), Yr, Nr likewise from the "
+              "rotating-arm record(s) at the smallest r' (fit/identify-arm-linear.json), acceleration derivatives from "
+              "the PMM records (fit/identify-pmm.json), each converted from the vehicle's L_OA = 4.356 m prime system by "
+              "(L_OA/L_BP)^k, k the term's power of L. `fits` holds the full sets, including the nonlinear fits over the "
+              "whole sweep (drift-full: Yv with Yvabsv, Nv with Nvabsv), whose Yv differs strongly from the small-angle "
+              "value: see fit_range_spread and README.md. Standard errors from identify reflect the lack of fit only "
+              "(steady records repeat one value per run).")
+
+
+def identify_in_lbp(path):
+    cj = json.load(open(path))
+    out = {}
+    for n_, e in cj["terms"].items():
+        if n_ in POWER and e.get("value") is not None:
+            f = (L_OA / L_BP) ** POWER[n_]
+            out[n_] = {"value": float("%.6g" % (e["value"] * f)),
+                       "std_error": None if e.get("std_error") is None else float("%.3g" % (e["std_error"] * f))}
+    return out
+
+
 def lstsq(cols, y):
     """Least squares y ~ sum_j a_j cols[j]; returns (a, standard errors, rms residual)."""
     n, p = len(y), len(cols)
@@ -135,30 +159,40 @@ def main():
         own["rms_residual_" + ch] = float("%.3g" % rms)
     # linear slope from the small angles (beta <= 4 deg), no quadratic term
     small = [i for i, r in enumerate(med) if r["beta_deg"] <= 4.0 + 1e-9]
+    spread = {}
+    for ch, n_ in (("Y", "Yv"), ("N", "Nv")):
+        y = [r["prime"][ch] for r in med]
+        for bmax in (2, 4, 6):
+            idx = [i for i, r in enumerate(med) if r["beta_deg"] <= bmax + 1e-9]
+            if len(idx) >= 2:
+                a, _, _ = lstsq([[uv[i] for i in idx]], [y[i] for i in idx])
+                spread["%s_linear_beta_le_%d" % (n_, bmax)] = float("%.5g" % a[0])
+        for bmax in (6, 10, 18):
+            idx = [i for i, r in enumerate(med) if r["beta_deg"] <= bmax + 1e-9]
+            if len(idx) >= 3:
+                a, _, _ = lstsq([[uv[i] for i in idx], [vav[i] for i in idx]], [y[i] for i in idx])
+                spread["%s_with_%sabsv_beta_le_%d" % (n_, n_, bmax)] = float("%.5g" % a[0])
     lin = {}
     if len(small) >= 2:
         for ch, n_ in (("Y", "Yv"), ("N", "Nv")):
             a, se, _ = lstsq([[uv[i] for i in small]], [med[i]["prime"][ch] for i in small])
             lin[n_] = {"value": float("%.6g" % a[0]), "std_error": float("%.3g" % se[0])}
 
-    # freerun identify (L_OA prime) converted to L_BP: a term with prime factor L^k scales by (L_OA/L_BP)^k
-    power = {"Yv": 2, "Yvabsv": 2, "Nv": 3, "Nvabsv": 3, "Yr": 3, "Nr": 4, "Yvdot": 3, "Nvdot": 4, "Yrdot": 4, "Nrdot": 5,
-             "Xuabsu": 2, "Xvv": 2}
-    ident = {}
-    ifile = os.path.join(HERE, "fit", "identify-medium.json")
-    if os.path.exists(ifile):
-        cj = json.load(open(ifile))
-        entries = cj.get("coefficients", cj.get("terms", {}))
-        if isinstance(entries, list):
-            entries = {e["name"]: e for e in entries}
-        for n_, k in power.items():
-            e = entries.get(n_)
-            if isinstance(e, dict) and e.get("value") is not None and e.get("source", "fitted") != "not identified":
-                f = (L_OA / L_BP) ** k
-                ident[n_] = {"value": float("%.6g" % (e["value"] * f)),
-                             "std_error": None if e.get("std_error") is None else float("%.3g" % (e["std_error"] * f))}
-
-    derivs = ident if ident else {k: v for k, v in own.items() if not k.startswith("rms")}
+    # freerun identify fits (L_OA prime) converted to L_BP: the term table's power of L of each term
+    # (include/freerun/hydrodynamic_terms.hpp) gives the factor (L_OA / L_BP)^k
+    fits = {}
+    for tag in ("drift-linear", "drift-full", "arm-linear", "arm-full", "pmm"):
+        f = os.path.join(HERE, "fit", "identify-%s.json" % tag)
+        if os.path.exists(f):
+            fits[tag] = identify_in_lbp(f)
+    derivs = {}
+    for tag, keys in (("drift-linear", ("Yv", "Nv")), ("arm-linear", ("Yr", "Nr")),
+                      ("pmm", ("Yvdot", "Nvdot", "Yrdot", "Nrdot"))):
+        for k in keys:
+            if k in fits.get(tag, {}):
+                derivs[k] = dict(fits[tag][k], fit=tag)
+    if "Yv" not in derivs:
+        derivs.update({k: dict(lin[k], fit="make_summary.py least squares, beta <= 4 deg") for k in lin})
 
     # two-level grid difference where the fine level exists
     grid = []
@@ -186,11 +220,11 @@ def main():
         "settings": med[0]["settings"],
         "bare": {
             "derivatives": derivs,
-            "derivatives_source": ("freerun identify on the drift-sweep records (fit/identify-medium.json, L_OA prime) "
-                                   "converted to L_BP" if ident else
-                                   "least squares of the sweep rows on the term table's regressors (make_summary.py)"),
-            "derivatives_check": {"least_squares_Yv_Yvabsv_Nv_Nvabsv": own, "linear_beta_le_4deg": lin},
-            "not_obtained": ["Yr", "Nr", "Yvdot", "Nvdot", "Yrdot", "Nrdot"],
+            "derivatives_note": DERIV_NOTE,
+            "fits": fits,
+            "derivatives_check": {"least_squares_full_range_Yv_Yvabsv_Nv_Nvabsv": own,
+                                  "least_squares_linear_beta_le_4deg": lin, "fit_range_spread": spread},
+            "not_obtained": [k for k in ("Yv", "Nv", "Yr", "Nr", "Yvdot", "Nvdot", "Yrdot", "Nrdot") if k not in derivs],
             "sweep": rows,
             "grid_two_level": grid,
         },

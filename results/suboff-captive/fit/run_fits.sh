@@ -1,0 +1,30 @@
+#!/bin/bash
+# The freerun identify fits of results/suboff-captive (run from this folder: bash fit/run_fits.sh [freerun]).
+# Prime form on the vehicle's L = L_OA = 4.356 m; make_summary.py converts to L_BP = 4.261 m.
+set -e
+FR=${1:-freerun}
+cd "$(dirname "$0")/.."
+V=../../cases/suboff/vehicle.json
+# terms no static drift / arm / PMM sway-yaw record of the bare hull excites, and the offsets Y*, Z*, K*, M*, N*
+# (zero for a body of revolution: the beta = 0 record gives |Y'|, |N'| < 1e-8)
+NOT="Xudot Ypdot Yp Kpdot Kp Npdot Np Zqdot Mqdot Zwdot Mwdot Zq Mq Zw Mw Ystar Zstar Kstar Mstar Nstar"
+DR="Yrdot Krdot Nrdot Yvdot Kvdot Nvdot Yr Kr Nr"
+R=records/medium
+# drift, linear derivatives: beta = 0, 2, 4 deg, no quadratic terms
+$FR identify $R/drift_b0.json $R/drift_b2.json $R/drift_b4.json --vehicle $V -o fit/identify-drift-linear.json \
+    --report fit/identify-drift-linear.md --drop-term $NOT $DR Yvabsv Nvabsv Kvabsv Xvv Zvv Mvv
+# drift, the whole sweep with the v|v| terms
+$FR identify $R/drift_b*.json --vehicle $V -o fit/identify-drift-full.json --report fit/identify-drift-full.md \
+    --drop-term $NOT $DR
+if ls records/arm/arm_*.json >/dev/null 2>&1; then
+  RA="Yvdot Kvdot Nvdot Yrdot Krdot Nrdot Yv Kv Nv"
+  # arm, linear: the smallest r'
+  $FR identify records/arm/arm_r0.1_b0.json --vehicle $V -o fit/identify-arm-linear.json \
+      --report fit/identify-arm-linear.md --drop-term $NOT $RA Yrabsr Nrabsr Xrr Krabsr 2>/dev/null || true
+  $FR identify records/arm/arm_*.json --vehicle $V -o fit/identify-arm-full.json --report fit/identify-arm-full.md \
+      --drop-term $NOT $RA || true
+fi
+if ls records/pmm/*.json >/dev/null 2>&1; then
+  $FR identify records/pmm/*.json $R/drift_b*.json records/arm/arm_*.json --vehicle $V -o fit/identify-pmm.json \
+      --report fit/identify-pmm.md --drop-term $NOT || true
+fi
