@@ -18,9 +18,9 @@ $FR identify $R/drift_b*.json --vehicle $V -o fit/identify-drift-full.json --rep
     --drop-term $NOT $DR
 if ls records/arm/arm_*.json >/dev/null 2>&1; then
   RA="Yvdot Kvdot Nvdot Yrdot Krdot Nrdot Yv Kv Nv"
-  # arm, linear: the smallest r'
-  $FR identify records/arm/arm_r0.1_b0.json --vehicle $V -o fit/identify-arm-linear.json \
-      --report fit/identify-arm-linear.md --drop-term $NOT $RA Yrabsr Nrabsr Xrr Krabsr 2>/dev/null || true
+  # arm, linear: r' = 0.1 and 0.2, no quadratic terms
+  $FR identify records/arm/arm_r0.1_b0.json records/arm/arm_r0.2_b0.json --vehicle $V -o fit/identify-arm-linear.json \
+      --report fit/identify-arm-linear.md --drop-term $NOT $RA Yrabsr Nrabsr Xrr Zrr Mrr
   $FR identify records/arm/arm_*.json --vehicle $V -o fit/identify-arm-full.json --report fit/identify-arm-full.md \
       --drop-term $NOT $RA || true
 fi
