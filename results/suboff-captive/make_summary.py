@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """Build results/suboff-captive/summary.json from the captive records (python3, stdlib only).
 
-    python3 make_summary.py [--histories DIR ...]
+    python3 make_summary.py [--histories LABEL=DIR ...]
 
 Reads records/medium/*.json (+ .csv) beside this script: the static drift sweep of the bare
 hull at the medium level, written by `freerun cfd captive` (README.md). With --histories
-(the campaign's runs/ directories: runs/<run>/history.csv) it recomputes the iterative
+(LABEL=DIR, DIR the campaign's runs/ directory with runs/<run>/history.csv; labels medium
+(the sweep), arm, fine, tight) it recomputes the iterative
 convergence band of each run and writes convergence.json; without, it reads convergence.json.
 Also reads, when present, records/fine/*.json (the fine level at a few angles, for the
 two-level grid difference) and fit/identify-medium.json (the `freerun identify` fit, in
@@ -39,9 +40,9 @@ def load_records(folder):
         test = meta["test"]
         U = float(meta.get("speed_mps", test.get("speed_mps")))
         rho = float(meta.get("water_density_kgpm3", 998.0))
-        beta = float(test["drift_deg"])
+        beta = float(test.get("drift_deg", 0.0))
         q = 0.5 * rho * U * U
-        r = {"beta_deg": beta, "name": meta["name"], "U": U, "rho": rho,
+        r = {"beta_deg": beta, "name": meta["name"], "U": U, "rho": rho, "r_prime": test.get("r_prime"),
              "u": float(last["u_mps"]), "v": float(last["v_mps"]),
              "dim": {c: float(last[COL[c]]) for c in CH},
              "iterations": meta["producer"].get("solution", ""),
@@ -126,10 +127,10 @@ def main():
     conv_file = os.path.join(HERE, "convergence.json")
     if hist_dirs:
         conv = {}
-        for d in hist_dirs:
+        for arg in hist_dirs:  # LABEL=DIR (the campaign's runs/ directory); labels: medium, arm, fine, tight
+            label, d = arg.split("=", 1)
             for h in sorted(glob.glob(os.path.join(d, "*", "history.csv"))):
-                level = "fine" if "fine" in d else "medium"
-                conv.setdefault(level, {})[os.path.basename(os.path.dirname(h))] = band_from_history(h)
+                conv.setdefault(label, {})[os.path.basename(os.path.dirname(h))] = band_from_history(h)
         json.dump(conv, open(conv_file, "w"), indent=1)
         open(conv_file, "a").write("\n")
     conv = json.load(open(conv_file)) if os.path.exists(conv_file) else {}
@@ -138,7 +139,7 @@ def main():
     rows = []
     for r in med:
         row = {"beta_deg": r["beta_deg"]}
-        row.update({c: round(r["prime"][c], 8) for c in CH})
+        row.update({c: float("%.6g" % r["prime"][c]) for c in CH})
         b = conv.get("medium", {}).get(r["name"])
         if b:
             q = 0.5 * r["rho"] * r["U"] ** 2
@@ -194,6 +195,19 @@ def main():
     if "Yv" not in derivs:
         derivs.update({k: dict(lin[k], fit="make_summary.py least squares, beta <= 4 deg") for k in lin})
 
+    arm_rows = []
+    for r in load_records(os.path.join(HERE, "records", "arm")):
+        row = {"r_prime_LOA": None, "name": r["name"]}
+        row.update({c: float("%.6g" % r["prime"][c]) for c in CH})
+        b = conv.get("arm", {}).get(r["name"])
+        if b:
+            q = 0.5 * r["rho"] * r["U"] ** 2
+            row["iterative_band"] = {c: float("%.3g" % (b[c]["range"] / (q * L_BP ** (2 if c in "XYZ" else 3)))) for c in CH}
+            row["iterations"] = b["iterations"]
+        row["r_prime_LOA"] = r["r_prime"]
+        row["r_prime_LBP"] = round(r["r_prime"] * L_BP / L_OA, 6)
+        arm_rows.append(row)
+
     # two-level grid difference where the fine level exists
     grid = []
     fine = load_records(os.path.join(HERE, "records", "fine"))
@@ -201,8 +215,8 @@ def main():
         m = next((r for r in med if abs(r["beta_deg"] - f["beta_deg"]) < 1e-9), None)
         if m:
             grid.append({"beta_deg": f["beta_deg"], "cells_medium": m["cells"], "cells_fine": f["cells"],
-                         "medium": {c: round(m["prime"][c], 8) for c in CH},
-                         "fine": {c: round(f["prime"][c], 8) for c in CH},
+                         "medium": {c: float("%.6g" % m["prime"][c]) for c in CH},
+                         "fine": {c: float("%.6g" % f["prime"][c]) for c in CH},
                          "fine_minus_medium_pct": {c: (round(100 * (f["prime"][c] - m["prime"][c]) / m["prime"][c], 2)
                                                        if abs(m["prime"][c]) > 1e-6 else None) for c in CH}})
 
@@ -226,6 +240,7 @@ def main():
                                   "least_squares_linear_beta_le_4deg": lin, "fit_range_spread": spread},
             "not_obtained": [k for k in ("Yv", "Nv", "Yr", "Nr", "Yvdot", "Nvdot", "Yrdot", "Nrdot") if k not in derivs],
             "sweep": rows,
+            "rotating_arm": arm_rows,
             "grid_two_level": grid,
         },
         "sail": None,
