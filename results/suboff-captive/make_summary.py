@@ -91,6 +91,33 @@ def identify_in_lbp(path):
     return out
 
 
+def gci3(cells, f):
+    """GCI of fine, medium, coarse (cell counts, 3-D): convergence type, apparent order, GCI fine and medium."""
+    h = [n ** (-1.0 / 3.0) for n in cells]
+    r21, r32 = h[1] / h[0], h[2] / h[1]
+    e21, e32 = f[1] - f[0], f[2] - f[1]
+    R = e21 / e32
+    kind = ("monotone convergence" if 0 < R < 1 else "oscillatory" if R < 0 else "monotone divergence")
+    out = {"fine_medium_coarse": [float("%.6g" % x) for x in f], "R": float("%.4g" % R), "type": kind}
+    if kind != "monotone convergence":
+        out["note"] = "no order or GCI claimed"
+        return out
+    s = 1.0
+    p = abs(math.log(abs(e32 / e21))) / math.log(r21)
+    for _ in range(200):
+        q = math.log((r21 ** p - s) / (r32 ** p - s))
+        pn = abs(math.log(abs(e32 / e21)) + q) / math.log(r21)
+        if abs(pn - p) < 1e-12:
+            break
+        p = pn
+    r21p = r21 ** p
+    out["p"] = float("%.4g" % p)
+    out["f_extrapolated"] = float("%.6g" % ((r21p * f[0] - f[1]) / (r21p - 1)))
+    out["GCI_fine_pct"] = float("%.3g" % (100 * 1.25 * abs((f[0] - f[1]) / f[0]) / (r21p - 1)))
+    out["GCI_medium_pct"] = float("%.3g" % (100 * 1.25 * abs((f[1] - f[2]) / f[1]) / (r32 ** p - 1)))
+    return out
+
+
 def lstsq(cols, y):
     """Least squares y ~ sum_j a_j cols[j]; returns (a, standard errors, rms residual)."""
     n, p = len(y), len(cols)
@@ -220,6 +247,20 @@ def main():
                          "fine_minus_medium_pct": {c: (round(100 * (f["prime"][c] - m["prime"][c]) / m["prime"][c], 2)
                                                        if abs(m["prime"][c]) > 1e-6 else None) for c in CH}})
 
+    # three levels where coarse, medium and fine exist: Celik et al. (2008), the formula of cfd/gci.cpp
+    # (`freerun cfd gci --cells --dim 3`), with the convergence type R = e21/e32 checked first
+    gci = []
+    coarse = load_records(os.path.join(HERE, "records", "coarse"))
+    for f in fine:
+        m = next((r for r in med if abs(r["beta_deg"] - f["beta_deg"]) < 1e-9), None)
+        c3 = next((r for r in coarse if abs(r["beta_deg"] - f["beta_deg"]) < 1e-9), None)
+        if not (m and c3):
+            continue
+        entry = {"beta_deg": f["beta_deg"], "cells": [f["cells"], m["cells"], c3["cells"]]}
+        for ch in ("X", "Y", "N"):
+            entry[ch] = gci3([f["cells"], m["cells"], c3["cells"]], [f["prime"][ch], m["prime"][ch], c3["prime"][ch]])
+        gci.append(entry)
+
     missing = "not obtained in this session (issue 5): no run of this configuration"
     s = {
         "freerun": "suboff_captive_summary",
@@ -242,6 +283,7 @@ def main():
             "sweep": rows,
             "rotating_arm": arm_rows,
             "grid_two_level": grid,
+            "grid_three_level": gci,
         },
         "sail": None,
         "sail_reason": missing + " (no sail geometry in the native mesher's body-of-revolution meshes)",
