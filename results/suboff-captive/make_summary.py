@@ -162,6 +162,12 @@ def main():
         open(conv_file, "a").write("\n")
     conv = json.load(open(conv_file)) if os.path.exists(conv_file) else {}
 
+    walls = {}
+    for cf in glob.glob(os.path.join(HERE, "campaign-*.json")):
+        tag = os.path.basename(cf)[len("campaign-"):-len(".json")]
+        for run in json.load(open(cf)).get("runs", []):
+            walls.setdefault(tag, {})[run["name"]] = run.get("wall_time_s")
+
     # prime rows, iterative band (prime) per channel
     rows = []
     for r in med:
@@ -172,6 +178,8 @@ def main():
             q = 0.5 * r["rho"] * r["U"] ** 2
             row["iterative_band"] = {c: float("%.3g" % (b[c]["range"] / (q * L_BP ** (2 if c in "XYZ" else 3)))) for c in CH}
             row["iterations"] = b["iterations"]
+        if walls.get("medium", {}).get(r["name"]) is not None:
+            row["wall_time_s"] = round(walls["medium"][r["name"]], 1)
         rows.append(row)
 
     # derivatives: Y' = Yv u'v' + Yvabsv v'|v'|, N' likewise (the term table's regressors), all sweep rows
@@ -233,6 +241,8 @@ def main():
             row["iterations"] = b["iterations"]
         row["r_prime_LOA"] = r["r_prime"]
         row["r_prime_LBP"] = round(r["r_prime"] * L_BP / L_OA, 6)
+        if walls.get("arm", {}).get(r["name"]) is not None:
+            row["wall_time_s"] = round(walls["arm"][r["name"]], 1)
         arm_rows.append(row)
 
     # two-level grid difference where the fine level exists
@@ -261,7 +271,7 @@ def main():
             entry[ch] = gci3([f["cells"], m["cells"], c3["cells"]], [f["prime"][ch], m["prime"][ch], c3["prime"][ch]])
         gci.append(entry)
 
-    missing = "not obtained in this session (issue 5): no run of this configuration"
+    missing = "not obtained in this session (issue 5 helper, branch suboff-captive): no CFD run of this configuration"
     s = {
         "freerun": "suboff_captive_summary",
         "note": ("Blind CFD captive predictions for DARPA SUBOFF at 6.5 kn (3.344 m/s), freerun's native URANS engine "
@@ -271,7 +281,10 @@ def main():
         "reference": {"L_BP_m": L_BP, "speed_mps": med[0]["U"], "density_kgpm3": med[0]["rho"],
                       "reference_point_aft_of_nose_m": 2.013},
         "freerun_version": med[0]["version"],
-        "mesh": {"spec": "cases/suboff/cfd-captive-mesh.json", "level": "medium", "cells": med[0]["cells"]},
+        "mesh": {"spec": "cases/suboff/cfd-captive-mesh.json", "level": "medium", "cells": med[0]["cells"],
+                 "note": ("O-grid meridian 80 x 40, 20 sectors; the runner takes the level from --level medium, "
+                          "the case file's mesh.level (coarse) is not used for captive runs")},
+        "settings_file": "results/suboff-captive/settings/cfd-captive.json",
         "settings": med[0]["settings"],
         "bare": {
             "derivatives": derivs,
@@ -286,9 +299,9 @@ def main():
             "grid_three_level": gci,
         },
         "sail": None,
-        "sail_reason": missing + " (no sail geometry in the native mesher's body-of-revolution meshes)",
+        "sail_reason": missing + " (the native mesher makes bodies of revolution only; a sail needs an imported or gmsh mesh)",
         "planes": None,
-        "planes_reason": missing,
+        "planes_reason": missing + " (neither resolved planes nor the runner's actuator-surface planes were run)",
     }
     out = os.path.join(HERE, "summary.json")
     with open(out, "w") as f:
