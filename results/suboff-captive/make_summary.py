@@ -245,6 +245,17 @@ def main():
             row["wall_time_s"] = round(walls["arm"][r["name"]], 1)
         arm_rows.append(row)
 
+    pmm_runs = []
+    for side in sorted(glob.glob(os.path.join(HERE, "records", "pmm", "*.json"))):
+        meta = json.load(open(side))
+        cyc = meta["producer"].get("cycles", {})
+        e = {"name": meta["name"], "test": meta["test"], "solution": meta["producer"].get("solution"),
+             "first_harmonic_amplitude_per_cycle": cyc.get("first_harmonic_amplitude_per_cycle"),
+             "last_two_cycles_max_relative_change": cyc.get("last_two_cycles_max_relative_change")}
+        if walls.get("pmm", {}).get(meta["name"]) is not None:
+            e["wall_time_s"] = round(walls["pmm"][meta["name"]], 1)
+        pmm_runs.append(e)
+
     # two-level grid difference where the fine level exists
     grid = []
     fine = load_records(os.path.join(HERE, "records", "fine"))
@@ -295,6 +306,7 @@ def main():
             "not_obtained": [k for k in ("Yv", "Nv", "Yr", "Nr", "Yvdot", "Nvdot", "Yrdot", "Nrdot") if k not in derivs],
             "sweep": rows,
             "rotating_arm": arm_rows,
+            "pmm": pmm_runs,
             "grid_two_level": grid,
             "grid_three_level": gci,
         },

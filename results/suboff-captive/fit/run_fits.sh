@@ -25,6 +25,9 @@ if ls records/arm/arm_*.json >/dev/null 2>&1; then
       --drop-term $NOT $RA || true
 fi
 if ls records/pmm/*.json >/dev/null 2>&1; then
+  # every record together: the PMM runs give the acceleration derivatives (time domain and harmonic route)
+  NOYAW=""; ls records/pmm/yaw_*.json >/dev/null 2>&1 || NOYAW="Yrdot Krdot Nrdot"
+  NOSWAY=""; ls records/pmm/sway_*.json >/dev/null 2>&1 || NOSWAY="Yvdot Kvdot Nvdot"
   $FR identify records/pmm/*.json $R/drift_b*.json records/arm/arm_*.json --vehicle $V -o fit/identify-pmm.json \
-      --report fit/identify-pmm.md --drop-term $NOT || true
+      --report fit/identify-pmm.md --drop-term $NOT $NOYAW $NOSWAY
 fi
