@@ -72,12 +72,27 @@ POWER = {"Xuabsu": 2, "Xvv": 2, "Xrr": 4, "Xudot": 3, "Yv": 2, "Yvabsv": 2, "Nv"
 
 DERIV_NOTE = ("Linear derivatives in prime form on L_BP: Yv, Nv from `freerun identify` on the static-drift records "
               "with beta <= 4 deg and no v|v| term (fit/identify-drift-linear.json), Yr, Nr likewise from the "
-              "rotating-arm record(s) at the smallest r' (fit/identify-arm-linear.json), acceleration derivatives from "
-              "the PMM records (fit/identify-pmm.json), each converted from the vehicle's L_OA = 4.356 m prime system by "
+              "rotating-arm records at r' = 0.1, 0.2 (fit/identify-arm-linear.json), acceleration derivatives from "
+              "the fit of every record including the PMM sway and yaw runs (fit/identify-pmm.json), each converted from the vehicle's L_OA = 4.356 m prime system by "
               "(L_OA/L_BP)^k, k the term's power of L. `fits` holds the full sets, including the nonlinear fits over the "
               "whole sweep (drift-full: Yv with Yvabsv, Nv with Nvabsv), whose Yv differs strongly from the small-angle "
               "value: see fit_range_spread and README.md. Standard errors from identify reflect the lack of fit only "
               "(steady records repeat one value per run).")
+
+
+UNCERTAINTY = {
+    "iterative": "per run: iterative_band = range of each channel over the last 100 iterations (the stopping window); "
+                 "X' < 0.2 %, N' 0.13-0.26 %, Y' 0.3-1.7 % in the sweep, arm Y' 2-3 %; PMM last two cycles repeat to 0.04 %",
+    "grid": "grid_three_level (22,344 / 64,000 / 180,348 cells, ratio sqrt 2) at beta = 6 and 12 deg: at 12 deg monotone, "
+            "GCI_medium X' 6.2 %, Y' 27 %, N' 8.5 %; at 6 deg X' GCI_medium 1.0 %, Y' oscillatory and N' divergent (no GCI "
+            "claimed; fine - medium Y' +2.7 %, N' -4.1 %). Arm and PMM: medium only",
+    "scheme": "gradient limiter on/off changes Y by 14-22 %, N by 1-3 %, X by 0-3 % (beta 2 deg at 6.5 kn, 6 deg at 3.046 m/s)",
+    "fit": "Yv: -11 % / +20 % for fit ranges beta <= 2 / <= 6 deg, and -0.0007 with Yvabsv over the whole sweep; "
+           "Nv 3-5 %; Yr, Nr: +41 % / -10 % with the |r| terms; Yr from the PMM yaw harmonic route about 0",
+    "overall_medium_level": "not a formal interval: X' a few %, N' and Nv 5-10 %, Y' 20-30 %, Yv about +-30 %, Yr poorly "
+                            "determined (sign and size), Nr about 10-20 %, acceleration derivatives: one run each, no "
+                            "time-step or grid study",
+}
 
 
 def identify_in_lbp(path):
@@ -304,6 +319,7 @@ def main():
             "derivatives_check": {"least_squares_full_range_Yv_Yvabsv_Nv_Nvabsv": own,
                                   "least_squares_linear_beta_le_4deg": lin, "fit_range_spread": spread},
             "not_obtained": [k for k in ("Yv", "Nv", "Yr", "Nr", "Yvdot", "Nvdot", "Yrdot", "Nrdot") if k not in derivs],
+            "numerical_uncertainty": UNCERTAINTY,
             "sweep": rows,
             "rotating_arm": arm_rows,
             "pmm": pmm_runs,
