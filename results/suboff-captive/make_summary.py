@@ -311,6 +311,8 @@ def main():
                  "note": ("O-grid meridian 80 x 40, 20 sectors; the runner takes the level from --level medium, "
                           "the case file's mesh.level (coarse) is not used for captive runs")},
         "settings_file": "results/suboff-captive/settings/cfd-captive.json",
+        "settings_pmm_file": ("results/suboff-captive/settings/cfd-captive-pmm.json (the same case; PMM: BDF2, 96 steps "
+                              "per period, 5 outer and 2 pressure correctors, relaxation 0.7 / 0.3 / 0.5)"),
         "settings": med[0]["settings"],
         "bare": {
             "derivatives": derivs,
