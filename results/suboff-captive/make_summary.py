@@ -82,7 +82,8 @@ DERIV_NOTE = ("Linear derivatives in prime form on L_BP: Yv, Nv from `freerun id
 
 UNCERTAINTY = {
     "iterative": "per run: iterative_band = range of each channel over the last 100 iterations (the stopping window); "
-                 "X' < 0.2 %, N' 0.13-0.26 %, Y' 0.3-1.7 % in the sweep, arm Y' 2-3 %; PMM last two cycles repeat to 0.04 %",
+                 "X' < 0.2 %, N' 0.13-0.26 %, Y' 0.3-1.7 % in the sweep, arm Y' 2-3 %; PMM last two cycles repeat to 0.04 %; "
+                 "a ten times tighter stopping criterion at 6 deg (iterative_check) moves X', Y', N' by 0.04 % at most",
     "grid": "grid_three_level (22,344 / 64,000 / 180,348 cells, ratio sqrt 2) at beta = 6 and 12 deg: at 12 deg monotone, "
             "GCI_medium X' 6.2 %, Y' 27 %, N' 8.5 %; at 6 deg X' GCI_medium 1.0 %, Y' oscillatory and N' divergent (no GCI "
             "claimed; fine - medium Y' +2.7 %, N' -4.1 %). Arm and PMM: medium only",
@@ -297,6 +298,17 @@ def main():
             entry[ch] = gci3([f["cells"], m["cells"], c3["cells"]], [f["prime"][ch], m["prime"][ch], c3["prime"][ch]])
         gci.append(entry)
 
+    # iterative check: the same run with a ten times tighter stopping criterion (0.02 % over 200 iterations)
+    tight = []
+    for t in load_records(os.path.join(HERE, "records", "tight")):
+        m = next((r for r in med if abs(r["beta_deg"] - t["beta_deg"]) < 1e-9), None)
+        if m:
+            tight.append({"beta_deg": t["beta_deg"], "solution": t["iterations"],
+                          "tight": {c: float("%.6g" % t["prime"][c]) for c in ("X", "Y", "N")},
+                          "standard": {c: float("%.6g" % m["prime"][c]) for c in ("X", "Y", "N")},
+                          "tight_minus_standard_pct": {c: round(100 * (t["prime"][c] - m["prime"][c]) / m["prime"][c], 3)
+                                                       for c in ("X", "Y", "N")}})
+
     missing = "not obtained in this session (issue 5 helper, branch suboff-captive): no CFD run of this configuration"
     s = {
         "freerun": "suboff_captive_summary",
@@ -325,6 +337,7 @@ def main():
             "sweep": rows,
             "rotating_arm": arm_rows,
             "pmm": pmm_runs,
+            "iterative_check": tight,
             "grid_two_level": grid,
             "grid_three_level": gci,
         },
