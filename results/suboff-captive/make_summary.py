@@ -86,12 +86,13 @@ UNCERTAINTY = {
                  "a ten times tighter stopping criterion at 6 deg (iterative_check) moves X', Y', N' by 0.04 % at most",
     "grid": "grid_three_level (22,344 / 64,000 / 180,348 cells, ratio sqrt 2) at beta = 6 and 12 deg: at 12 deg monotone, "
             "GCI_medium X' 6.2 %, Y' 27 %, N' 8.5 %; at 6 deg X' GCI_medium 1.0 %, Y' oscillatory and N' divergent (no GCI "
-            "claimed; fine - medium Y' +2.7 %, N' -4.1 %). Arm and PMM: medium only",
+            "claimed; fine - medium Y' +2.7 %, N' -4.1 %). Arm: fine - medium at r' = 0.2 Y' +27 %, N' +15 % "
+            "(grid_two_level_arm). PMM: medium only",
     "scheme": "gradient limiter on/off changes Y by 14-22 %, N by 1-3 %, X by 0-3 % (beta 2 deg at 6.5 kn, 6 deg at 3.046 m/s)",
     "fit": "Yv: -11 % / +20 % for fit ranges beta <= 2 / <= 6 deg, and -0.0007 with Yvabsv over the whole sweep; "
            "Nv 3-5 %; Yr, Nr: +41 % / -10 % with the |r| terms; Yr from the PMM yaw harmonic route about 0",
     "overall_medium_level": "not a formal interval: X' a few %, N' and Nv 5-10 %, Y' 20-30 %, Yv about +-30 %, Yr poorly "
-                            "determined (sign and size), Nr about 10-20 %, acceleration derivatives: one run each, no "
+                            "determined (about 0 to +0.0004), Nr about 20-30 %, acceleration derivatives: one run each, no "
                             "time-step or grid study",
 }
 
@@ -298,6 +299,19 @@ def main():
             entry[ch] = gci3([f["cells"], m["cells"], c3["cells"]], [f["prime"][ch], m["prime"][ch], c3["prime"][ch]])
         gci.append(entry)
 
+    # arm at the fine level (two levels)
+    arm_grid = []
+    arm_med = {r["name"]: r for r in load_records(os.path.join(HERE, "records", "arm"))}
+    for f in load_records(os.path.join(HERE, "records", "arm-fine")):
+        m = arm_med.get(f["name"])
+        if m:
+            arm_grid.append({"name": f["name"], "r_prime_LOA": f["r_prime"], "cells_medium": m["cells"],
+                             "cells_fine": f["cells"],
+                             "medium": {c: float("%.6g" % m["prime"][c]) for c in ("X", "Y", "N")},
+                             "fine": {c: float("%.6g" % f["prime"][c]) for c in ("X", "Y", "N")},
+                             "fine_minus_medium_pct": {c: round(100 * (f["prime"][c] - m["prime"][c]) / m["prime"][c], 2)
+                                                       for c in ("X", "Y", "N")}})
+
     # iterative check: the same run with a ten times tighter stopping criterion (0.02 % over 200 iterations)
     tight = []
     for t in load_records(os.path.join(HERE, "records", "tight")):
@@ -338,6 +352,7 @@ def main():
             "rotating_arm": arm_rows,
             "pmm": pmm_runs,
             "iterative_check": tight,
+            "grid_two_level_arm": arm_grid,
             "grid_two_level": grid,
             "grid_three_level": gci,
         },
