@@ -92,8 +92,8 @@ UNCERTAINTY = {
     "fit": "Yv: -11 % / +20 % for fit ranges beta <= 2 / <= 6 deg, and -0.0007 with Yvabsv over the whole sweep; "
            "Nv 3-5 %; Yr, Nr: +41 % / -10 % with the |r| terms; Yr from the PMM yaw harmonic route about 0",
     "overall_medium_level": "not a formal interval: X' a few %, N' and Nv 5-10 %, Y' 20-30 %, Yv about +-30 %, Yr poorly "
-                            "determined (about 0 to +0.0004), Nr about 20-30 %, acceleration derivatives: one run each, no "
-                            "time-step or grid study",
+                            "determined (about 0 to +0.0004), Nr about 20-30 %, acceleration derivatives: one run each, "
+                            "no grid study, sway time-step difference 1-4 %",
 }
 
 
@@ -312,6 +312,20 @@ def main():
                              "fine_minus_medium_pct": {c: round(100 * (f["prime"][c] - m["prime"][c]) / m["prime"][c], 2)
                                                        for c in ("X", "Y", "N")}})
 
+    # PMM sway time-step check: 48 against 96 steps per period (two levels)
+    pmm_dt = {}
+    a, b = os.path.join(HERE, "fit", "identify-sway-pmm.json"), os.path.join(HERE, "fit", "identify-sway-pmm-dt48.json")
+    if os.path.exists(a) and os.path.exists(b):
+        fa, fb = identify_in_lbp(a), identify_in_lbp(b)
+        for k in ("Yvdot", "Nvdot"):
+            if k in fa and k in fb:
+                v96, v48 = fa[k]["value"], fb[k]["value"]
+                pmm_dt[k] = {"96_steps_per_period": v96, "48_steps_per_period": v48,
+                             "difference_pct": round(100 * (v48 - v96) / v96, 2),
+                             "richardson_error_96_if_order_2_pct": round(100 * (v96 - v48) / 3 / v96, 2)}
+        pmm_dt["note"] = ("two time steps only (dt = T/48 and T/96, BDF2), sway alone with the drift records; the "
+                          "Richardson figure assumes the formal order 2 and is not a GCI")
+
     # iterative check: the same run with a ten times tighter stopping criterion (0.02 % over 200 iterations)
     tight = []
     for t in load_records(os.path.join(HERE, "records", "tight")):
@@ -351,6 +365,7 @@ def main():
             "sweep": rows,
             "rotating_arm": arm_rows,
             "pmm": pmm_runs,
+            "pmm_time_step_check": pmm_dt,
             "iterative_check": tight,
             "grid_two_level_arm": arm_grid,
             "grid_two_level": grid,
