@@ -312,19 +312,22 @@ def main():
                              "fine_minus_medium_pct": {c: round(100 * (f["prime"][c] - m["prime"][c]) / m["prime"][c], 2)
                                                        for c in ("X", "Y", "N")}})
 
-    # PMM sway time-step check: 48 against 96 steps per period (two levels)
+    # PMM time-step check: 48 against 96 steps per period (two levels)
     pmm_dt = {}
-    a, b = os.path.join(HERE, "fit", "identify-sway-pmm.json"), os.path.join(HERE, "fit", "identify-sway-pmm-dt48.json")
-    if os.path.exists(a) and os.path.exists(b):
-        fa, fb = identify_in_lbp(a), identify_in_lbp(b)
-        for k in ("Yvdot", "Nvdot"):
-            if k in fa and k in fb:
-                v96, v48 = fa[k]["value"], fb[k]["value"]
-                pmm_dt[k] = {"96_steps_per_period": v96, "48_steps_per_period": v48,
-                             "difference_pct": round(100 * (v48 - v96) / v96, 2),
-                             "richardson_error_96_if_order_2_pct": round(100 * (v96 - v48) / 3 / v96, 2)}
-        pmm_dt["note"] = ("two time steps only (dt = T/48 and T/96, BDF2), sway alone with the drift records; the "
-                          "Richardson figure assumes the formal order 2 and is not a GCI")
+    for test, keys in (("sway", ("Yvdot", "Nvdot")), ("yaw", ("Yrdot", "Nrdot"))):
+        a = os.path.join(HERE, "fit", "identify-%s-pmm.json" % test)
+        b = os.path.join(HERE, "fit", "identify-%s-pmm-dt48.json" % test)
+        if os.path.exists(a) and os.path.exists(b):
+            fa, fb = identify_in_lbp(a), identify_in_lbp(b)
+            for k in keys:
+                if k in fa and k in fb:
+                    v96, v48 = fa[k]["value"], fb[k]["value"]
+                    pmm_dt[k] = {"96_steps_per_period": v96, "48_steps_per_period": v48,
+                                 "difference_pct": round(100 * (v48 - v96) / v96, 2),
+                                 "richardson_error_96_if_order_2_pct": round(100 * (v96 - v48) / 3 / v96, 2)}
+    if pmm_dt:
+        pmm_dt["note"] = ("two time steps only (dt = T/48 and T/96, BDF2); sway fitted with the drift records, yaw with "
+                          "the arm records; the Richardson figure assumes the formal order 2 and is not a GCI")
 
     # iterative check: the same run with a ten times tighter stopping criterion (0.02 % over 200 iterations)
     tight = []

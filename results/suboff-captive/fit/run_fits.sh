@@ -31,10 +31,17 @@ if ls records/pmm/*.json >/dev/null 2>&1; then
   $FR identify records/pmm/*.json $R/drift_b*.json records/arm/arm_*.json --vehicle $V -o fit/identify-pmm.json \
       --report fit/identify-pmm.md --drop-term $NOT $NOYAW $NOSWAY
 fi
-if ls records/pmm-dt48/sway_*.json >/dev/null 2>&1; then
-  # time-step check of the sway PMM: 48 against 96 steps per period, each with the static drift records
+if ls records/pmm-dt48/*.json >/dev/null 2>&1; then
+  # time-step check of the PMM: 48 against 96 steps per period, sway with the static drift records,
+  # yaw with the arm records
   for d in pmm pmm-dt48; do
-    $FR identify records/$d/sway_*.json $R/drift_b*.json --vehicle $V -o fit/identify-sway-$d.json \
-        --report fit/identify-sway-$d.md --drop-term $NOT Yrdot Krdot Nrdot Yr Kr Nr
+    if ls records/$d/sway_*.json >/dev/null 2>&1; then
+      $FR identify records/$d/sway_*.json $R/drift_b*.json --vehicle $V -o fit/identify-sway-$d.json \
+          --report fit/identify-sway-$d.md --drop-term $NOT Yrdot Krdot Nrdot Yr Kr Nr
+    fi
+    if ls records/$d/yaw_*.json >/dev/null 2>&1; then
+      $FR identify records/$d/yaw_*.json records/arm/arm_*.json --vehicle $V -o fit/identify-yaw-$d.json \
+          --report fit/identify-yaw-$d.md --drop-term $NOT Yvdot Kvdot Nvdot Yv Kv Nv
+    fi
   done
 fi
