@@ -93,7 +93,7 @@ UNCERTAINTY = {
            "Nv 3-5 %; Yr, Nr: +41 % / -10 % with the |r| terms; Yr from the PMM yaw harmonic route about 0",
     "overall_medium_level": "not a formal interval: X' a few %, N' and Nv 5-10 %, Y' 20-30 %, Yv about +-30 %, Yr poorly "
                             "determined (about 0 to +0.0004), Nr about 20-30 %, acceleration derivatives: one run each, "
-                            "no grid study, sway time-step difference 1-4 %",
+                            "no grid study, time-step difference T/48 to T/96 1-6 %",
 }
 
 
