@@ -82,8 +82,10 @@ nlohmann::json CaptiveRun::parameters() const {
     j["cycles"] = cycles;
   } else {
     j["duration_s"] = duration;
-    if (drift != 0) j["drift_deg"] = to_deg(drift);
-    if (incidence != 0) j["incidence_deg"] = to_deg(incidence);
+    // the defining angle of a static drift or incidence test is required when read back,
+    // also at 0 (the straight run of a sweep)
+    if (drift != 0 || type == TestType::static_drift) j["drift_deg"] = to_deg(drift);
+    if (incidence != 0 || type == TestType::static_incidence) j["incidence_deg"] = to_deg(incidence);
     if (type == TestType::rotating_arm) {
       if (q_prime != 0) j["q_prime"] = q_prime;
       else j["r_prime"] = r_prime;

@@ -88,6 +88,21 @@ TEST_F(CaptiveRecordFiles, RoundTripIsExact) {
   EXPECT_TRUE(std::is_sorted(paths.begin(), paths.end()));
 }
 
+// The straight run of a drift or incidence sweep (beta = 0, alpha = 0) reads back: its
+// test entry keeps the defining angle, which the programme format requires
+TEST_F(CaptiveRecordFiles, DriftAndIncidenceAtZeroRoundTrip) {
+  for (TestType t : {TestType::static_drift, TestType::static_incidence}) {
+    CaptiveRecord r = record(t);
+    r.run.drift = r.run.incidence = 0;
+    r.name += "_zero";
+    for (auto& s : r.samples) s.nu(1) = s.nu(2) = 0;
+    const auto back = read_record(write_record(dir_.string(), r));
+    EXPECT_EQ(back.run.type, t);
+    EXPECT_EQ(back.run.drift, 0.0);
+    EXPECT_EQ(back.run.incidence, 0.0);
+  }
+}
+
 TEST_F(CaptiveRecordFiles, RecordsOfAnotherVehicleOrReferencePointAreRejected) {
   const Vehicle bb2 = load_vehicle(source("cases/bb2/vehicle.json"));
   CaptiveRecord r = record(TestType::static_drift);
