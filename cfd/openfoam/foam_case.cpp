@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "cfd/appended_surface.hpp"
 #include "cfd/openfoam/captive_path.hpp"
 #include "freerun/content_hash.hpp"
 #include "freerun/json_input.hpp"
@@ -41,14 +42,14 @@ struct Field {
   std::string inlet, outlet, farfield, hull;
 };
 
-std::string field_file(const Field& f, bool wedge) {
+std::string field_file(const Field& f, bool wedge, const std::vector<std::string>& walls) {
   std::string s = header(f.cls, f.name, "0");
   s += "dimensions      " + f.dims + ";\n\ninternalField   " + f.internal + ";\n\nboundaryField\n{\n";
   s += "    #includeEtc \"caseDicts/setConstraintTypes\"\n";
   s += "    inlet\n    {\n" + f.inlet + "    }\n";
   s += "    outlet\n    {\n" + f.outlet + "    }\n";
   s += "    farfield\n    {\n" + f.farfield + "    }\n";
-  s += "    hull\n    {\n" + f.hull + "    }\n";
+  for (const auto& w : walls) s += "    " + w + "\n    {\n" + f.hull + "    }\n";
   if (wedge) s += "    wedge_neg\n    {\n        type wedge;\n    }\n    wedge_pos\n    {\n        type wedge;\n    }\n";
   return s + "}\n";
 }
@@ -147,13 +148,15 @@ Vec3 FoamCase::arm_centre_mesh() const {
 
 Mat3 R_BM() { return Vec3(-1, 1, -1).asDiagonal(); }
 
-std::string unsupported_reason(const identification::CaptiveRun& run) {
+std::string unsupported_reason(const identification::CaptiveRun& run, bool appended_planes) {
   // (the programme loader has made sure exactly one of r' and q' is non-zero)
   if (run.type == TestType::rotating_arm &&
       ((run.r_prime != 0 && run.incidence != 0) || (run.q_prime != 0 && run.drift != 0)))
     return "a rotating arm's velocity must be normal to its axis (drift with r', incidence with q')";
-  if (run.delta_r != 0 || run.delta_s != 0 || run.delta_b != 0)
-    return "plane deflections need an appended hull; the OpenFOAM backend meshes bodies of revolution only";
+  if (run.delta_b != 0) return "sail-plane deflections need sail planes; the appended SUBOFF surface has none";
+  if ((run.delta_r != 0 || run.delta_s != 0) && !appended_planes)
+    return "stern-plane deflections need the appended geometry: a snappy mesh spec (\"openfoam_snappy_mesh\", "
+           "--mesh) with \"stern_planes\" in its appendages";
   if (run.eta != 1) return "eta != 1 needs a propeller; the OpenFOAM backend has none yet";
   return "";
 }
@@ -169,12 +172,16 @@ std::string write_foam_case(const FoamCase& c, const std::string& polymesh_dir, 
   // the mesh
   const fs::path pm = dir / "constant" / "polyMesh";
   fs::remove_all(pm);
-  fs::create_directories(pm);
-  for (const auto& e : fs::directory_iterator(polymesh_dir))
-    if (e.is_regular_file()) fs::copy_file(e.path(), pm / e.path().filename(), fs::copy_options::overwrite_existing);
   fs::remove_all(dir / "initial");
-
   std::string all;
+  if (c.snappy) {
+    write_snappy_files(*c.snappy, c.level_shift, c.plane_deflection, dir.string(), all);
+  } else {
+    fs::create_directories(pm);
+    for (const auto& e : fs::directory_iterator(polymesh_dir))
+      if (e.is_regular_file()) fs::copy_file(e.path(), pm / e.path().filename(), fs::copy_options::overwrite_existing);
+  }
+  const std::vector<std::string> walls = c.walls();
   const FoamNumerics& n = c.numerics;
   const bool tr = c.transient();
   const Vec3 Uinf = c.inflow_mesh();
@@ -198,35 +205,35 @@ std::string write_foam_case(const FoamCase& c, const std::string& polymesh_dir, 
                               "        relative        no;\n        value           uniform " + vec(Uinf) + ";\n";
     Field f{"Urel", "volVectorField", "[0 1 -1 0 0 0 0]", "uniform " + vec(Uinf), still, still, still,
             "        type            noSlip;\n"};
-    put(dir / "initial" / "Urel", field_file(f, c.wedge), all);
+    put(dir / "initial" / "Urel", field_file(f, c.wedge, walls), all);
     // the static pressure of water at rest is uniform: p = 0 on the outer boundary
     Field fp{"p", "volScalarField", "[0 2 -2 0 0 0 0]", "uniform 0", zg, fixed("0"), fixed("0"), zg};
-    put(dir / "initial" / "p", field_file(fp, c.wedge), all);
+    put(dir / "initial" / "p", field_file(fp, c.wedge, walls), all);
   } else {
     Field f{"U", "volVectorField", "[0 1 -1 0 0 0 0]", "uniform " + vec(Uinf), fixed(vec(Uinf)), inout(vec(Uinf)),
             "        type            freestreamVelocity;\n        freestreamValue uniform " + vec(Uinf) + ";\n        value           uniform " + vec(Uinf) + ";\n",
             tr ? "        type            movingWallVelocity;\n        value           uniform (0 0 0);\n"
                : "        type            noSlip;\n"};
-    put(dir / "initial" / "U", field_file(f, c.wedge), all);
+    put(dir / "initial" / "U", field_file(f, c.wedge, walls), all);
     Field fp{"p", "volScalarField", "[0 2 -2 0 0 0 0]", "uniform 0", zg, fixed("0"),
              "        type            freestreamPressure;\n        freestreamValue uniform 0;\n        value           uniform 0;\n", zg};
-    put(dir / "initial" / "p", field_file(fp, c.wedge), all);
+    put(dir / "initial" / "p", field_file(fp, c.wedge, walls), all);
   }
   {
     Field f{"k", "volScalarField", "[0 2 -2 0 0 0 0]", "uniform " + num(k), fixed(num(k)), inout(num(k)), inout(num(k)),
             "        type            kqRWallFunction;\n        value           uniform " + num(k) + ";\n"};
-    put(dir / "initial" / "k", field_file(f, c.wedge), all);
+    put(dir / "initial" / "k", field_file(f, c.wedge, walls), all);
   }
   {
     Field f{"omega", "volScalarField", "[0 0 -1 0 0 0 0]", "uniform " + num(omega), fixed(num(omega)),
             inout(num(omega)), inout(num(omega)),
             "        type            omegaWallFunction;\n        value           uniform " + num(omega) + ";\n"};
-    put(dir / "initial" / "omega", field_file(f, c.wedge), all);
+    put(dir / "initial" / "omega", field_file(f, c.wedge, walls), all);
   }
   {
     Field f{"nut", "volScalarField", "[0 2 -1 0 0 0 0]", "uniform " + num(nut), calc(num(nut)), calc(num(nut)),
             calc(num(nut)), "        type            nutUSpaldingWallFunction;\n        value           uniform 0;\n"};
-    put(dir / "initial" / "nut", field_file(f, c.wedge), all);
+    put(dir / "initial" / "nut", field_file(f, c.wedge, walls), all);
   }
   // constant
   put(dir / "constant" / "transportProperties",
@@ -283,10 +290,18 @@ std::string write_foam_case(const FoamCase& c, const std::string& polymesh_dir, 
     s += "purgeWrite      1;\nwriteFormat     binary;\nwritePrecision  10;\nwriteCompression off;\n"
          "timeFormat      general;\ntimePrecision   10;\nrunTimeModifiable false;\n";
     if (tr) s += "adjustTimeStep  no;\n";
-    s += "\nfunctions\n{\n    forces\n    {\n        type            forces;\n        libs            (\"libforces.so\");\n"
-         "        writeControl    timeStep;\n        writeInterval   1;\n        log             false;\n"
-         "        patches         (hull);\n        rho             rhoInf;\n        rhoInf          " + num(c.density) +
-         ";\n        CofR            " + vec(c.reference_point_mesh) + ";\n    }\n}\n";
+    auto forces = [&](const std::string& name, const std::string& patches) {
+      return "    " + name + "\n    {\n        type            forces;\n        libs            (\"libforces.so\");\n"
+             "        writeControl    timeStep;\n        writeInterval   1;\n        log             false;\n"
+             "        patches         (" + patches + ");\n        rho             rhoInf;\n        rhoInf          " +
+             num(c.density) + ";\n        CofR            " + vec(c.reference_point_mesh) + ";\n    }\n";
+    };
+    std::string all_walls;
+    for (const auto& w : walls) all_walls += (all_walls.empty() ? "" : " ") + w;
+    s += "\nfunctions\n{\n" + forces("forces", all_walls);
+    if (walls.size() > 1)
+      for (const auto& w : walls) s += forces("forces_" + w, w);
+    s += "}\n";
     put(dir / "system" / "controlDict", s, all);
   }
   {
@@ -337,7 +352,8 @@ std::string write_foam_case(const FoamCase& c, const std::string& polymesh_dir, 
       all);
 
   // the id covers every file of the case but run.sh and case.json themselves
-  for (const auto& f : {"points", "faces", "owner", "neighbour", "boundary"}) all += file_hash((pm / f).string());
+  if (!c.snappy)
+    for (const auto& f : {"points", "faces", "owner", "neighbour", "boundary"}) all += file_hash((pm / f).string());
   const std::string id = content_hash(all);
 
   const std::string solver = c.solver();
@@ -352,15 +368,20 @@ std::string write_foam_case(const FoamCase& c, const std::string& polymesh_dir, 
   sh += "case_id=" + id + "\n";
   sh += "rm -rf postProcessing processor* 0 log.* freerun-status freerun-started\n";
   sh += "for d in [0-9]*; do case \"$d\" in *[!0-9.e+-]*) ;; *) rm -rf \"$d\" ;; esac; done\n";
-  sh += "cp -r initial 0\ntouch freerun-started\nstatus=0\n";
+  sh += "touch freerun-started\nstatus=0\n";
   sh += "step() { local name=$1; shift; \"$@\" > \"log.$name\" 2>&1 || { status=$?; echo \"$name failed (exit $status), "
         "see $PWD/log.$name\"; }; }\n";
+  if (c.snappy) {
+    sh += "rm -rf constant/polyMesh\n";
+    sh += snappy_run_steps(*c.snappy);
+  }
+  sh += "cp -r initial 0\n";
   if (c.np > 1) {
-    sh += "step decomposePar decomposePar -force\n";
+    sh += "[ $status = 0 ] && step decomposePar decomposePar -force\n";
     sh += "[ $status = 0 ] && step " + solver + " ${MPIRUN:-mpirun} -np " + std::to_string(c.np) + " " + solver +
           " -parallel\n";
   } else {
-    sh += "step " + solver + " " + solver + "\n";
+    sh += "[ $status = 0 ] && step " + solver + " " + solver + "\n";
   }
   sh += "echo \"case_id=$case_id exit=$status\" > freerun-status\nexit $status\n";
   write_text_atomic((dir / "run.sh").string(), sh);
@@ -378,6 +399,21 @@ std::string write_foam_case(const FoamCase& c, const std::string& polymesh_dir, 
   j["np"] = c.np;
   j["mesh"] = {{"label", c.mesh_label}, {"cells", c.cells}, {"wedge", c.wedge},
                {"wedge_angle_deg", c.wedge ? to_deg(c.wedge_angle) : 0.0}};
+  j["walls"] = walls;
+  if (c.snappy) {
+    j["mesh"]["generator"] = "snappyHexMesh (cells counted by checkMesh at collection)";
+    j["mesh"]["snappy_spec"] = fs::absolute(c.snappy->file).lexically_normal().string();
+    j["mesh"]["level_shift"] = c.level_shift;
+    j["mesh"]["stern_position"] = c.snappy->stern_planes ? c.snappy->stern_position : "";
+    j["mesh"]["min_patch_faces"] = c.snappy->min_patch_faces;
+    nlohmann::json d = nlohmann::json::object();
+    if (c.snappy->stern_planes)
+      for (int i = 0; i < 4; ++i) d[suboff_plane_names()[i]] = to_deg(c.plane_deflection[i]);
+    j["plane_deflection_deg"] = d;
+    j["plane_stock_x_m"] = c.snappy->stern_planes ? default_stock_x_ft(c.snappy->stern_te_ft()) * 0.3048 : 0.0;
+    j["plane_stock_note"] = "radial stock at the quarter chord of the mid-exposed-span chord: a freerun assumption, "
+                            "no stock position is published (cfd/appended_surface.hpp)";
+  }
   j["density_kgpm3"] = c.density;
   j["reference_point_mesh_m"] = {c.reference_point_mesh.x(), c.reference_point_mesh.y(), c.reference_point_mesh.z()};
   j["inflow_mesh_mps"] = {Uinf.x(), Uinf.y(), Uinf.z()};

@@ -26,12 +26,13 @@
 // relative one (Urel), the water far from the body is at rest in the earth frame
 // (SRFFreestreamVelocity with UInf = 0, p = 0), and the hull is a wall at rest in the
 // turning frame. Every number in the dictionaries is a literal (this build cannot run
-// #codeStream). Plane deflections are not supported by this backend (checked by
-// unsupported_reason()).
+// #codeStream). Plane deflections need the appended geometry of snappy_mesh.hpp
+// (checked by unsupported_reason()).
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "cfd/mesh.hpp"
+#include "cfd/openfoam/snappy_mesh.hpp"
 #include "identification/captive_test.hpp"
 
 namespace freerun::cfd::openfoam {
@@ -68,6 +69,15 @@ struct FoamCase {
   int cells = 0;
   int np = 1;
   FoamNumerics numerics;
+  /// Appended geometry meshed by snappyHexMesh in run.sh (snappy_mesh.hpp), or null for
+  /// freerun's revolution mesh; then the level shift of --level and the stern planes'
+  /// deflections (suboff_plane_names() order, rad, from the vehicle's mixing).
+  const SnappyMeshSpec* snappy = nullptr;
+  int level_shift = 0;
+  std::array<double, 4> plane_deflection{0, 0, 0, 0};
+  /// Wall patches: "hull", or the snappy parts. Each gets a forces function object of
+  /// its own (forces_<patch>) beside the total (forces).
+  std::vector<std::string> walls() const { return snappy ? snappy->wall_patches() : std::vector<std::string>{"hull"}; }
 
   bool transient() const { return identification::is_pmm(run.type); }
   bool rotating() const { return run.type == identification::TestType::rotating_arm; }
@@ -86,15 +96,17 @@ struct FoamCase {
   Vec3 arm_centre_mesh() const;
 };
 
-/// "" if the backend can run this test, else why not.
-std::string unsupported_reason(const identification::CaptiveRun& run);
+/// "" if the backend can run this test, else why not (plane deflections need an appended
+/// snappy mesh with stern planes: `appended_planes`).
+std::string unsupported_reason(const identification::CaptiveRun& run, bool appended_planes = false);
 /// Whether the run needs a full-revolution mesh (anything but a straight tow without planes).
 bool needs_full_mesh(const identification::CaptiveRun& run);
 
 /// Body axes from mesh axes: R_BM = diag(-1, 1, -1) (x aft, z up in the mesh).
 Mat3 R_BM();
 
-/// Write the case into `dir` (created; the polyMesh is copied from `polymesh_dir`).
+/// Write the case into `dir` (created; the polyMesh is copied from `polymesh_dir`, or, with
+/// c.snappy, the surfaces and meshing dictionaries are written and run.sh meshes).
 /// Returns the case id (a hash of every file written), also stored in case.json and run.sh.
 std::string write_foam_case(const FoamCase& c, const std::string& polymesh_dir, const std::string& dir,
                             const nlohmann::json& provenance);

@@ -8,10 +8,12 @@
 #include <map>
 #include <sstream>
 
+#include "cfd/appended_surface.hpp"
 #include "cfd/mesh_io.hpp"
 #include "cfd/openfoam/captive_path.hpp"
 #include "cfd/openfoam/foam_environment.hpp"
 #include "cfd/openfoam/foam_forces.hpp"
+#include "cfd/openfoam/snappy_mesh.hpp"
 #include "cfd/revolution_mesher.hpp"
 #include "freerun/json_input.hpp"
 #include "freerun/trajectory.hpp"
@@ -129,6 +131,16 @@ CaseOutcome collect_case(const std::string& case_dir, const CaptiveRecord& meta)
     return fail("OpenFOAM run failed (" + exit_text(exit_code) + ")" + (fatal.empty() ? "" : ": " + fatal));
   if (!fatal.empty()) return fail("OpenFOAM reported an error: " + fatal);
 
+  const bool snappy = cj["mesh"].contains("snappy_spec");
+  int cells = cj["mesh"].value("cells", 0);
+  if (snappy) {
+    const std::string missed = missed_parts(cj.value("walls", std::vector<std::string>{"hull"}),
+                                            cj["mesh"].value("min_patch_faces", 1), case_dir);
+    if (!missed.empty()) return fail(missed);
+    cells = checkmesh_cells(case_dir);
+    if (cells <= 0) return fail("no cell count in " + (dir / "log.checkMesh").string() + ": the mesh was not checked");
+  }
+
   ForceHistory h;
   try {
     h = read_force_history(case_dir);
@@ -187,10 +199,42 @@ CaseOutcome collect_case(const std::string& case_dir, const CaptiveRecord& meta)
                 {"case", fs::absolute(dir).lexically_normal().string()},
                 {"case_id", id},
                 {"mesh", cj["mesh"]},
+                {"walls", cj.value("walls", nlohmann::json::array({"hull"}))},
                 {"np", cj["np"]},
                 {"numerics", numerics},
                 {"freerun_version", version()},
                 {"clock_time_s", clock_time(solver_log)}};
+  if (snappy) {
+    r.producer["mesh"]["cells"] = cells;
+    if (cj.contains("plane_deflection_deg")) r.producer["plane_deflection_deg"] = cj["plane_deflection_deg"];
+    if (cj.contains("plane_stock_x_m")) r.producer["plane_stock_x_m"] = cj["plane_stock_x_m"];
+  }
+  const std::vector<std::string> walls = cj.value("walls", std::vector<std::string>{"hull"});
+  if (walls.size() > 1) {
+    // the force on each part at the end of the run (steady: the converged force), body
+    // axes, moments about the reference point; the record's tau is their sum
+    nlohmann::json parts = nlohmann::json::object();
+    Vec3 sumF = Vec3::Zero();
+    for (const auto& w : walls) {
+      ForceHistory hp;
+      try {
+        hp = read_force_history(case_dir, "forces_" + w);
+      } catch (const FoamError& e) {
+        return fail(e.what());
+      }
+      const Vec3 F = R_BM() * hp.force.back(), M = R_BM() * hp.moment.back();
+      const Vec3 Fp = R_BM() * hp.pressure_force.back(), Fv = R_BM() * hp.viscous_force.back();
+      sumF += hp.force.back();
+      parts[w] = {{"X_N", F.x()}, {"Y_N", F.y()}, {"Z_N", F.z()}, {"K_Nm", M.x()}, {"M_Nm", M.y()}, {"N_Nm", M.z()},
+                  {"X_pressure_N", Fp.x()}, {"X_viscous_N", Fv.x()}, {"at", hp.time.back()}};
+    }
+    if ((sumF - h.force.back()).norm() > 1e-6 * std::max(1.0, h.force.back().norm()))
+      return fail("the forces of the parts do not add up to the total (" + std::to_string(sumF.norm()) + " vs " +
+                  std::to_string(h.force.back().norm()) + " N)");
+    r.producer["part_forces_body_axes"] = parts;
+    r.producer["part_forces_note"] = "end of the run, body axes (x forward, y starboard, z down), moments about the "
+                                     "reference point; the record holds their sum";
+  }
   const bool wedge = cj["mesh"].value("wedge", false);
   const double wedge_scale = wedge ? 360.0 / cj["mesh"].value("wedge_angle_deg", 360.0) : 1.0;
   if (transient) {
@@ -269,16 +313,32 @@ CampaignSummary run_captive_campaign(const CaptiveCfdOptions& o, std::ostream& l
   if (prog.reference_point.y != 0 || prog.reference_point.z != 0)
     d.add(o.programme, "/reference_point_offset_m", "a reference point on the hull axis ([0, 0])",
           "[" + format_number(prog.reference_point.y) + ", " + format_number(prog.reference_point.z) + "]");
+  const bool snappy = fs::exists(mesh_file) && is_snappy_mesh_spec(mesh_file);
+  SnappyMeshSpec sspec;
+  if (snappy) sspec = read_snappy_mesh_spec(mesh_file);
+  // the cruciform mixing of the vehicle: plane angle = a_r delta_r + a_s delta_s
+  std::map<std::string, const ControlPlane*> plane_of;
+  for (const auto& p : veh.planes.planes) plane_of[p.name] = &p;
+  bool deflected = false;
+  for (const auto& run : prog.runs) deflected = deflected || run.delta_r != 0 || run.delta_s != 0;
+  if (deflected && snappy && sspec.stern_planes) {
+    for (const auto& n : suboff_plane_names())
+      if (!plane_of.count(n))
+        d.add(o.vehicle, "/stern", "a cruciform stern (\"configuration\": \"cruciform\") with plane '" + n +
+              "' to mix the deflections of the programme", "no such plane");
+  }
   for (std::size_t i = 0; i < prog.runs.size(); ++i) {
-    const std::string r = unsupported_reason(prog.runs[i]);
+    const std::string r = unsupported_reason(prog.runs[i], snappy && sspec.stern_planes);
     if (!r.empty()) d.add(o.programme, "run '" + prog.runs[i].name + "'", "a test the OpenFOAM backend can run", r);
   }
   if (!fs::exists(mesh_file))
     d.add(mesh_file, "", "a body-of-revolution mesh spec (\"cfd_mesh\"; --mesh)", "no such file");
+  if (snappy && veh.hull.form != sspec.hull)
+    d.add(mesh_file, "/hull", "the hull of " + o.vehicle + " ('" + veh.hull.form + "')", "'" + sspec.hull + "'");
   d.throw_if_any();
-  const RevolutionMeshSpec spec = read_revolution_mesh_spec(mesh_file);
+  const RevolutionMeshSpec spec = snappy ? RevolutionMeshSpec{} : read_revolution_mesh_spec(mesh_file);
   const MeshLevel level = mesh_level_from_string(o.level, mesh_file);
-  {
+  if (!snappy) {
     const double Lh = make_hull(spec.hull)->length();
     if (std::abs(Lh - veh.hull.length) > 1e-3 * Lh)  // SUBOFF: 4.3561 m analytic vs 4.356 m
       d.add(mesh_file, "/hull", "the hull of " + o.vehicle + " (" + veh.hull.form + ", " +
@@ -290,7 +350,7 @@ CampaignSummary run_captive_campaign(const CaptiveCfdOptions& o, std::ostream& l
   if (o.settings.empty() || !load_json_file(o.settings).contains("kinematic_viscosity_m2ps")) {
     // the viscosity the mesh's first cell was sized with
     const auto j = load_json_file(mesh_file);
-    if (j.contains("first_cell") && j["first_cell"].contains("kinematic_viscosity_m2ps"))
+    if (j.is_object() && j.contains("first_cell") && j["first_cell"].contains("kinematic_viscosity_m2ps"))
       numerics.kinematic_viscosity = j["first_cell"]["kinematic_viscosity_m2ps"].get<double>();
   }
   const bool run_here = !o.write_only && !o.collect;
@@ -317,6 +377,34 @@ CampaignSummary run_captive_campaign(const CaptiveCfdOptions& o, std::ostream& l
                       collect_command(o.command) +
                       "\nset -u\ncd \"$(dirname \"${BASH_SOURCE[0]}\")\"\nfailed=0\n";
     for (const auto& run : prog.runs) {
+      if (snappy) {
+        FoamCase c;
+        c.run = run;
+        c.density = prog.density;
+        c.reference_point_mesh = Vec3(prog.reference_point.aft_of_nose, 0, 0);
+        c.mesh_label = std::string("suboff") + (sspec.sail ? "-sail" : "") + (sspec.stern_planes ? "-planes" : "") +
+                       "-snappy-" + o.level;
+        c.np = o.np;
+        c.numerics = numerics;
+        c.snappy = &sspec;
+        c.level_shift = level == MeshLevel::coarse ? -1 : level == MeshLevel::fine ? 1 : 0;
+        if (sspec.stern_planes && (run.delta_r != 0 || run.delta_s != 0)) {
+          const PlaneAngles a = veh.planes.mix(EffectiveAngles{run.delta_r, run.delta_s, 0.0});
+          for (int i = 0; i < 4; ++i) {
+            const auto* p = plane_of.at(suboff_plane_names()[i]);
+            c.plane_deflection[i] = a[static_cast<std::size_t>(p - veh.planes.planes.data())];
+          }
+        }
+        write_foam_case(c, "", case_of[run.name], provenance);
+        fs::remove((out / (run.name + ".json")).string());
+        fs::remove((out / (run.name + ".csv")).string());
+        sum.cases.push_back(case_of[run.name]);
+        all += "bash cases/" + run.name + "/run.sh || { echo \"" + run.name + " failed\"; failed=$((failed + 1)); }\n";
+        log << run.name << ": snappyHexMesh case " << c.mesh_label << " (parts:";
+        for (const auto& w : c.walls()) log << " " << w;
+        log << ")\n";
+        continue;
+      }
       RevolutionMeshSpec s = spec;
       const bool full = needs_full_mesh(run) || spec.topology == "full";
       if (full && s.topology == "wedge") {

@@ -74,7 +74,9 @@ void add_cfd_captive_command(CLI::App& cfd_group) {
   cmd->add_option("--vehicle", o.vehicle, "vehicle JSON (name, reference length and point must match the programme)")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--mesh", o.mesh, "body-of-revolution mesh spec (default: cfd-mesh.json beside the vehicle)");
+  cmd->add_option("--mesh", o.mesh,
+                  "mesh spec: body of revolution (\"cfd_mesh\"; default: cfd-mesh.json beside the vehicle) or, "
+                  "OpenFOAM only, an appended hull for snappyHexMesh (\"openfoam_snappy_mesh\", naming its appendages)");
   cmd->add_option("--level", o.level, "mesh level")
       ->check(CLI::IsMember({"coarse", "medium", "fine"}))
       ->capture_default_str();

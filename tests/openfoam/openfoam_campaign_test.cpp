@@ -142,7 +142,7 @@ TEST(OpenFoamCampaign, ATestTheBackendCannotRunIsBadInputNamingTheRun) {
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("rudder"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("plane deflections need an appended hull"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("stern-plane deflections need the appended geometry"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(dir / "out"));
 }

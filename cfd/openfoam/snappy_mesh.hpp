@@ -1,0 +1,74 @@
+#pragma once
+// A snappyHexMesh mesh of the appended SUBOFF for the OpenFOAM backend (issue 8 item 1):
+// the mesh spec file ("freerun": "openfoam_snappy_mesh", given with --mesh) names the
+// appendages explicitly and the background box, refinement and layers; the case gets
+//
+//   constant/triSurface/<part>.stl  one closed solid per part (cfd/appended_surface.hpp),
+//                                   the stern planes turned by the run's deflections
+//   system/blockMeshDict            the background box: patches inlet (x min), outlet
+//                                   (x max), farfield (the four sides); odd cell counts
+//                                   across y and z, so that the hull axis passes through
+//                                   cell centres (openfoam-debian12.md 6.8)
+//   system/snappyHexMeshDict        one surface per part (its patch), refinement levels
+//                                   per part, a near box and a wake box, implicit feature
+//                                   snapping (no surfaceFeatureExtract), optional layers
+//   system/meshQualityDict          literal quality controls
+//
+// and run.sh meshes (blockMesh, snappyHexMesh -overwrite, checkMesh) before the solver
+// and stops with an error naming any part whose patch came out with fewer than
+// min_patch_faces faces (snappy can silently miss a thin body; openfoam-debian12.md 6.8).
+// Every number written is a literal.
+//
+// Levels: --level coarse / medium / fine shift every refinement level by -1 / 0 / +1
+// (cell size ratio 2).
+#include <array>
+#include <string>
+#include <vector>
+
+#include "freerun/kinematics.hpp"
+
+namespace freerun::cfd::openfoam {
+
+struct SnappyMeshSpec {
+  std::string file;                 ///< where it was read from
+  std::string hull = "suboff";      ///< only "suboff"
+  bool sail = false, stern_planes = false;  ///< "appendages": ["sail", "stern_planes"] (required, may be [])
+  std::string stern_position = "baseline";  ///< forward | baseline | aft (required with stern_planes)
+  double upstream = 0, downstream = 0, half_width = 0;  ///< m: box from nose, from tail, |y|,|z| (required)
+  double cell_size = 0;             ///< m, background cells (required); counts rounded, y/z made odd
+  int level_hull = 0, level_sail = 0, level_planes = 0;  ///< surface levels (min; max = min + 1 at features)
+  int level_near = 0, level_wake = 0;  ///< box levels
+  double near_margin = 0;           ///< m: near box = body box grown by this
+  double wake_length = 0, wake_radius = 0;  ///< m: wake box from the nose to tail + wake_length, |y|,|z| < wake_radius
+  int layers = 0;                   ///< prism layers on every wall (0: none)
+  double layer_expansion = 1.2, layer_final_thickness = 0.5;  ///< relative to the local cell
+  int min_patch_faces = 0;          ///< a part with fewer faces is an error
+  int hull_stations = 240, hull_sectors = 96;  ///< STL resolution
+
+  /// Wall patches in order: hull, sail, the four planes (as asked for).
+  std::vector<std::string> wall_patches() const;
+  double stern_te_ft() const;
+};
+
+/// Read and check the spec (InputError naming the file and key).
+SnappyMeshSpec read_snappy_mesh_spec(const std::string& file);
+/// Whether a JSON file is a snappy mesh spec (its "freerun" tag).
+bool is_snappy_mesh_spec(const std::string& file);
+
+/// Write the STLs, blockMeshDict, snappyHexMeshDict and meshQualityDict into the case
+/// (level_shift -1/0/+1 from --level; deflections in suboff_plane_names() order, rad).
+/// Each file's text is appended to `all` (for the case id).
+void write_snappy_files(const SnappyMeshSpec& s, int level_shift, const std::array<double, 4>& deflection,
+                        const std::string& case_dir, std::string& all);
+
+/// The shell lines of run.sh that mesh the case and check the patches (sets status).
+std::string snappy_run_steps(const SnappyMeshSpec& s);
+
+/// Face counts of constant/polyMesh/boundary, by patch ("" name -> -1 if unreadable).
+std::vector<std::pair<std::string, int>> read_boundary_faces(const std::string& case_dir);
+/// "" if every one of `parts` has a patch of at least min_faces faces, else which were missed.
+std::string missed_parts(const std::vector<std::string>& parts, int min_faces, const std::string& case_dir);
+/// Cells of the mesh from log.checkMesh, or -1.
+int checkmesh_cells(const std::string& case_dir);
+
+}  // namespace freerun::cfd::openfoam
