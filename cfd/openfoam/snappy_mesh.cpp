@@ -132,6 +132,9 @@ SnappyMeshSpec read_snappy_mesh_spec(const std::string& file) {
   level("level_hull", s.level_hull);
   if (s.sail) level("level_sail", s.level_sail);
   if (s.stern_planes) level("level_planes", s.level_planes);
+  s.feature_levels = r.integer("feature_levels", -1);
+  r.require(s.feature_levels >= 0 && s.feature_levels <= 3, "feature_levels", "0..3 extra levels at features",
+            std::to_string(s.feature_levels));
   level("level_near", s.level_near);
   level("level_wake", s.level_wake);
   s.layers = r.integer("layers", -1);
@@ -219,7 +222,7 @@ void write_snappy_files(const SnappyMeshSpec& s, int shift, const std::array<dou
          "    refinementSurfaces\n    {\n";
     for (const auto& solid : solids) {
       const int l = lv(solid.name == "hull" ? s.level_hull : solid.name == "sail" ? s.level_sail : s.level_planes);
-      t += "        " + solid.name + "\n        {\n            level (" + std::to_string(l) + " " + std::to_string(l + 1) +
+      t += "        " + solid.name + "\n        {\n            level (" + std::to_string(l) + " " + std::to_string(l + s.feature_levels) +
            ");\n            patchInfo\n            {\n                type wall;\n            }\n        }\n";
     }
     t += "    }\n    resolveFeatureAngle 30;\n    refinementRegions\n    {\n"

@@ -36,7 +36,8 @@ struct SnappyMeshSpec {
   std::string stern_position = "baseline";  ///< forward | baseline | aft (required with stern_planes)
   double upstream = 0, downstream = 0, half_width = 0;  ///< m: box from nose, from tail, |y|,|z| (required)
   double cell_size = 0;             ///< m, background cells (required); counts rounded, y/z made odd
-  int level_hull = 0, level_sail = 0, level_planes = 0;  ///< surface levels (min; max = min + 1 at features)
+  int level_hull = 0, level_sail = 0, level_planes = 0;  ///< surface levels (min)
+  int feature_levels = 0;           ///< max surface level = min + this (where curvature exceeds 30 deg)
   int level_near = 0, level_wake = 0;  ///< box levels
   double near_margin = 0;           ///< m: near box = body box grown by this
   double wake_length = 0, wake_radius = 0;  ///< m: wake box from the nose to tail + wake_length, |y|,|z| < wake_radius

@@ -52,8 +52,9 @@ TEST(OpenFoamAppended, WriteOnlyWritesTheSnappyCaseOfEveryPart) {
   for (const auto& e : fs::recursive_directory_iterator(c)) {
     if (!e.is_regular_file() || e.path().extension() == ".stl" || e.path().extension() == ".txt") continue;
     const std::string t = read_all(e.path());
+    if (e.path().filename() == "run.sh") continue;
     for (const char* banned : {"#codeStream", "#calc", "coded", "$"})
-      if (e.path().filename() != "run.sh") EXPECT_EQ(t.find(banned), std::string::npos) << e.path() << " uses " << banned;
+      EXPECT_EQ(t.find(banned), std::string::npos) << e.path() << " uses " << banned;
   }
   // background: 0.2 m cells, odd counts across so the axis is at cell centres
   const std::string bm = read_all(c / "system/blockMeshDict");
@@ -76,7 +77,8 @@ TEST(OpenFoamAppended, WriteOnlyWritesTheSnappyCaseOfEveryPart) {
   }
   EXPECT_NE(ctl.find("patches         (hull sail upper_rudder stbd_sternplane lower_rudder port_sternplane);"),
             std::string::npos);
-  EXPECT_NE(sn.find("level (3 4);"), std::string::npos);  // hull at the medium level
+  EXPECT_NE(sn.find("level (3 3);"), std::string::npos);  // hull at the medium level
+  EXPECT_NE(sn.find("level (4 4);"), std::string::npos);  // sail and planes
   EXPECT_NE(sn.find("addLayers       true;"), std::string::npos);
   EXPECT_NE(sn.find("nSurfaceLayers 3;"), std::string::npos);
   EXPECT_NE(sn.find("implicitFeatureSnap true;"), std::string::npos);
@@ -90,7 +92,7 @@ TEST(OpenFoamAppended, WriteOnlyWritesTheSnappyCaseOfEveryPart) {
   // the tow: no deflection; the rudder run: +10 deg on the upper and -10 on the lower rudder
   // (cruciform rows +1 / -1 of the vehicle), sternplanes 0
   const auto tj = load_json_file((c / "case.json").string());
-  for (const char* p : parts + 2) EXPECT_EQ(tj["plane_deflection_deg"][p].get<double>(), 0.0);
+  for (int i = 2; i < 6; ++i) EXPECT_EQ(tj["plane_deflection_deg"][parts[i]].get<double>(), 0.0);
   const auto rj = load_json_file((fs::path(s.cases[1]) / "case.json").string());
   EXPECT_NEAR(rj["plane_deflection_deg"]["upper_rudder"].get<double>(), 10, 1e-12);
   EXPECT_NEAR(rj["plane_deflection_deg"]["lower_rudder"].get<double>(), -10, 1e-12);
