@@ -3,6 +3,7 @@
 // a wall condition and a forces object per part, meshing before the solver in run.sh),
 // the rudder deflection mixed to the four planes by the vehicle's cruciform rows, a part
 // that snappy missed named at collection, and the forces of the parts in the record.
+#include <map>
 #include <regex>
 #include <sstream>
 
@@ -201,6 +202,32 @@ TEST(OpenFoamAppended, CollectionNamesAMissedPartAndRecordsTheForceOfEachPart) {
   EXPECT_EQ(rec.producer["mesh"]["cells"], 123456);
   for (std::size_t i = 0; i < 6; ++i)
     EXPECT_NEAR(rec.producer["part_forces_body_axes"][parts[i]]["X_N"].get<double>(), -drag[i], 1e-9) << parts[i];
+}
+
+}  // namespace
+}  // namespace freerun::cfd::openfoam
+
+namespace freerun::cfd::openfoam {
+namespace {
+
+// The boundary file snappyHexMesh wrote for the AFF-8 tow (134,523 cells,
+// results/openfoam-appended): every part found, with its face count.
+TEST(OpenFoamAppended, ReadsTheBoundaryThatSnappyWrote) {
+  const fs::path c = testing::scratch();
+  fs::create_directories(c / "constant/polyMesh");
+  fs::copy_file(testing::data("aff8-boundary"), c / "constant/polyMesh/boundary");
+  const auto f = read_boundary_faces(c.string());
+  ASSERT_EQ(f.size(), 9u);
+  EXPECT_EQ(f[0], (std::pair<std::string, int>{"inlet", 225}));
+  std::map<std::string, int> n(f.begin(), f.end());
+  EXPECT_EQ(n["hull"], 9862);
+  EXPECT_EQ(n["sail"], 1164);
+  for (const char* p : {"upper_rudder", "stbd_sternplane", "lower_rudder", "port_sternplane"}) EXPECT_EQ(n[p], 334) << p;
+  const std::vector<std::string> parts{"hull", "sail", "upper_rudder", "stbd_sternplane", "lower_rudder", "port_sternplane"};
+  EXPECT_EQ(missed_parts(parts, 200, c.string()), "");
+  const std::string m = missed_parts(parts, 1000, c.string());
+  EXPECT_EQ(m.find("'hull'"), std::string::npos) << m;
+  EXPECT_NE(m.find("snappyHexMesh missed part 'upper_rudder' (334 faces, at least 1000 expected)"), std::string::npos) << m;
 }
 
 }  // namespace
