@@ -298,6 +298,30 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
     if (sst) fl.push_back({"nut", 1, sst->nut()});
     write_vtk(mesh, c.output_dir + "/fields.vtk", fl);
   }
+  {
+    // Wall data per no-slip wall face at the end of the run: the wall shear as the force
+    // integration takes it, the friction velocity and the y+ of the wall-adjacent cell centre
+    // from it (u_tau y_P / nu; the k-based y+ that switches the wall treatment beside it).
+    std::ofstream wall(c.output_dir + "/wall.csv");
+    wall << "patch,face,x_m,y_m,z_m,yP_m,tau_w_m2ps2,cf,yplus,yplus_k\n" << std::setprecision(9);
+    const auto nueff = turb->nu_eff_faces();
+    const auto ypk = sst ? sst->wall_yplus() : std::vector<double>(mesh.n_faces() - mesh.n_internal_faces(), 0.0);
+    const int ni = mesh.n_internal_faces();
+    const double q0 = 0.5 * c.speed * c.speed;
+    for (int pi : fields.walls) {
+      const Patch& p = mesh.patches[pi];
+      for (int f = p.start; f < p.start + p.size; ++f) {
+        const int k = f - ni;
+        const Vec3 n = mesh.Sf[f] / mesh.magSf[f];
+        Vec3 du = st.U.c[mesh.owner[f]] - st.U.b[k];
+        du -= du.dot(n) * n;
+        const double yP = fm.boundary_distance()[k], tau = nueff[f] * du.norm() / yP;
+        wall << p.name << ',' << f << ',' << mesh.Cf[f].x() << ',' << mesh.Cf[f].y() << ',' << mesh.Cf[f].z() << ','
+             << yP << ',' << tau << ',' << tau / std::max(q0, 1e-300) << ',' << std::sqrt(tau) * yP / c.nu << ','
+             << ypk[k] << '\n';
+      }
+    }
+  }
   sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (sum.status != RunStatus::converged) sum.message = "iteration limit reached without convergence";
   return sum;

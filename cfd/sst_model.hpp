@@ -48,6 +48,7 @@ class SstModel final : public TurbulenceModel {
   ScalarField& omega() { return omega_; }
   const std::vector<double>& nut() const { return nut_; }
   const std::vector<double>& wall_distance() const { return y_; }
+  const std::vector<double>& F1() const { return F1_; }
   /// Restart: set nu_t as saved and recompute the wall values.
   void set_nut(const std::vector<double>& nut) {
     nut_ = nut;

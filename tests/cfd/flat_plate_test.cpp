@@ -59,7 +59,8 @@ Mesh flat_plate_mesh(int nup, int npl, int ny, double h1) {
 TEST(FlatPlate, SstSkinFrictionAtRex5e6NearTheTmrReferenceThreePercentTargetMissed) {
   const double U = 1.0, nu = 2e-7;
   const int npl = getenv("PLATE_NX") ? atoi(getenv("PLATE_NX")) : 40, nyy = getenv("PLATE_NY") ? atoi(getenv("PLATE_NY")) : 40;
-  Mesh m = flat_plate_mesh(12, npl, nyy, 4e-6);
+  const double h1 = getenv("PLATE_H1") ? atof(getenv("PLATE_H1")) : 4e-6;
+  Mesh m = flat_plate_mesh(12, npl, nyy, h1);
   FvMesh fm(m);
   FlowState st;
   st.U = VectorField("U", m, Vec3(U, 0, 0));
@@ -123,18 +124,36 @@ TEST(FlatPlate, SstSkinFrictionAtRex5e6NearTheTmrReferenceThreePercentTargetMiss
       }
     return 0.0;
   };
+  const double cf_tol = getenv("PLATE_TOL") ? atof(getenv("PLATE_TOL")) : 1e-4;
   double cf_prev = 0, cf = 0;
   int it = 0;
-  for (; it < 20000; ++it) {
+  for (; it < (getenv("PLATE_TOL") ? 100000 : 20000); ++it) {
     const auto r = flow.simple_iteration(st);
     if (it % 100 == 0) {
       cf = cf_at(0.97);
       if (getenv("PLATE_DEBUG"))
         std::printf("it %d U %.2e p %.2e k %.2e w %.2e cf(0.97) %.6f\n", it, r.U.x(), r.p, r.turbulence[1].second,
                     r.turbulence[0].second, cf);
-      if (it > 500 && std::abs(cf - cf_prev) < 1e-4 * cf && std::max(r.U.maxCoeff(), r.p) < 1e-5) break;
+      if (it > 500 && std::abs(cf - cf_prev) < cf_tol * cf && std::max(r.U.maxCoeff(), r.p) < 1e-5) break;
       cf_prev = cf;
     }
+  }
+  if (getenv("PLATE_PROFILE")) {
+    // u+ (y+) in the column of cells above the plate face nearest x = 0.97
+    const int pi = m.find_patch("plate");
+    int best = -1;
+    for (int f = m.patches[pi].start; f < m.patches[pi].start + m.patches[pi].size; ++f)
+      if (best < 0 || std::abs(m.Cf[f].x() - 0.97) < std::abs(m.Cf[best].x() - 0.97)) best = f;
+    const auto nueff = sst.nu_eff_faces();
+    const double tau = nueff[best] * st.U.c[m.owner[best]].x() / fm.boundary_distance()[best - ni];
+    const double ut = std::sqrt(tau);
+    std::printf("x %.4f u_tau %.5f cf %.6f\n", m.Cf[best].x(), ut, tau / 0.5);
+    for (double xx : {0.01, 0.03, 0.1, 0.3, 0.5, 0.97, 1.5, 1.9})
+      std::printf("cf(%.2f) = %.6f  Schultz-Grunow %.6f\n", xx, cf_at(xx), 0.37 * std::pow(std::log10(xx / nu), -2.584));
+    for (int c = 0; c < m.n_cells; ++c)
+      if (std::abs(m.C[c].x() - m.Cf[best].x()) < 1e-9 && m.C[c].y() < 0.05)
+        std::printf("y+ %9.3f u+ %8.4f nut/nu %9.4f k+ %9.5f w+ %10.4e F1 %.4f\n", m.C[c].y() * ut / nu, st.U.c[c].x() / ut,
+                    sst.nut()[c] / nu, sst.k().c[c] / (ut * ut), sst.omega().c[c] * nu / (ut * ut), sst.F1()[c]);
   }
   double ypmax = 0;
   for (double y : sst.wall_yplus()) ypmax = std::max(ypmax, y);
