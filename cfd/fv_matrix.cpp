@@ -33,6 +33,25 @@ void FvMatrix<T>::relax(const Mesh& m, double alpha, const std::vector<T>& cur) 
 }
 
 template <class T>
+void FvMatrix<T>::set_values(const Mesh& m, const std::vector<int>& cells, const std::vector<T>& values) {
+  std::vector<int> fixed(m.n_cells, -1);
+  for (std::size_t i = 0; i < cells.size(); ++i) fixed[cells[i]] = static_cast<int>(i);
+  const int ni = m.n_internal_faces();
+  for (int f = 0; f < ni; ++f) {
+    const int P = m.owner[f], N = m.neighbour[f];
+    if (fixed[P] < 0 && fixed[N] < 0) continue;
+    if (fixed[P] >= 0 && fixed[N] < 0) source[N] -= lower[f] * values[fixed[P]];
+    if (fixed[N] >= 0 && fixed[P] < 0) source[P] -= upper[f] * values[fixed[N]];
+    upper[f] = lower[f] = 0.0;
+  }
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const int c = cells[i];
+    bdiag[c] = zero<T>();
+    source[c] = diag[c] * values[i];
+  }
+}
+
+template <class T>
 std::vector<T> FvMatrix<T>::H(const Mesh& m, const std::vector<T>& phi) const {
   std::vector<T> h(m.n_cells);
   const int ni = m.n_internal_faces();

@@ -42,6 +42,12 @@ struct FvMatrix {
   /// Implicit under-relaxation (Patankar): diag / alpha, with the lost part to the source
   /// using the current field. Diagonal dominance is enforced first as in OpenFOAM.
   void relax(const Mesh& m, double alpha, const std::vector<T>& current);
+  /// Fix the solution in `cells` to `values` (OpenFOAM's fvMatrix::setValues): the row of a
+  /// fixed cell becomes diag phi = diag value, its coupling to the neighbours goes to their
+  /// sources and is removed from the matrix. Unlike a large-diagonal penalty this keeps the
+  /// scale of the matrix, so the normalised residual (and the solver's tolerance test)
+  /// still measures the free cells.
+  void set_values(const Mesh& m, const std::vector<int>& cells, const std::vector<T>& values);
   /// Row of cell c for component i: diagonal.
   double diag_of(int c, int i) const { return diag[c] + component(bdiag[c], i); }
   /// Mean diagonal over components (OpenFOAM's A() * V).

@@ -60,14 +60,27 @@ void CsrMatrix::multiply(const std::vector<double>& x, std::vector<double>& y) c
 double residual_norm_factor(const CsrMatrix& A, const std::vector<double>& x, const std::vector<double>& b,
                             const std::vector<double>& Ax) {
   const int n = A.pattern->n();
+  const auto& ro = A.pattern->row_offsets;
+  // Rows decoupled and satisfied (values fixed by FvMatrix::set_values) carry no residual
+  // and are left out of the scale and of the mean: a fixed omega of 1e9 in the wall cells
+  // beside free values of order 1 made every residual of the free cells look converged.
+  std::vector<char> fixed(n, 0);
   double xbar = 0;
-  for (int i = 0; i < n; ++i) xbar += x[i];
-  xbar /= std::max(n, 1);
+  int nfree = 0;
+#pragma omp parallel for reduction(+ : xbar, nfree) schedule(static)
+  for (int i = 0; i < n; ++i) {
+    bool coupled = false;
+    for (int k = ro[i]; k < ro[i + 1]; ++k) coupled = coupled || (A.pattern->cols[k] != i && A.values[k] != 0.0);
+    fixed[i] = !coupled && Ax[i] == b[i];
+    if (!fixed[i]) xbar += x[i], ++nfree;
+  }
+  xbar /= std::max(nfree, 1);
   double nf = 0;
 #pragma omp parallel for reduction(+ : nf) schedule(static)
   for (int i = 0; i < n; ++i) {
+    if (fixed[i]) continue;
     double rs = 0;
-    for (int k = A.pattern->row_offsets[i]; k < A.pattern->row_offsets[i + 1]; ++k) rs += A.values[k];
+    for (int k = ro[i]; k < ro[i + 1]; ++k) rs += A.values[k];
     const double Axbar = rs * xbar;
     nf += std::abs(Ax[i] - Axbar) + std::abs(b[i] - Axbar);
   }

@@ -173,12 +173,18 @@ void SstModel::correct(const FlowState& st, const std::vector<Mat3>& gradU) {
       wsum[P] += std::sqrt(wv * wv + wl * wl);
       ++wcount[P];
     }
+    // Fixed by elimination (fvMatrix::setValues), not by a large-diagonal penalty: a
+    // penalty of 1e10 diag made the normalised omega residual ~1e-13, below the solver
+    // tolerance, so that omega was no longer solved once the start transient had passed.
+    std::vector<int> wall_cells;
+    std::vector<double> wall_values;
     for (int c = 0; c < n; ++c) {
       if (!wcount[c]) continue;
-      const double big = 1e10 * std::max(std::abs(wEqn.diag[c]), 1e-300);
-      wEqn.diag[c] += big;
-      wEqn.source[c] += big * wsum[c] / wcount[c];
+      wall_cells.push_back(c);
+      wall_values.push_back(wsum[c] / wcount[c]);
+      omega_.c[c] = wall_values.back();
     }
+    wEqn.set_values(m, wall_cells, wall_values);
     const auto perf = wEqn.solve(fm_, omega_.c, *solver_);
     res_.push_back({"omega", perf.initial_residual});
     for (auto& w : omega_.c) w = std::max(w, 1e-10);

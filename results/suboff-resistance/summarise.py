@@ -6,7 +6,7 @@ iterations. Standard library only.
 
 Usage: python3 results/suboff-resistance/summarise.py build/freerun
 """
-import csv, json, os, re, subprocess, sys
+import csv, json, math, os, re, subprocess, sys
 
 FR = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else "build/freerun")
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -38,6 +38,12 @@ def read_run(d):
             if int(r["iteration"]) % 50 == 0 or r is rows[-1]:
                 w.writerow([r["iteration"], -float(r["hull_total_X_N"]), -float(r["hull_pressure_X_N"]), -float(r["hull_viscous_X_N"])])
     mean = lambda v: sum(v) / len(v)
+    # y+ of the wall-adjacent cell centres from the final wall shear (wall.csv of cfd run)
+    yplus = None
+    if os.path.exists(os.path.join(d, "wall.csv")):
+        yp = sorted(float(r["yplus"]) for r in csv.DictReader(open(os.path.join(d, "wall.csv"))))
+        if yp:
+            yplus = {"median": round(yp[len(yp) // 2], 3), "max": round(yp[-1], 3), "min": round(yp[0], 3)}
     if status == "diverged":  # no resistance from a diverged run
         return {"speed_mps": meta["reference"]["speed_mps"], "cells": meta["mesh"]["cells"], "version": meta["version"],
                 "resistance_N": None, "pressure_N": None, "viscous_N": None, "band_N": None,
@@ -54,6 +60,7 @@ def read_run(d):
         "band_N": [round(min(tot), 3), round(max(tot), 3)],
         "iterations": int(rows[-1]["iteration"]),
         "status": status,
+        "wall_yplus": yplus,
         "wall_time_s": float(wall.group(2)) if wall else None,
         "peak_rss_kB": int(mem.group(1)) if mem else None,
     }
@@ -87,6 +94,12 @@ def main():
         r = {"speed_kn": kn, **r, "measured_N": MEASURED.get(kn)}
         if r["measured_N"] and r["resistance_N"] is not None:
             r["error_pct"] = round(100 * (r["resistance_N"] / r["measured_N"] - 1), 2)
+        if r["viscous_N"] is not None:
+            # ITTC-57 friction line on the wetted surface (reference.md 2.1: rho 998, nu 1.004e-6, S 5.9883 m^2)
+            U = r["speed_mps"]
+            cf57 = 0.075 / (math.log10(U * 4.356 / 1.004e-6) - 2) ** 2
+            r["ittc57_friction_N"] = round(0.5 * 998.0 * U * U * 5.9883 * cf57, 3)
+            r["viscous_vs_ittc57_pct"] = round(100 * (r["viscous_N"] / r["ittc57_friction_N"] - 1), 2)
         levels.setdefault(m.group(1), []).append(r)
     for rows in levels.values():
         rows.sort(key=lambda r: r["speed_kn"])

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cfd/fv_matrix.hpp"
+#include "cfd/fv_operators.hpp"
 #include "cfd/linear_solver.hpp"
 #include "cfd/mesh_builder.hpp"
 #include "test_util.hpp"
@@ -52,4 +54,58 @@ TEST(LinearSolver, AllSymmetricSolversAgreeOnAPoissonSystem) {
   for (double v : sol[0]) xmax = std::max(xmax, std::abs(v));
   for (std::size_t k = 1; k < sol.size(); ++k)
     for (int c = 0; c < m.n_cells; ++c) EXPECT_NEAR(sol[k][c], sol[0][c], 1e-6 * xmax);
+}
+
+// A value fixed in a cell (FvMatrix::set_values, as the SST model fixes omega in the wall
+// cells) must not make the free cells look converged. The fixed value here is 1e9 times
+// the free ones (omega in a y+ 0.2 wall cell against the outer boundary layer): with the
+// former large-diagonal penalty (1e10 diag) and the fixed rows in the residual scale, the
+// normalised residual started below 1e-12 and the solver returned without an iteration.
+TEST(LinearSolver, FixedCellValuesDoNotHideTheResidualOfTheFreeCells) {
+  BoxSpec b;
+  b.nx = 30, b.ny = 1, b.nz = 1;
+  const Mesh m = make_box_mesh(b, {}, [](int dir, double s) { return dir == 0 ? std::pow(s, 2.0) : s; });
+  const FvMesh fm(m);
+  FvMatrix<double> M(m);
+  const int ni = m.n_internal_faces();
+  for (int f = 0; f < ni; ++f) {  // -laplacian, zero-gradient boundaries
+    const int P = m.owner[f], N = m.neighbour[f];
+    const double a = m.magSf[f] / (m.C[N] - m.C[P]).norm();
+    M.diag[P] += a, M.diag[N] += a;
+    M.upper[f] -= a, M.lower[f] -= a;
+  }
+  for (int c = 0; c < m.n_cells; ++c) {  // sink and source: 1 away from the fixed cell, as omega in the outer layer
+    M.diag[c] += 1e4 * m.V[c];
+    M.source[c] += 1e4 * m.V[c];
+  }
+  const FvMatrix<double> original = M;
+  int wall = 0;
+  for (int c = 0; c < m.n_cells; ++c)
+    if (m.C[c].x() < m.C[wall].x()) wall = c;
+  const double fixed = 1e9;
+  M.set_values(m, {wall}, {fixed});
+  std::vector<double> x(m.n_cells, 1.0);
+  x[wall] = fixed;
+  auto solver = make_linear_solver(test::solver("pbicgstab", 1e-12, 1e-10, 1000));
+  M.solve(fm, x, *solver);
+  // a converged field disturbed away from the fixed cell (the next outer iteration)
+  for (int c = 0; c < m.n_cells; ++c)
+    if (m.C[c].x() > 0.5) x[c] *= 1.1;
+  const auto perf = M.solve(fm, x, *solver);
+  EXPECT_GT(perf.initial_residual, 1e-6);
+  EXPECT_GT(perf.iterations, 0);
+  EXPECT_EQ(x[wall], fixed);
+  // the free cells satisfy their original equations with the fixed neighbour value
+  double worst = 0;
+  for (int c = 0; c < m.n_cells; ++c) {
+    if (c == wall) continue;
+    double r = original.source[c] - original.diag[c] * x[c];
+    for (int k = m.cell_face_offsets[c]; k < m.cell_face_offsets[c + 1]; ++k) {
+      const int f = m.cell_faces[k];
+      if (f >= ni) continue;
+      r -= m.owner[f] == c ? original.upper[f] * x[m.neighbour[f]] : original.lower[f] * x[m.owner[f]];
+    }
+    worst = std::max(worst, std::abs(r) / (original.diag[c] * std::abs(x[c])));
+  }
+  EXPECT_LT(worst, 1e-6);
 }
