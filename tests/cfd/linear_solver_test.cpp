@@ -60,7 +60,8 @@ TEST(LinearSolver, AllSymmetricSolversAgreeOnAPoissonSystem) {
 // cells) must not make the free cells look converged. The fixed value here is 1e9 times
 // the free ones (omega in a y+ 0.2 wall cell against the outer boundary layer): with the
 // former large-diagonal penalty (1e10 diag) and the fixed rows in the residual scale, the
-// normalised residual started below 1e-12 and the solver returned without an iteration.
+// normalised residual started below the tolerance and the solver returned without an
+// iteration, leaving the disturbance of the free cells in place.
 TEST(LinearSolver, FixedCellValuesDoNotHideTheResidualOfTheFreeCells) {
   BoxSpec b;
   b.nx = 30, b.ny = 1, b.nz = 1;
@@ -84,15 +85,25 @@ TEST(LinearSolver, FixedCellValuesDoNotHideTheResidualOfTheFreeCells) {
     if (m.C[c].x() < m.C[wall].x()) wall = c;
   const double fixed = 1e9;
   M.set_values(m, {wall}, {fixed});
+  FvMatrix<double> penalty = original;  // the former treatment, for comparison
+  penalty.diag[wall] += 1e10 * original.diag[wall];
+  penalty.source[wall] += 1e10 * original.diag[wall] * fixed;
   std::vector<double> x(m.n_cells, 1.0);
   x[wall] = fixed;
-  auto solver = make_linear_solver(test::solver("pbicgstab", 1e-12, 1e-10, 1000));
+  // tolerance between the two initial residuals measured here (penalty 1.2e-11, set_values
+  // 2.5e-10): one fixed cell of 30; on the SUBOFF wedge (160 wall cells of 17,600 and omega
+  // up to 1e10) the penalty's residual was 1e-13 against the cases' tolerance of 1e-12
+  auto solver = make_linear_solver(test::solver("pbicgstab", 5e-11, 1e-10, 1000));
   M.solve(fm, x, *solver);
   // a converged field disturbed away from the fixed cell (the next outer iteration)
   for (int c = 0; c < m.n_cells; ++c)
     if (m.C[c].x() > 0.5) x[c] *= 1.1;
+  std::vector<double> xp = x;
+  const auto perf_penalty = penalty.solve(fm, xp, *solver);
+  EXPECT_LT(perf_penalty.initial_residual, 5e-11);  // looks converged: no iteration is done
+  EXPECT_EQ(perf_penalty.iterations, 0);
   const auto perf = M.solve(fm, x, *solver);
-  EXPECT_GT(perf.initial_residual, 1e-6);
+  EXPECT_GT(perf.initial_residual, 5e-11);
   EXPECT_GT(perf.iterations, 0);
   EXPECT_EQ(x[wall], fixed);
   // the free cells satisfy their original equations with the fixed neighbour value
