@@ -15,6 +15,14 @@ GciResult grid_convergence_index(double h1, double h2, double h3, double f1, dou
   }
   const double s = (e32 / e21) >= 0 ? 1.0 : -1.0;
   g.oscillatory = s < 0;
+  if (s > 0 && std::abs(e32) < std::abs(e21)) {
+    // |ln|e32/e21|| would give a positive order for a series that moves away on refinement
+    g.diverging = true;
+    g.converged = false;
+    g.e_a21 = std::abs((f1 - f2) / f1);
+    g.note = "monotonic divergence (|f2 - f1| > |f3 - f2|): no apparent order or GCI";
+    return g;
+  }
   double p = std::abs(std::log(std::abs(e32 / e21))) / std::log(r21);
   g.converged = false;
   for (int it = 0; it < 200; ++it) {

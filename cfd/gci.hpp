@@ -6,7 +6,9 @@
 // by fixed-point iteration; then the extrapolated value f_ext = (r21^p f1 - f2)/(r21^p - 1),
 // the approximate relative error e_a21 = |(f1 - f2)/f1|, the extrapolated relative error
 // e_ext21 = |(f_ext - f1)/f_ext| and GCI_fine = 1.25 e_a21 / (r21^p - 1).
-// Oscillatory convergence (e32/e21 < 0) is reported as such.
+// Oscillatory convergence (e32/e21 < 0) is reported as such. Monotonic divergence (the
+// change grows on refinement, 0 < e32/e21 < 1) has no apparent order: it is reported
+// (diverging, note) with p, f_ext and the GCIs left at 0.
 #include <string>
 
 namespace freerun::cfd {
@@ -19,6 +21,7 @@ struct GciResult {
   double gci_fine = 0;   ///< GCI of the fine solution (fraction)
   double gci_medium = 0; ///< GCI of the medium solution (fraction), 1.25 e_a32 / (r32^p - 1)
   bool oscillatory = false;
+  bool diverging = false; ///< monotonic divergence: no order, no GCI
   bool converged = true;  ///< fixed-point iteration converged
   std::string note;
 };

@@ -88,6 +88,10 @@ void add_cfd_commands(CLI::App& app) {
       if (!(hh[0] < hh[1] && hh[1] < hh[2]))
         throw InputError("", "--h", "h1 < h2 < h3 (fine to coarse)", "");
       const auto g = grid_convergence_index(hh[0], hh[1], hh[2], (*f)[0], (*f)[1], (*f)[2]);
+      if (g.diverging) {
+        std::printf("e_a21 = %.4f %%\n%s\n", 100 * g.e_a21, g.note.c_str());
+        return;
+      }
       std::printf("apparent order p = %.4f\nextrapolated f = %.6g\ne_a21 = %.4f %%\ne_ext21 = %.4f %%\nGCI_fine = %.4f %%\nGCI_medium = %.4f %%\n%s\n",
                   g.p, g.f_ext, 100 * g.e_a21, 100 * g.e_ext21, 100 * g.gci_fine, 100 * g.gci_medium, g.note.c_str());
     });

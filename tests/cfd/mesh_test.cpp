@@ -128,6 +128,19 @@ TEST(Mesh, RevolutionOGridAroundTheBluntSuboffNose) {
   for (const char* p : {"inlet", "outlet", "farfield", "hull", "wedge_neg", "wedge_pos"}) EXPECT_GE(m.find_patch(p), 0) << p;
 }
 
+// The same changes in the other order grow on refinement: no order may be claimed (the
+// absolute value in the order formula used to give a positive order here)
+TEST(Gci, MonotonicDivergenceHasNoOrder) {
+  const double h1 = std::pow(18000.0, -0.5), h2 = std::pow(8000.0, -0.5), h3 = std::pow(4500.0, -0.5);
+  const auto g = grid_convergence_index(h1, h2, h3, 6.063, 5.954, 5.863);  // e21 = -0.109, e32 = -0.091
+  EXPECT_TRUE(g.diverging);
+  EXPECT_FALSE(g.converged);
+  EXPECT_EQ(g.gci_fine, 0.0);
+  EXPECT_NE(g.note.find("divergence"), std::string::npos);
+  const auto c = grid_convergence_index(h1, h2, h3, 6.063, 5.972, 5.863);
+  EXPECT_FALSE(c.diverging);
+}
+
 TEST(Gci, CelikExampleReproduced) {
   // Celik et al. 2008 Table 1, column phi = dimensionless reattachment length:
   // N 18000, 8000, 4500 -> h ratio r21 = 1.5, r32 = 1.333 (2-D); phi 6.063, 5.972, 5.863;
