@@ -496,11 +496,9 @@ CaptiveRunReport run_one(const Context& ctx, const CaptiveRun& run) {
   }
   if (!pmm && converged_by.empty()) {
     write_checkpoint(ckp, key, rs);
-    rep.status = CaptiveRunStatus::failed;
-    rep.message = "not converged in " + std::to_string(c.iterations) + " iterations (last residual " +
-                  format_number(history.empty() ? 0.0 : history.back().residual) + "); no record written, checkpoint kept";
-    rep.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return rep;
+    return fail("not converged in " + std::to_string(c.iterations) + " iterations (last residual " +
+                    format_number(history.empty() ? 0.0 : history.back().residual) + "); no record written, checkpoint kept",
+                rep.iterations);
   }
   // the record
   CaptiveRecord r = identification::record_for(*ctx.prog, run);

@@ -150,7 +150,8 @@ CaseOutcome collect_case(const std::string& case_dir, const CaptiveRecord& meta)
   if (fs::last_write_time(h.force_file) < fs::last_write_time(dir / "freerun-started"))
     return fail(h.force_file + " is older than the run's start: stale postProcessing output");
 
-  const bool transient = cj.value("solver", "") == "pimpleFoam";
+  const std::string solver = cj.value("solver", std::string("simpleFoam"));
+  const bool transient = solver == "pimpleFoam";
   const double end_time = cj["end_time"];
   const double dt = cj["delta_t"];
   const double rho = cj["density_kgpm3"];
@@ -165,7 +166,7 @@ CaseOutcome collect_case(const std::string& case_dir, const CaptiveRecord& meta)
       return fail(s.str());
     }
   }
-  const fs::path solver_log = dir / ("log." + cj.value("solver", std::string("simpleFoam")));
+  const fs::path solver_log = dir / ("log." + solver);
   const std::string log_text = read_text(solver_log);
   const bool converged = log_text.find("solution converged in") != std::string::npos;
   if (h.time.back() < end_time - 0.5 * dt && !(converged && !transient)) {
@@ -242,7 +243,6 @@ CaseOutcome collect_case(const std::string& case_dir, const CaptiveRecord& meta)
                            "into the body axes of each instant, moments about the moving reference point, "
                            "interpolated linearly to the sample times";
   } else {
-    const std::string solver = cj.value("solver", std::string("simpleFoam"));
     r.producer["forces"] = "steady " + solver +
                            (solver == "SRFSimpleFoam" ? " in the frame turning with the arm (body-fixed axes)" : "") +
                            ": the converged force (settled to " +
