@@ -247,7 +247,7 @@ bool IntegratorSettings::IsValid(std::string* error) const {
 
 const std::vector<std::string>& integrator_methods() {
   static const std::vector<std::string> m{"cvode-bdf", "cvode-diag", "cvode-adams", "arkode-dp5",
-                                          "arkode-bs3", "rk4"};
+                                          "arkode-bs3", "exprk4", "rk4"};
   return m;
 }
 
@@ -263,12 +263,14 @@ std::string integrator_method_list() {
 }
 
 std::unique_ptr<Integrator> make_arkode_integrator(OdeSystem& system, const IntegratorSettings& s);
+std::unique_ptr<Integrator> make_exponential_integrator(OdeSystem& system, const IntegratorSettings& s);
 
 std::unique_ptr<Integrator> make_integrator(OdeSystem& system, const IntegratorSettings& s) {
   std::string err;
   if (!s.IsValid(&err)) throw std::invalid_argument(err);
   if (s.method == "rk4") return std::make_unique<Rk4Integrator>(system, s);
   if (s.method.rfind("arkode-", 0) == 0) return make_arkode_integrator(system, s);
+  if (s.method == "exprk4") return make_exponential_integrator(system, s);
   return std::make_unique<CvodeIntegrator>(system, s);
 }
 

@@ -23,6 +23,13 @@ class OdeSystem {
   virtual void rhs(double t, const double* y, double* ydot) = 0;
   virtual std::size_t root_count() const { return 0; }
   virtual void roots(double t, const double* y, double* g) { (void)t, (void)y, (void)g; }
+  /// The diagonal of the linear part that "exprk4" integrates exactly, at (t, y) with
+  /// ydot = rhs(t, y): rows whose right-hand side is, locally, L_i y_i plus terms that do
+  /// not depend on y_i (a first-order lag, for example); 0 elsewhere (the default).
+  virtual void stiff_diagonal(double t, const double* y, const double* ydot, double* L) {
+    (void)t, (void)y, (void)ydot;
+    for (std::size_t i = 0; i < size(); ++i) L[i] = 0.0;
+  }
 };
 
 struct IntegratorSettings {
@@ -58,7 +65,9 @@ class Integrator {
 
 /// The methods: "cvode-bdf" (BDF, dense Newton), "cvode-diag" (BDF, diagonal Jacobian),
 /// "cvode-adams" (Adams-Moulton, fixed point), "arkode-dp5" / "arkode-bs3" (ARKODE explicit
-/// embedded pairs: Dormand-Prince 5(4), Bogacki-Shampine 3(2)), "rk4" (fixed-step reference).
+/// embedded pairs: Dormand-Prince 5(4), Bogacki-Shampine 3(2)), "exprk4" (adaptive
+/// exponential RK4 with the system's stiff diagonal, exponential_integrator.cpp), "rk4"
+/// (fixed-step reference).
 const std::vector<std::string>& integrator_methods();
 bool is_integrator_method(const std::string& method);
 std::string integrator_method_list();  ///< "cvode-bdf, cvode-diag, ..." for messages

@@ -32,7 +32,8 @@ class FreeRunningOde final : public OdeSystem {
                  const PropulsionModel& prop, Attitude att)
       : v_(v), model_(model), logic_(logic), prop_(prop), L_(att, v.planes.size()),
         hs_(v.hydrostatics()) {
-    lu_.compute(rigid_body_mass_matrix(v.mass) + model.added_mass());
+    // the 6 x 6 rigid-body plus added mass is well conditioned: multiply by its inverse
+    M_inv_ = (rigid_body_mass_matrix(v.mass) + model.added_mass()).inverse();
     scratch_.planes = PlaneAngles(v.planes.size());
   }
   std::size_t size() const override { return L_.size; }
@@ -82,7 +83,14 @@ class FreeRunningOde final : public OdeSystem {
     PlaneAngles plane_rates;
   };
 
-  void evaluate(const BodyState& s, Evaluation& e) const {
+  /// What an output sample needs (commands, propeller), without the force model.
+  void observe(const BodyState& s, Evaluation& e) const {
+    kinematics(s, e);
+    e.commands = logic_.commands(s, e.rates, phase);
+    prop_.wrench(v_, s.nu, &e.propeller);
+  }
+
+  void kinematics(const BodyState& s, Evaluation& e) const {
     if (L_.quat) {
       e.rates = body_rates(s);
     } else {
@@ -91,6 +99,10 @@ class FreeRunningOde final : public OdeSystem {
       e.rates.p_dot_N = e.rates.R_NB * s.nu.head<3>();
       e.rates.euler_dot = euler_rates(s.euler_state, s.nu.tail<3>());
     }
+  }
+
+  void evaluate(const BodyState& s, Evaluation& e) const {
+    kinematics(s, e);
     e.commands = logic_.commands(s, e.rates, phase);
     e.plane_rates = PlaneAngles(s.planes.size());
     v_.planes.actuator_rates(e.commands.planes.data(), s.planes.data(), e.plane_rates.data());
@@ -102,7 +114,7 @@ class FreeRunningOde final : public OdeSystem {
     const Vec6 f = model_.velocity_wrench(mv);
     const Vec6 hs = hs_.wrench(e.rates.R_NB);
     const Vec6 pr = prop_.wrench(v_, s.nu, &e.propeller);
-    e.nu_dot = body_acceleration(lu_, v_.mass, s.nu, f + hs + pr);
+    e.nu_dot = M_inv_ * (f + hs + pr - rigid_body_coriolis(v_.mass, s.nu));
   }
 
   void rhs(double t, const double* y, double* ydot) override {
@@ -128,6 +140,16 @@ class FreeRunningOde final : public OdeSystem {
     for (std::size_t i = 0; i < scratch_.planes.size(); ++i) ydot[L_.planes + i] = e.plane_rates[i];
   }
 
+  /// The servos: delta' = (delta_c - delta) / tau, with delta_c independent of delta, while
+  /// the rate is inside its limit; on a rate-limited servo the rate is constant (L = 0).
+  void stiff_diagonal(double, const double*, const double* ydot, double* L) override {
+    std::fill(L, L + L_.size, 0.0);
+    const double tau = v_.planes.servo_time_constant;
+    if (!(tau > 0)) return;
+    for (std::size_t i = 0; i < v_.planes.size(); ++i)
+      if (std::abs(ydot[L_.planes + i]) < (1.0 - 1e-9) * v_.planes.planes[i].rate_limit) L[L_.planes + i] = -1.0 / tau;
+  }
+
   void roots(double t, const double* y, double* g) override {
     unpack(t, y, scratch_);
     logic_.event_functions(scratch_, phase, g);
@@ -142,7 +164,7 @@ class FreeRunningOde final : public OdeSystem {
   const PropulsionModel& prop_;
   Layout L_;
   Hydrostatics hs_;
-  Eigen::PartialPivLU<Mat6> lu_;
+  Mat6 M_inv_;
   BodyState scratch_;
 };
 
@@ -221,9 +243,11 @@ SimulationResult simulate(const Vehicle& v, const CoefficientSet& c, const Manoe
 
   auto record = [&](const BodyState& st) {
     FreeRunningOde::Evaluation e;
-    ode.evaluate(st, e);
-    return make_sample(v, st, e.commands, prop.rps, e.propeller);
+    ode.observe(st, e);
+    return make_sample(v, st, e.rates.euler, e.commands, prop.rps, e.propeller);
   };
+  const long n_samples = static_cast<long>(std::floor(m.duration / m.output_interval + 1e-9)) + 1;
+  tr.samples.reserve(static_cast<std::size_t>(n_samples));
   tr.samples.push_back(record(s));
 
   const double limit = settings.runaway_speed_factor * std::max(m.initial_speed, 0.1);

@@ -220,10 +220,15 @@ Vec6 body_acceleration(const Eigen::PartialPivLU<Mat6>& mass_lu, const MassPrope
 
 TrajectorySample make_sample(const Vehicle& v, const BodyState& s, const ControlCommands& c,
                              double rps, const PropellerForce& pf) {
+  return make_sample(v, s, s.euler(), c, rps, pf);
+}
+
+TrajectorySample make_sample(const Vehicle& v, const BodyState& s, const EulerAngles& euler,
+                             const ControlCommands& c, double rps, const PropellerForce& pf) {
   TrajectorySample x;
   x.t = s.t;
   x.p_N = s.p_N;
-  x.euler = s.euler();
+  x.euler = euler;
   x.nu = s.nu;
   x.commanded = c.effective;
   x.planes.assign(s.planes.begin(), s.planes.end());

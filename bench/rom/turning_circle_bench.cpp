@@ -5,7 +5,8 @@
 // buys; and a sweep of rudder angles on 1..N threads (the scaling is the ratio to one
 // thread, measured in the same process). Not part of the CI test step.
 //
-//   build/bench/bench_rom [--repeats N] [--json out.json] [--only METHOD]
+//   build/bench/bench_rom [--repeats N] [--json out.json] [--only METHOD] [--rtol R --atol A]
+//                         [--no-sweep]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -25,7 +26,12 @@ using clock_type = std::chrono::steady_clock;
 int main(int argc, char** argv) {
   int repeats = 200;
   std::string json_out, only;
+  double only_rtol = 0, only_atol = 0;
+  bool sweep = true;
   for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--rtol") && i + 1 < argc) only_rtol = std::atof(argv[++i]);
+    if (!std::strcmp(argv[i], "--atol") && i + 1 < argc) only_atol = std::atof(argv[++i]);
+    if (!std::strcmp(argv[i], "--no-sweep")) sweep = false;
     if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
     if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc) repeats = std::atoi(argv[++i]);
     if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json_out = argv[++i];
@@ -54,9 +60,11 @@ int main(int argc, char** argv) {
       {"cvode-bdf", 1e-8, 1e-11}, {"cvode-bdf", 1e-6, 1e-9}, {"cvode-bdf", 1e-6, 1e-6}, {"cvode-bdf", 1e-4, 1e-7},
       {"cvode-bdf", 1e-4, 1e-4}, {"cvode-diag", 1e-8, 1e-11}, {"cvode-diag", 1e-6, 1e-9}, {"cvode-adams", 1e-8, 1e-11},
       {"cvode-adams", 1e-6, 1e-9}, {"arkode-dp5", 1e-8, 1e-11}, {"arkode-dp5", 1e-6, 1e-9}, {"arkode-dp5", 1e-4, 1e-7},
-      {"arkode-bs3", 1e-6, 1e-9}, {"arkode-bs3", 1e-4, 1e-7}, {"rk4", 0, 0}};
+      {"arkode-bs3", 1e-6, 1e-9}, {"arkode-bs3", 1e-4, 1e-7}, {"exprk4", 1e-8, 1e-11}, {"exprk4", 1e-6, 1e-9},
+      {"exprk4", 1e-6, 1e-6}, {"exprk4", 1e-4, 1e-7}, {"exprk4", 1e-4, 1e-4}, {"rk4", 0, 0}};
   for (const auto& [method, rtol, atol] : settings) {
     if (!only.empty() && method != only) continue;
+    if ((only_rtol > 0 && rtol != only_rtol) || (only_atol > 0 && atol != only_atol)) continue;
     SimulationSettings s;
     s.integrator.method = method;
     s.integrator.rtol = rtol > 0 ? rtol : 1e-8;
@@ -99,7 +107,7 @@ int main(int argc, char** argv) {
   }
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   double t1 = 0;
-  for (unsigned th = 1; th <= hw; th *= 2) {
+  for (unsigned th = 1; sweep && th <= hw; th *= 2) {
     const auto t0 = clock_type::now();
     run_parallel(v, c, cases, SimulationSettings{}, th);
     const double dt = std::chrono::duration<double>(clock_type::now() - t0).count();

@@ -120,5 +120,8 @@ Vec6 body_acceleration(const Eigen::PartialPivLU<Mat6>& mass_lu, const MassPrope
 /// A trajectory sample of a state (for every producer).
 TrajectorySample make_sample(const Vehicle& v, const BodyState& s, const ControlCommands& c,
                              double rps, const PropellerForce& pf);
+/// The same with the Euler angles already computed (body_rates(s).euler).
+TrajectorySample make_sample(const Vehicle& v, const BodyState& s, const EulerAngles& euler,
+                             const ControlCommands& c, double rps, const PropellerForce& pf);
 
 }  // namespace freerun
