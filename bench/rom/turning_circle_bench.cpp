@@ -98,7 +98,8 @@ int main(int argc, char** argv) {
                                   {"max_position_error_L", position_error},
                                   {"tactical_diameter_L", r.metrics["tactical_diameter_L"]}});
   }
-  // sweep scaling: 64 rudder angles on 1..hardware threads
+  // sweep scaling: 64 rudder angles on 1..hardware threads, with the fast setting
+  // (exprk4 at rtol = atol = 1e-4)
   std::vector<Manoeuvre> cases;
   for (int i = 0; i < 64; ++i) {
     Manoeuvre k = m;
@@ -109,10 +110,13 @@ int main(int argc, char** argv) {
   double t1 = 0;
   for (unsigned th = 1; sweep && th <= hw; th *= 2) {
     const auto t0 = clock_type::now();
-    run_parallel(v, c, cases, SimulationSettings{}, th);
+    SimulationSettings fast;
+    fast.integrator.method = "exprk4";
+    fast.integrator.rtol = fast.integrator.atol = 1e-4;
+    run_parallel(v, c, cases, fast, th);
     const double dt = std::chrono::duration<double>(clock_type::now() - t0).count();
     if (th == 1) t1 = dt;
-    std::cout << "  sweep of 64 turns on " << th << " thread(s): " << dt << " s, speed-up " << t1 / dt << "\n";
+    std::cout << "  sweep of 64 turns (exprk4 1e-4) on " << th << " thread(s): " << dt << " s, speed-up " << t1 / dt << "\n";
     out["sweep"].push_back({{"threads", th}, {"seconds", dt}, {"speedup", t1 / dt}});
   }
   if (!json_out.empty()) std::ofstream(json_out) << out.dump(2) << "\n";

@@ -48,8 +48,8 @@ void add_rom_options(CLI::App* cmd, RomOptions& o) {
   cmd->add_option("--integrator", o.integrator, "ODE integrator: " + rom::integrator_method_list())
       ->check(CLI::IsMember(rom::integrator_methods()))
       ->capture_default_str();
-  cmd->add_option("--rtol", o.rtol, "relative tolerance (CVODE, ARKODE)")->capture_default_str();
-  cmd->add_option("--atol", o.atol, "absolute tolerance (CVODE, ARKODE)")->capture_default_str();
+  cmd->add_option("--rtol", o.rtol, "relative tolerance (CVODE, ARKODE, exprk4)")->capture_default_str();
+  cmd->add_option("--atol", o.atol, "absolute tolerance (CVODE, ARKODE, exprk4)")->capture_default_str();
   cmd->add_option("--rk4-step", o.rk4_step, "step of the RK4 reference integrator, s")->capture_default_str();
   cmd->add_option("--attitude", o.attitude, "attitude integration: quaternion or euler")
       ->check(CLI::IsMember({"quaternion", "euler"}))
