@@ -76,6 +76,7 @@ nlohmann::json FoamNumerics::to_json() const {
           {"force_window", force_window},
           {"force_tolerance", force_tolerance},
           {"steps_per_sample", steps_per_sample},
+          {"steady_start_iterations", steady_start_iterations},
           {"outer_correctors", outer_correctors},
           {"correctors", correctors},
           {"nonorthogonal_correctors", nonorthogonal_correctors},
@@ -111,6 +112,7 @@ FoamNumerics read_foam_numerics(const std::string& file) {
   integer("force_window", n.force_window, 1);
   positive("force_tolerance", n.force_tolerance);
   integer("steps_per_sample", n.steps_per_sample, 1);
+  integer("steady_start_iterations", n.steady_start_iterations, 0);
   integer("outer_correctors", n.outer_correctors, 1);
   integer("correctors", n.correctors, 1);
   integer("nonorthogonal_correctors", n.nonorthogonal_correctors, 0);
@@ -351,6 +353,22 @@ std::string write_foam_case(const FoamCase& c, const std::string& polymesh_dir, 
           std::to_string(c.np) + " 1 1);\n    delta           0.001;\n    order           xyz;\n}\n",
       all);
 
+  // A PMM run's steady precursor: the same case as a straight tow at the run's speed (the
+  // carriage frame of the PMM case, the hull at rest in it), solved by simpleFoam in
+  // precursor/ and mapped onto the start of the PMM run by mapFields -consistent.
+  const bool precursor = tr && n.steady_start_iterations > 0;
+  if (precursor) {
+    FoamCase pre = c;
+    pre.run.type = TestType::straight_tow;
+    pre.run.drift = pre.run.incidence = 0;
+    pre.run.amplitude = pre.run.frequency = 0;
+    pre.numerics.steady_iterations = n.steady_start_iterations;
+    pre.numerics.steady_start_iterations = 0;
+    all += "precursor " + write_foam_case(pre, polymesh_dir, (dir / "precursor").string(), provenance) + "\n";
+  } else {
+    fs::remove_all(dir / "precursor");
+  }
+
   // the id covers every file of the case but run.sh and case.json themselves
   if (!c.snappy)
     for (const auto& f : {"points", "faces", "owner", "neighbour", "boundary"}) all += file_hash((pm / f).string());
@@ -376,6 +394,11 @@ std::string write_foam_case(const FoamCase& c, const std::string& polymesh_dir, 
     sh += snappy_run_steps(*c.snappy);
   }
   sh += "cp -r initial 0\n";
+  if (precursor) {
+    sh += "[ $status = 0 ] && step precursor bash precursor/run.sh\n";
+    if (c.np > 1) sh += "[ $status = 0 ] && step reconstructPar reconstructPar -case precursor -latestTime\n";
+    sh += "[ $status = 0 ] && step mapFields mapFields precursor -consistent -sourceTime latestTime\n";
+  }
   if (c.np > 1) {
     sh += "[ $status = 0 ] && step decomposePar decomposePar -force\n";
     sh += "[ $status = 0 ] && step " + solver + " ${MPIRUN:-mpirun} -np " + std::to_string(c.np) + " " + solver +
@@ -418,6 +441,8 @@ std::string write_foam_case(const FoamCase& c, const std::string& polymesh_dir, 
   j["reference_point_mesh_m"] = {c.reference_point_mesh.x(), c.reference_point_mesh.y(), c.reference_point_mesh.z()};
   j["inflow_mesh_mps"] = {Uinf.x(), Uinf.y(), Uinf.z()};
   j["end_time"] = c.end_time();
+  if (precursor) j["precursor"] = {{"dir", "precursor"}, {"solver", "simpleFoam"}, {"iterations", n.steady_start_iterations},
+                                   {"mapping", "mapFields -consistent -sourceTime latestTime"}};
   j["delta_t"] = c.delta_t();
   j["numerics"] = n.to_json();
   j["provenance"] = provenance;

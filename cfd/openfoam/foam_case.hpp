@@ -46,6 +46,10 @@ struct FoamNumerics {
   int force_window = 100;              ///< steady: iterations over which the force must have settled
   double force_tolerance = 1e-3;       ///< steady: max |F_i - F_end| / |F_end| over the window
   int steps_per_sample = 2;            ///< transient: time steps per record sample
+  /// transient: simpleFoam iterations of the straight tow at the run's speed (a precursor
+  /// case in precursor/, mapped onto the start by mapFields) before the PMM motion; 0: an
+  /// impulsive start from the uniform inflow
+  int steady_start_iterations = 0;
   int outer_correctors = 2, correctors = 2;  ///< PIMPLE
   int nonorthogonal_correctors = 1;
   double turbulence_intensity = 0.001; ///< inflow I: k = 1.5 (I U)^2

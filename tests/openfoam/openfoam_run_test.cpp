@@ -103,5 +103,51 @@ TEST(OpenFoamRun, RotatingArmTurnsMirrorAndAgreeWithTheNativeEngine) {
   EXPECT_NEAR(nat(5) / stbd(5), 1.0, 0.12) << "N: native " << nat(5) << " N m, OpenFOAM " << stbd(5) << " N m";
 }
 
+// A PMM run started from its steady precursor (simpleFoam of the straight tow in
+// precursor/, mapFields onto the start): the laminar spheroid in pure yaw, its drag in the
+// first recorded sample (t = 0.1 s, two time steps) is the towed drag, to within the small
+// yaw the motion has reached; started impulsively from the uniform inflow it is not.
+TEST(OpenFoamRun, PmmFromASteadyPrecursorStartsAtTheTowedFlow) {
+  std::string why;
+  if (!find_openfoam(&why)) GTEST_SKIP() << "OpenFOAM is not installed (" << why << "): bash setup.sh deps";
+  const fs::path dir = scratch();
+  auto o = options(programme(dir, R"([
+      {"type": "straight_tow", "name": "tow", "speed_mps": 1.0, "duration_s": 1.0},
+      {"type": "pmm_pure_yaw", "name": "yaw", "speed_mps": 1.0, "amplitude_deg": 2, "frequency_Hz": 0.5,
+       "cycles": 1, "settle_s": 0.0}])"),
+                   dir / "precursor");
+  o.mesh = data("laminar-arm/mesh.json");
+  o.level = "medium";
+  FoamNumerics n = read_foam_numerics(data("laminar-arm/openfoam-settings.json"));
+  n.steady_iterations = 300;
+  n.force_window = 50;
+  n.steady_start_iterations = 300;
+  std::ostringstream log;
+  const auto s = run_captive_campaign(o, log, n);
+  ASSERT_EQ(s.records.size(), 2u) << log.str();
+  const double X_tow = last_tau(s.records, "tow")(0);
+  const auto first_X = [](const std::vector<std::string>& records) {
+    for (const auto& f : records) {
+      const auto r = identification::read_record(f);
+      if (r.run.name.rfind("yaw", 0) == 0) return r.samples.at(1).tau(0);
+    }
+    ADD_FAILURE() << "no yaw record";
+    return 0.0;
+  };
+  const double X_pre = first_X(s.records);
+  EXPECT_NEAR(X_pre / X_tow, 1.0, 0.02) << "precursor start " << X_pre << " N, tow " << X_tow << " N";
+  EXPECT_TRUE(fs::exists(dir / "precursor" / "cases" / "yaw_a2deg_f0.5Hz" / "precursor" / "system" / "controlDict"));
+
+  auto oi = o;
+  oi.out = (dir / "impulsive").string();
+  n.steady_start_iterations = 0;
+  const auto si = run_captive_campaign(oi, log, n);
+  ASSERT_EQ(si.records.size(), 2u) << log.str();
+  const double X_imp = first_X(si.records);
+  std::cout << "first sample of the yaw: from the precursor " << X_pre << " N, impulsive " << X_imp << " N; tow "
+            << X_tow << " N\n";
+  EXPECT_GT(std::abs(X_imp / X_tow - 1.0), 0.05) << "impulsive start " << X_imp << " N, tow " << X_tow << " N";
+}
+
 }  // namespace
 }  // namespace freerun::cfd::openfoam
