@@ -79,6 +79,9 @@ nlohmann::json FoamNumerics::to_json() const {
           {"steady_start_iterations", steady_start_iterations},
           {"outer_correctors", outer_correctors},
           {"correctors", correctors},
+          {"pimple_relaxation_U", pimple_relaxation_U},
+          {"pimple_relaxation_p", pimple_relaxation_p},
+          {"pimple_relaxation_turbulence", pimple_relaxation_turbulence},
           {"nonorthogonal_correctors", nonorthogonal_correctors},
           {"turbulence_intensity", turbulence_intensity},
           {"viscosity_ratio", viscosity_ratio},
@@ -115,6 +118,15 @@ FoamNumerics read_foam_numerics(const std::string& file) {
   integer("steady_start_iterations", n.steady_start_iterations, 0);
   integer("outer_correctors", n.outer_correctors, 1);
   integer("correctors", n.correctors, 1);
+  auto fraction = [&](const char* key, double& v) {
+    if (const auto x = r.optional_number(key)) {
+      v = *x;
+      r.require(v > 0 && v <= 1, key, "a relaxation factor in (0, 1]", format_number(v));
+    }
+  };
+  fraction("pimple_relaxation_U", n.pimple_relaxation_U);
+  fraction("pimple_relaxation_p", n.pimple_relaxation_p);
+  fraction("pimple_relaxation_turbulence", n.pimple_relaxation_turbulence);
   integer("nonorthogonal_correctors", n.nonorthogonal_correctors, 0);
   positive("turbulence_intensity", n.turbulence_intensity);
   positive("viscosity_ratio", n.viscosity_ratio);
@@ -336,8 +348,14 @@ std::string write_foam_case(const FoamCase& c, const std::string& polymesh_dir, 
     if (tr) {
       s += "PIMPLE\n{\n    momentumPredictor yes;\n    nOuterCorrectors " + std::to_string(n.outer_correctors) +
            ";\n    nCorrectors     " + std::to_string(n.correctors) + ";\n    nNonOrthogonalCorrectors " +
-           std::to_string(n.nonorthogonal_correctors) + ";\n    correctPhi      no;\n}\n\n"
-           "relaxationFactors\n{\n    equations\n    {\n        \".*\"            1;\n    }\n}\n";
+           std::to_string(n.nonorthogonal_correctors) + ";\n    correctPhi      no;\n}\n\n";
+      if (n.pimple_relaxation_U == 1 && n.pimple_relaxation_p == 1 && n.pimple_relaxation_turbulence == 1)
+        s += "relaxationFactors\n{\n    equations\n    {\n        \".*\"            1;\n    }\n}\n";
+      else  // the last outer corrector (the *Final solves) unrelaxed
+        s += "relaxationFactors\n{\n    fields\n    {\n        p               " + num(n.pimple_relaxation_p) +
+             ";\n        pFinal          1;\n    }\n    equations\n    {\n        U               " +
+             num(n.pimple_relaxation_U) + ";\n        \"(k|omega)\"     " + num(n.pimple_relaxation_turbulence) +
+             ";\n        \"(U|k|omega)Final\" 1;\n    }\n}\n";
     } else {
       s += "SIMPLE\n{\n    nNonOrthogonalCorrectors " + std::to_string(n.nonorthogonal_correctors) +
            ";\n    consistent      yes;\n    residualControl\n    {\n        p               " + num(n.residual_p) +

@@ -51,6 +51,9 @@ struct FoamNumerics {
   /// impulsive start from the uniform inflow
   int steady_start_iterations = 0;
   int outer_correctors = 2, correctors = 2;  ///< PIMPLE
+  /// PIMPLE under-relaxation of the outer correctors but the last (which is never relaxed);
+  /// 1: none
+  double pimple_relaxation_U = 1.0, pimple_relaxation_p = 1.0, pimple_relaxation_turbulence = 1.0;
   int nonorthogonal_correctors = 1;
   double turbulence_intensity = 0.001; ///< inflow I: k = 1.5 (I U)^2
   double viscosity_ratio = 1.0;        ///< inflow nu_t / nu: omega = k / (ratio nu)

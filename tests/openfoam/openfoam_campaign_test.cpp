@@ -115,6 +115,51 @@ TEST(OpenFoamCampaign, WriteOnlyWritesCompleteCasesWithLiteralNumbersAndNeedsNoO
   EXPECT_TRUE(fs::exists(fs::path(s.cases[2]) / "constant/motion.dat"));
 }
 
+// A PMM case with a steady precursor and relaxed PIMPLE: precursor/ is a simpleFoam case of
+// the straight tow (the hull at rest, noSlip) on the same mesh, run.sh runs it and maps it
+// onto the start; the relaxation spares the final outer corrector. A factor outside (0, 1]
+// is bad input naming the file and key.
+TEST(OpenFoamCampaign, PmmWithAPrecursorAndRelaxedPimple) {
+  ScopedEnv no_foam("WM_PROJECT_DIR", "/nonexistent-openfoam");
+  const fs::path dir = scratch();
+  auto o = options(programme(dir, R"([{"type": "pmm_pure_yaw", "name": "yaw", "speed_mps": 1.0, "amplitude_deg": 5,
+                                       "frequency_Hz": 1.0, "cycles": 1}])"),
+                   dir / "out");
+  o.write_only = true;
+  const fs::path settings = dir / "settings.json";
+  write_file(settings, R"({"freerun": "openfoam_settings", "steady_start_iterations": 150, "outer_correctors": 4,
+                           "pimple_relaxation_U": 0.7, "pimple_relaxation_p": 0.3})");
+  std::ostringstream log;
+  const auto s = run_captive_campaign(o, log, read_foam_numerics(settings.string()));
+  ASSERT_EQ(s.cases.size(), 1u);
+  const fs::path c = s.cases[0];
+  const std::string pre = read_all(c / "precursor" / "system" / "controlDict");
+  EXPECT_NE(pre.find("application     simpleFoam;"), std::string::npos) << pre;
+  EXPECT_NE(pre.find("endTime         150;"), std::string::npos) << pre;
+  EXPECT_FALSE(fs::exists(c / "precursor" / "constant" / "dynamicMeshDict"));
+  EXPECT_NE(read_all(c / "precursor" / "initial" / "U").find("noSlip"), std::string::npos);
+  EXPECT_NE(read_all(c / "initial" / "U").find("movingWallVelocity"), std::string::npos);
+  const std::string sh = read_all(c / "run.sh");
+  EXPECT_LT(sh.find("bash precursor/run.sh"), sh.find("mapFields precursor -consistent"));
+  EXPECT_LT(sh.find("mapFields precursor -consistent"), sh.find("step pimpleFoam"));
+  const std::string fv = read_all(c / "system" / "fvSolution");
+  EXPECT_NE(fv.find("p               0.3;"), std::string::npos) << fv;
+  EXPECT_NE(fv.find("U               0.7;"), std::string::npos) << fv;
+  EXPECT_NE(fv.find("\"(U|k|omega)Final\" 1;"), std::string::npos) << fv;
+  EXPECT_EQ(load_json_file((c / "case.json").string())["precursor"]["iterations"], 150);
+
+  write_file(settings, R"({"freerun": "openfoam_settings", "pimple_relaxation_p": 1.5})");
+  try {
+    read_foam_numerics(settings.string());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("settings.json"), std::string::npos) << m;
+    EXPECT_NE(m.find("pimple_relaxation_p"), std::string::npos) << m;
+    EXPECT_NE(m.find("1.5"), std::string::npos) << m;
+  }
+}
+
 TEST(OpenFoamCampaign, MissingOpenFoamIsReportedBeforeAnythingIsWritten) {
   ScopedEnv no_foam("WM_PROJECT_DIR", "/nonexistent-openfoam");
   const fs::path dir = scratch();
