@@ -21,6 +21,7 @@ struct CaptiveCfdOptions {
   /// not axisymmetric and the mesh spec is a wedge: the run uses a full revolution.
   int cells_theta = 24;
   int np = 1;                 ///< ranks per run (1: serial)
+  int parallel_runs = 1;      ///< native engine: runs side by side (each with np threads)
   std::string settings;       ///< engine-specific numerics file ("" = the engine's documented defaults)
   bool write_only = false;    ///< write the cases and run scripts, run nothing
   bool collect = false;       ///< read the results of cases run before, write the records
@@ -37,6 +38,9 @@ struct CaptiveCfdOptions {
     if (level != "coarse" && level != "medium" && level != "fine")
       return fail("--level must be coarse, medium or fine, not '" + level + "'");
     if (np < 1) return fail("--np must be at least 1, not " + std::to_string(np));
+    if (parallel_runs < 1) return fail("parallel runs must be at least 1, not " + std::to_string(parallel_runs));
+    if (parallel_runs > 1 && engine != CaptiveEngine::native)
+      return fail("runs side by side (parallel runs " + std::to_string(parallel_runs) + ") are for the native engine only");
     if (cells_theta < 3) return fail("--cells-theta must be at least 3, not " + std::to_string(cells_theta));
     if (write_only && collect) return fail("--write-only and --collect exclude each other");
     return true;

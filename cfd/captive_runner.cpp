@@ -694,9 +694,8 @@ CaptiveCfdSettings read_captive_cfd_settings(const std::string& file) {
   return s;
 }
 
-CaptiveCampaignSummary run_captive_programme(const CaptiveProgramme& prog, const CaptiveCfdSettings& settings,
-                                             const CaptiveRunOptions& o) {
-  const auto t0 = std::chrono::steady_clock::now();
+void check_captive_settings(const CaptiveProgramme& prog, const CaptiveCfdSettings& settings,
+                            const CaptiveRunOptions& o) {
   std::string err;
   if (!o.IsValid(&err)) throw InputError("", "options", "valid campaign options", err);
   const CfdCase& c = settings.flow_case;
@@ -705,7 +704,6 @@ CaptiveCampaignSummary run_captive_programme(const CaptiveProgramme& prog, const
   if (std::abs(c.rho - prog.density) > 1e-9 * prog.density)
     throw InputError(cf, "/fluid/density_kgpm3", "the programme's water density " + format_number(prog.density) + " kg/m^3 (" + prog.file + ")",
                      format_number(c.rho) + " kg/m^3");
-  const Eigen::Matrix3d R_BM = mesh_to_body(c);
   if (c.mesh_axes == "x_aft") {
     const Vec3 want(prog.reference_point.aft_of_nose, prog.reference_point.y, -prog.reference_point.z);
     if ((c.reference_point - want).norm() > 1e-9 * std::max(1.0, want.norm()))
@@ -724,6 +722,21 @@ CaptiveCampaignSummary run_captive_programme(const CaptiveProgramme& prog, const
   const bool any_pmm = std::any_of(runs.begin(), runs.end(), [](const auto* r) { return identification::is_pmm(r->type); });
   if (any_pmm && settings.pmm.steps_per_period < 8)
     throw InputError(settings.file, "/pmm/steps_per_period", "at least 8 time steps per period", std::to_string(settings.pmm.steps_per_period));
+  if (!o.mesh_spec.empty()) {
+    const RevolutionMeshSpec spec = read_revolution_mesh_spec(o.mesh_spec);
+    (void)at_level(spec, mesh_level_from_string(o.mesh_level, o.mesh_spec));
+  }
+}
+
+CaptiveCampaignSummary run_captive_programme(const CaptiveProgramme& prog, const CaptiveCfdSettings& settings,
+                                             const CaptiveRunOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  check_captive_settings(prog, settings, o);
+  const CfdCase& c = settings.flow_case;
+  const Eigen::Matrix3d R_BM = mesh_to_body(c);
+  std::vector<const CaptiveRun*> runs;
+  for (const auto& run : prog.runs)
+    if (o.only.empty() || std::find(o.only.begin(), o.only.end(), run.name) != o.only.end()) runs.push_back(&run);
 
   Mesh mesh;
   std::string mesh_input = c.mesh_path;
@@ -819,7 +832,7 @@ CaptiveCampaignSummary run_captive_programme(const CaptiveProgramme& prog, const
   return sum;
 }
 
-CaptiveCampaignSummary run_native_captive(const CaptiveCfdOptions& o) {
+NativeCaptiveSetup prepare_native_captive(const CaptiveCfdOptions& o) {
   if (o.write_only || o.collect)
     throw InputError("", o.write_only ? "--write-only" : "--collect", "an option of --engine native",
                      "an option of the OpenFOAM engine only");
@@ -837,14 +850,28 @@ CaptiveCampaignSummary run_native_captive(const CaptiveCfdOptions& o) {
       o.settings.empty() ? (fs::path(o.vehicle).parent_path() / "cfd-captive.json").string() : o.settings;
   if (!fs::exists(settings_file))
     throw InputError(settings_file, "", "a native captive settings file (\"freerun\": \"cfd_captive\")", "no such file");
-  const CaptiveCfdSettings settings = read_captive_cfd_settings(settings_file);
-  CaptiveRunOptions ro;
+  NativeCaptiveSetup setup{prog, read_captive_cfd_settings(settings_file), {}};
+  CaptiveRunOptions& ro = setup.options;
   ro.output_dir = o.out;
   ro.threads_per_run = o.np;
+  ro.parallel_runs = o.parallel_runs;
   ro.mesh_level = o.level;
   ro.cells_theta = o.cells_theta;
-  ro.mesh_spec = !o.mesh.empty() ? o.mesh : settings.flow_case.mesh_kind == "generate" ? settings.flow_case.mesh_path : "";
-  return run_captive_programme(prog, settings, ro);
+  const CfdCase& c = setup.settings.flow_case;
+  ro.mesh_spec = !o.mesh.empty() ? o.mesh : c.mesh_kind == "generate" ? c.mesh_path : "";
+  check_captive_settings(setup.programme, setup.settings, ro);
+  return setup;
+}
+
+std::vector<std::string> NativeCaptiveSetup::input_files() const {
+  std::vector<std::string> f = {programme.file, settings.file, settings.flow_case.file};
+  f.push_back(options.mesh_spec.empty() ? settings.flow_case.mesh_path : options.mesh_spec);
+  return f;
+}
+
+CaptiveCampaignSummary run_native_captive(const CaptiveCfdOptions& o) {
+  const NativeCaptiveSetup setup = prepare_native_captive(o);
+  return run_captive_programme(setup.programme, setup.settings, setup.options);
 }
 
 }  // namespace freerun::cfd

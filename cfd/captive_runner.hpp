@@ -169,17 +169,38 @@ struct CaptiveCampaignSummary {
 /// mesh coordinates.
 FrameState frame_of_motion(const identification::PrescribedMotion& m, const Eigen::Matrix3d& R_BM, const Vec3& x_ref_M);
 
+/// The checks run_captive_programme makes before it meshes: valid options, the settings fit
+/// the programme (water density, reference point), `only` names runs of it, PMM time steps,
+/// the mesh spec reads at the level. Throws InputError naming the file and key.
+void check_captive_settings(const identification::CaptiveProgramme& programme, const CaptiveCfdSettings& settings,
+                            const CaptiveRunOptions& options);
+
 /// Run the programme (every run, or `only`). Throws InputError for settings that do not fit
-/// the programme; a run that fails is reported in the summary and the campaign goes on.
+/// the programme (check_captive_settings); a run that fails is reported in the summary and
+/// the campaign goes on.
 CaptiveCampaignSummary run_captive_programme(const identification::CaptiveProgramme& programme,
                                              const CaptiveCfdSettings& settings, const CaptiveRunOptions& options);
+
+/// A native campaign read and checked, ready for run_captive_programme.
+struct NativeCaptiveSetup {
+  identification::CaptiveProgramme programme;
+  CaptiveCfdSettings settings;
+  CaptiveRunOptions options;
+  /// The files the campaign's result depends on besides the vehicle: the programme, the
+  /// settings, their case and the mesh input (the spec used, or the case's own mesh).
+  std::vector<std::string> input_files() const;
+};
+
+/// Everything `run_native_captive` does before it runs (options mapped, files read, vehicle
+/// and settings checked against the programme; see below). InputError on bad input.
+NativeCaptiveSetup prepare_native_captive(const CaptiveCfdOptions& o);
 
 /// `freerun cfd captive PROGRAMME --engine native`: the engine-neutral options mapped onto
 /// run_captive_programme. Settings: `settings` ("freerun": "cfd_captive") or cfd-captive.json
 /// beside the vehicle. Mesh:
 /// `mesh` (a body-of-revolution spec) or, when the settings' case generates its mesh, that
 /// spec; at `level`, a full revolution of `cells_theta` sectors if the spec is a wedge. `np`
-/// is the OpenMP threads of each run (runs one after the other). The vehicle's name and
+/// is the OpenMP threads of each run, `parallel_runs` the runs side by side. The vehicle's name and
 /// reference length must be the programme's. --write-only and --collect are OpenFOAM-only
 /// (InputError).
 CaptiveCampaignSummary run_native_captive(const CaptiveCfdOptions& o);

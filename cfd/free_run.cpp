@@ -1,5 +1,7 @@
 #include "cfd/free_run.hpp"
 
+#include <omp.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -7,6 +9,7 @@
 #include <sstream>
 
 #include "cfd/free_running_flow.hpp"
+#include "cfd/revolution_mesher.hpp"
 #include "freerun/json_input.hpp"
 #include "freerun/metrics.hpp"
 #include "freerun/trajectory.hpp"
@@ -84,7 +87,6 @@ CfdFreeRunSettings read_cfd_free_run_settings(const std::string& file) {
     s.have_steady_start = true;
     if (s.steady_case.transient)
       throw InputError(sp, "/schemes/ddt", "\"steady\" for the steady start of a free run", "a transient scheme");
-    s.resolved["steady_start"]["resolved"] = s.steady_case.resolved;
   }
   std::string err;
   if (!s.coupling.IsValid(&err)) throw InputError(file, "/coupling", "valid coupling settings", err);
@@ -95,7 +97,61 @@ CfdFreeRunSettings read_cfd_free_run_settings(const std::string& file) {
   s.resolved = j;
   s.resolved["case"] = s.flow_case.resolved;
   s.resolved["case_file"] = case_path;
+  if (s.have_steady_start) {
+    s.resolved["steady_start"]["resolved"] = s.steady_case.resolved;
+    s.resolved["steady_start"]["case_file"] = s.steady_case.file;
+  }
   return s;
+}
+
+void use_generated_mesh(CfdFreeRunSettings& s, const std::string& spec, const std::string& level,
+                        const std::string& where_file, const std::string& where_path) {
+  if (!fs::is_regular_file(spec))
+    throw InputError(where_file, where_path, "a body-of-revolution mesh spec (\"freerun\": \"cfd_mesh\")",
+                     "\"" + spec + "\": no such file");
+  const RevolutionMeshSpec r = read_revolution_mesh_spec(spec);
+  (void)at_level(r, mesh_level_from_string(level, spec));
+  auto apply = [&](CfdCase& c, nlohmann::json& resolved) {
+    if (c.mesh_kind != "generate")
+      throw InputError(where_file, where_path,
+                       "a flow case that generates its mesh (" + c.file + " /mesh/kind is \"" + c.mesh_kind +
+                           "\": the mesh is imported, so the case names it)",
+                       "a mesh spec");
+    c.mesh_path = spec;
+    c.mesh_level = level;
+    resolved["mesh"] = {{"kind", "generate"}, {"path", spec}, {"level", level}};
+  };
+  apply(s.flow_case, s.flow_case.resolved);
+  s.resolved["case"] = s.flow_case.resolved;
+  if (s.have_steady_start) {
+    apply(s.steady_case, s.steady_case.resolved);
+    s.resolved["steady_start"]["resolved"] = s.steady_case.resolved;
+  }
+  s.resolved["mesh_override"] = {{"spec", spec}, {"level", level}};
+}
+
+std::vector<std::string> free_run_input_files(const CfdFreeRunSettings& s) {
+  std::vector<std::string> f = {s.file, s.flow_case.file, s.flow_case.mesh_path};
+  if (s.have_steady_start) {
+    f.push_back(s.steady_case.file);
+    if (s.steady_case.mesh_path != s.flow_case.mesh_path) f.push_back(s.steady_case.mesh_path);
+  }
+  return f;
+}
+
+void check_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v, const Manoeuvre& m) {
+  Diagnostics diag;
+  check_manoeuvre_against_vehicle(m, v, diag);
+  diag.throw_if_any();
+  if (!v.planes.planes.empty() && !s.have_planes)
+    throw InputError(s.file, "/planes", "the section model of the actuator-surface planes (" + v.name + " has " +
+                                            std::to_string(v.planes.planes.size()) + " control planes)",
+                     "none");
+  if (m.propulsion.mode == PropulsionMode::rpm_for_speed)
+    throw InputError(m.file, "/propulsion/mode",
+                     "\"thrust\", \"fixed_rpm\" or \"none\" for a CFD free run (the self-propulsion rpm comes from a "
+                     "captive CFD run, not from coefficients)",
+                     "\"rpm_for_speed\"");
 }
 
 namespace {
@@ -125,28 +181,16 @@ std::string force_header(const std::vector<std::string>& planes, const std::vect
 CfdFreeRunSummary run_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v, const Manoeuvre& m,
                                    const CfdFreeRunOptions& o) {
   const auto t_wall0 = std::chrono::steady_clock::now();
-  {
-    Diagnostics diag;
-    check_manoeuvre_against_vehicle(m, v, diag);
-    diag.throw_if_any();
-  }
+  check_cfd_free_run(s, v, m);
+  if (o.threads > 0) omp_set_num_threads(o.threads);
   const CfdCase& c = s.flow_case;
   const Vec3 origin_M = c.mesh_axes == "x_aft" ? Vec3(v.nose_x, 0, 0) : Vec3::Zero();
   const PropulsionModel prop = resolve_propulsion(v, m, {});
   // a turning propeller is an actuator disk in the flow; a prescribed thrust a body force
   const bool disk = prop.rps > 0 && m.propulsion.mode != PropulsionMode::thrust;
   CfdFreeRunningFlow flow(c, origin_M, v, disk);
-  if (!v.planes.planes.empty() && !s.have_planes)
-    throw InputError(s.file, "/planes", "the section model of the actuator-surface planes (" + v.name + " has " +
-                                            std::to_string(v.planes.planes.size()) + " control planes)",
-                     "none");
   if (s.have_planes) flow.attach_planes(v, s.planes);
   flow.set_progress(!o.quiet);
-  if (m.propulsion.mode == PropulsionMode::rpm_for_speed)
-    throw InputError(m.file, "/propulsion/mode",
-                     "\"thrust\", \"fixed_rpm\" or \"none\" for a CFD free run (the self-propulsion rpm comes from a "
-                     "captive CFD run, not from coefficients)",
-                     "\"rpm_for_speed\"");
   CoupledStepper stepper(v, m, prop, s.coupling);
   fs::create_directories(o.output_dir);
   const std::string ckp_json = o.output_dir + "/checkpoint.json", ckp_bin = o.output_dir + "/checkpoint.bin";

@@ -36,6 +36,7 @@
 // and estimated time left.
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "cfd/cfd_case.hpp"
 #include "cfd/free_running_flow.hpp"
@@ -59,11 +60,29 @@ struct CfdFreeRunSettings {
 /// Read a "cfd_freerun" file and its case; InputError naming the file and key.
 CfdFreeRunSettings read_cfd_free_run_settings(const std::string& file);
 
+/// Generate the mesh of the flow case (and of the steady start) from the body-of-revolution
+/// spec `spec` ("cfd_mesh") at `level` (coarse | medium | fine) instead of the case's own
+/// generated mesh; `resolved` records it. InputError (naming `where`, the file and key that
+/// asked for it) when the spec does not read, the level is unknown, or a case imports its
+/// mesh (polymesh or gmsh) rather than generating it.
+void use_generated_mesh(CfdFreeRunSettings& s, const std::string& spec, const std::string& level,
+                        const std::string& where_file, const std::string& where_path);
+
+/// The files a free run's result depends on besides the vehicle and the manoeuvre: the
+/// settings, the flow case, the steady start's case and the mesh input of each.
+std::vector<std::string> free_run_input_files(const CfdFreeRunSettings& s);
+
+/// The checks run_cfd_free_run makes before it builds the flow: the manoeuvre fits the
+/// vehicle, a vehicle with control planes has the planes' section model in the settings,
+/// the propulsion is one a CFD free run can fly (not rpm_for_speed). InputError.
+void check_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v, const Manoeuvre& m);
+
 struct CfdFreeRunOptions {
   std::string output_dir;
   bool restart = false;
   bool quiet = false;
   int stop_after_steps = -1;  ///< stop (checkpointed) after this many steps (tests)
+  int threads = 0;            ///< OpenMP threads of the flow solver (0: OpenMP's default)
 };
 
 struct CfdFreeRunSummary {

@@ -33,6 +33,16 @@ std::string StageRunner::key(const StageSpec& s) const {
   return json_hash(k);
 }
 
+bool StageRunner::holds_work_of(const std::string& dir, const std::string& key) {
+  const std::string mark = dir + "/stage-key.json";
+  if (!fs::is_regular_file(mark)) return false;
+  try {
+    return load_json_file(mark).value("key", std::string()) == key;
+  } catch (const std::exception&) {
+    return false;  // an unreadable mark: not this key's work
+  }
+}
+
 StageOutcome StageRunner::run(const StageSpec& s, bool force) {
   const std::string record = work_ + "/stages/" + s.name + ".json";
   const std::string k = key(s);
@@ -54,6 +64,11 @@ StageOutcome StageRunner::run(const StageSpec& s, bool force) {
     }
   }
   fs::remove(record);
+  if (!s.resume_dir.empty()) {
+    if (!holds_work_of(s.resume_dir, k)) fs::remove_all(s.resume_dir);
+    fs::create_directories(s.resume_dir);
+    write_json_atomic(s.resume_dir + "/stage-key.json", {{"stage", s.name}, {"key", k}});
+  }
   s.run();
   nlohmann::json j;
   j["stage"] = s.name;

@@ -86,7 +86,8 @@ void add_cfd_captive_command(CLI::App& cfd_group) {
   cmd->add_option("--settings", o.settings,
                   "engine numerics file (openfoam: \"freerun\": \"openfoam_settings\"; native: \"cfd_captive\", default cfd-captive.json beside the vehicle); default: the engine's defaults")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--np", o.np, "ranks per run (decomposePar + mpirun -np N)")->capture_default_str();
+  cmd->add_option("--np", o.np, "ranks per run (decomposePar + mpirun -np N; native: OpenMP threads per run)")->capture_default_str();
+  cmd->add_option("--parallel-runs", o.parallel_runs, "native: runs side by side, each with --np threads")->capture_default_str();
   cmd->add_flag("--write-only", o.write_only,
                 "write the cases and one run script per test plus run-all.sh; run nothing");
   cmd->add_flag("--collect", o.collect, "read the results of cases run before and write the records");
@@ -97,7 +98,8 @@ void add_cfd_captive_command(CLI::App& cfd_group) {
     opts.command = "freerun cfd captive " + o.programme + " --engine " + engine + " --vehicle " + o.vehicle +
                    (o.mesh.empty() ? "" : " --mesh " + o.mesh) +
                    (o.settings.empty() ? "" : " --settings " + o.settings) + " --level " + o.level +
-                   " --np " + std::to_string(o.np) + (o.write_only ? " --write-only" : "") +
+                   " --np " + std::to_string(o.np) +
+                   (o.parallel_runs > 1 ? " --parallel-runs " + std::to_string(o.parallel_runs) : "") + (o.write_only ? " --write-only" : "") +
                    (o.collect ? " --collect" : "") + " -o " + o.out;
     cfd_captive_action(opts, engine);
   });

@@ -2,9 +2,12 @@
 // predictions (and CFD free runs) to the comparison report, one stage at a time, each
 // skipped when it is up to date (freerun/stages.hpp). This file only wires the stages to
 // the libraries.
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 
 #include "cli/commands.hpp"
 #include "freerun/coefficients.hpp"
@@ -23,27 +26,103 @@
 #include "rom/simulator.hpp"
 #include "rom/virtual_captive.hpp"
 
+#ifdef FREERUN_HAVE_CFD
+#include "cfd/captive_options.hpp"
+#include "cfd/captive_runner.hpp"
+#include "cfd/free_run.hpp"
+#endif
+#ifdef FREERUN_HAVE_OPENFOAM
+#include "cfd/openfoam/foam_environment.hpp"
+#include "cfd/openfoam/openfoam_captive.hpp"
+#endif
+
 namespace freerun::cli {
 namespace {
 namespace fs = std::filesystem;
+
+/// The CFD side of a captive stage (engine "cfd" or "openfoam").
+struct CfdCaptiveLevel {
+  std::string settings;        ///< cfd: "cfd_captive" file (required); openfoam: "openfoam_settings" ("" defaults)
+  std::string mesh;            ///< body-of-revolution spec ("" the settings case's mesh / cfd-mesh.json beside the vehicle)
+  std::string mesh_level;      ///< coarse | medium | fine
+  int cells_theta = 24;        ///< sectors of a full revolution made from a wedge spec (medium level)
+  int threads_per_run = 1;     ///< cfd: OpenMP threads of each run
+  int parallel_runs = 1;       ///< cfd: runs side by side
+  int ranks_per_run = 1;       ///< openfoam: mpirun -np
+};
+
+/// CFD free runs of a level (free_runs engine "cfd").
+struct CfdFreeRunLevel {
+  std::string settings;        ///< "cfd_freerun" file
+  std::string mesh, mesh_level;  ///< optional: generate the cases' mesh from this spec at this level
+  int threads = 1;             ///< OpenMP threads of the flow solver
+  std::vector<std::string> manoeuvres;  ///< files (resolved), a subset of the level's; all when not listed
+};
 
 struct PipelineLevel {
   std::string name, note;
   std::string captive_engine, programme, captive_coefficients;
   double noise = 0.0;
   int seed = 1;
+  CfdCaptiveLevel cfd_captive;
   std::string base;
   std::vector<std::string> add_terms, drop_terms;
   std::vector<std::string> manoeuvres;
   int mc_samples = 0;
   int mc_seed = 1;
   std::string free_run_engine = "none";
+  CfdFreeRunLevel cfd_free_run;
 };
 
 struct PipelineCase {
   std::string file, name, vehicle, reference;
   std::vector<PipelineLevel> levels;
 };
+
+/// A file named by `key` of `r`, resolved against the pipeline file; an error naming the
+/// key when it does not exist. Returns "" (and reports it missing) for a required key that
+/// is absent, std::nullopt for an optional one.
+std::optional<std::string> file_key(JsonObjectReader& r, const std::string& pipeline, const std::string& key,
+                                    bool required, const std::string& what) {
+  std::optional<std::string> rel;
+  if (required) {
+    if (!r.has(key)) {
+      r.string(key, "");  // reports the missing key
+      return std::string();
+    }
+    rel = r.string(key, "");
+  } else {
+    rel = r.optional_string(key);
+  }
+  if (!rel) return std::nullopt;
+  const std::string f = resolve_relative(pipeline, *rel);
+  if (!fs::exists(f)) r.error(key, what, "\"" + *rel + "\" (" + f + "): no such file");
+  return f;
+}
+
+/// An optional array of strings; an error naming the key and the element otherwise.
+std::vector<std::string> string_list(JsonObjectReader& r, const std::string& key, const std::string& what) {
+  std::vector<std::string> out;
+  const auto* a = r.raw(key);
+  if (!a) return out;
+  if (!a->is_array()) {
+    r.error(key, what, json_excerpt(*a));
+    return out;
+  }
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    if ((*a)[i].is_string())
+      out.push_back((*a)[i].get<std::string>());
+    else
+      r.error(key + "/" + std::to_string(i), "a string (" + what + ")", json_excerpt((*a)[i]));
+  }
+  return out;
+}
+
+int positive_integer(JsonObjectReader& r, const std::string& key, int fallback, int minimum, const std::string& what) {
+  const int n = r.optional_integer(key).value_or(fallback);
+  r.require(n >= minimum, key, what + " (at least " + std::to_string(minimum) + ")", std::to_string(n));
+  return n;
+}
 
 PipelineCase load_pipeline(const std::string& path) {
   const auto j = load_json_file(path);
@@ -54,8 +133,8 @@ PipelineCase load_pipeline(const std::string& path) {
   const std::string tag = r.string("freerun", "");
   r.require(tag == "pipeline", "freerun", "\"pipeline\" (the file type)", "\"" + tag + "\"");
   pc.name = r.string("name", "");
-  pc.vehicle = resolve_relative(path, r.string("vehicle", ""));
-  if (auto ref = r.optional_string("reference")) pc.reference = resolve_relative(path, *ref);
+  pc.vehicle = file_key(r, path, "vehicle", true, "a vehicle file").value_or("");
+  pc.reference = file_key(r, path, "reference", false, "a reference-data file").value_or("");
   auto lv = r.object("levels");
   for (const auto& name : lv.keys()) {
     auto l = lv.object(name);
@@ -65,24 +144,43 @@ PipelineCase load_pipeline(const std::string& path) {
     {
       auto c = l.object("captive");
       p.captive_engine = c.choice("engine", {"rom", "cfd", "openfoam"});
-      p.programme = resolve_relative(path, c.string("programme", ""));
+      p.programme = file_key(c, path, "programme", true, "a captive programme file").value_or("");
       if (p.captive_engine == "rom") {
-        p.captive_coefficients = resolve_relative(path, c.string("coefficients", ""));
+        p.captive_coefficients = file_key(c, path, "coefficients", true, "a coefficient file").value_or("");
         p.noise = c.optional_number("noise").value_or(0.0);
         p.seed = c.optional_integer("seed").value_or(1);
+      } else {
+        CfdCaptiveLevel& k = p.cfd_captive;
+        const bool native = p.captive_engine == "cfd";
+        k.settings = file_key(c, path, "settings", native,
+                              native ? "a native captive settings file (\"freerun\": \"cfd_captive\")"
+                                     : "an OpenFOAM settings file (\"freerun\": \"openfoam_settings\")")
+                         .value_or("");
+        k.mesh = file_key(c, path, "mesh", false, "a mesh spec (\"freerun\": \"cfd_mesh\")").value_or("");
+        k.mesh_level = c.choice("mesh_level", {"coarse", "medium", "fine"});
+        k.cells_theta = positive_integer(c, "cells_theta", 24, 3, "sectors round the axis");
+        if (native) {
+          k.threads_per_run = positive_integer(c, "threads_per_run", 1, 1, "OpenMP threads of each run");
+          k.parallel_runs = positive_integer(c, "parallel_runs", 1, 1, "runs side by side");
+        } else {
+          k.ranks_per_run = positive_integer(c, "ranks_per_run", 1, 1, "MPI ranks of each run");
+        }
       }
       c.finish();
     }
     if (auto id = l.optional_object("identify")) {
-      if (auto b = id->optional_string("base")) p.base = resolve_relative(path, *b);
-      if (const auto* a = id->raw("add_terms")) p.add_terms = a->get<std::vector<std::string>>();
-      if (const auto* a = id->raw("drop_terms")) p.drop_terms = a->get<std::vector<std::string>>();
+      p.base = file_key(*id, path, "base", false, "a coefficient file").value_or("");
+      p.add_terms = string_list(*id, "add_terms", "an array of term names");
+      p.drop_terms = string_list(*id, "drop_terms", "an array of term names");
       id->finish();
     }
-    if (const auto* m = l.raw("manoeuvres"); m && m->is_array())
-      for (const auto& x : *m) p.manoeuvres.push_back(resolve_relative(path, x.get<std::string>()));
-    else
-      l.error("manoeuvres", "an array of manoeuvre files", m ? json_excerpt(*m) : "it missing");
+    if (!l.has("manoeuvres")) l.error("manoeuvres", "an array of manoeuvre files", "it missing");
+    for (std::size_t i = 0; const auto& rel : string_list(l, "manoeuvres", "an array of manoeuvre files")) {
+      p.manoeuvres.push_back(resolve_relative(path, rel));
+      if (!fs::exists(p.manoeuvres.back()))
+        l.error("manoeuvres/" + std::to_string(i), "a manoeuvre file", "\"" + rel + "\" (" + p.manoeuvres.back() + "): no such file");
+      ++i;
+    }
     if (auto mc = l.optional_object("montecarlo")) {
       p.mc_samples = mc->integer("samples", 100);
       p.mc_seed = mc->optional_integer("seed").value_or(1);
@@ -90,6 +188,34 @@ PipelineCase load_pipeline(const std::string& path) {
     }
     if (auto fr = l.optional_object("free_runs")) {
       p.free_run_engine = fr->choice("engine", {"none", "cfd"});
+      if (p.free_run_engine == "cfd") {
+        CfdFreeRunLevel& k = p.cfd_free_run;
+        k.settings = file_key(*fr, path, "settings", true, "a CFD free-run settings file (\"freerun\": \"cfd_freerun\")")
+                         .value_or("");
+        k.mesh = file_key(*fr, path, "mesh", false, "a mesh spec (\"freerun\": \"cfd_mesh\")").value_or("");
+        if (!k.mesh.empty())
+          k.mesh_level = fr->choice("mesh_level", {"coarse", "medium", "fine"});
+        else if (fr->has("mesh_level"))
+          fr->error("mesh_level", "no mesh level without a \"mesh\" (the settings' cases name their own level)",
+                    json_excerpt(*fr->raw("mesh_level")));
+        k.threads = positive_integer(*fr, "threads", 1, 1, "OpenMP threads of the flow solver");
+        if (fr->has("manoeuvres")) {
+          const auto listed = string_list(*fr, "manoeuvres", "an array of manoeuvre files (a subset of the level's)");
+          for (std::size_t i = 0; i < listed.size(); ++i) {
+            const std::string f = resolve_relative(path, listed[i]);
+            if (std::find(p.manoeuvres.begin(), p.manoeuvres.end(), f) == p.manoeuvres.end())
+              fr->error("manoeuvres/" + std::to_string(i), "one of the level's manoeuvres (its \"manoeuvres\")",
+                        "\"" + listed[i] + "\"");
+            else if (std::find(k.manoeuvres.begin(), k.manoeuvres.end(), f) != k.manoeuvres.end())
+              fr->error("manoeuvres/" + std::to_string(i), "each manoeuvre once", "\"" + listed[i] + "\" again");
+            else
+              k.manoeuvres.push_back(f);
+          }
+          if (listed.empty()) fr->error("manoeuvres", "at least one manoeuvre (leave the key out for all)", "[]");
+        } else {
+          k.manoeuvres = p.manoeuvres;
+        }
+      }
       fr->finish();
     }
     l.finish();
@@ -98,6 +224,25 @@ PipelineCase load_pipeline(const std::string& path) {
   r.finish();
   d.throw_if_any();
   return pc;
+}
+
+/// Remove the records (and run folders) of a campaign directory that the programme no
+/// longer has, so that identification reads exactly the programme's runs.
+void prune_campaign(const std::string& dir, const std::vector<std::string>& runs) {
+  if (!fs::is_directory(dir)) return;
+  auto known = [&](const std::string& n) { return std::find(runs.begin(), runs.end(), n) != runs.end(); };
+  std::vector<fs::path> stale;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".json" || known(e.path().stem().string())) continue;
+    std::ifstream in(e.path());
+    const auto j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_object() && j.value("freerun", std::string()) == "captive_record") stale.push_back(e.path());
+  }
+  for (const auto& f : stale) {
+    fs::remove(f);
+    fs::remove(fs::path(f).replace_extension(".csv"));
+    fs::remove_all(fs::path(dir) / "runs" / f.stem());
+  }
 }
 
 void pipeline_action(const std::string& file, const std::string& level_name, const std::string& out_opt,
@@ -110,6 +255,9 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
     if (l.name == level_name) L = &l;
   }
   if (!L) throw InputError(file, "/levels", "a level named '" + level_name + "' (" + names + ")", "none");
+  const std::string at = "/levels/" + L->name;
+  const std::string work = out_opt.empty() ? "out/pipeline/" + pc.name + "-" + L->name : out_opt;
+  const std::string captive_dir = work + "/captive";
   // every input checked before any stage runs
   const Vehicle v = load_vehicle(pc.vehicle);
   Diagnostics diag;
@@ -119,17 +267,54 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
     ms.push_back(parse_manoeuvre(load_json_file(f), f, diag));
     check_manoeuvre_against_vehicle(ms.back(), v, diag);
   }
+  diag.throw_if_any();
+  const bool cfd_free = L->free_run_engine == "cfd";
+  auto has_cfd_free_run = [&](std::size_t i) {
+    const auto& fm = L->cfd_free_run.manoeuvres;
+    return cfd_free && std::find(fm.begin(), fm.end(), L->manoeuvres[i]) != fm.end();
+  };
+#ifdef FREERUN_HAVE_CFD
+  cfd::CaptiveCfdOptions co;
+  co.programme = L->programme;
+  co.vehicle = pc.vehicle;
+  co.mesh = L->cfd_captive.mesh;
+  co.level = L->cfd_captive.mesh_level;
+  co.cells_theta = L->cfd_captive.cells_theta;
+  co.settings = L->cfd_captive.settings;
+  co.out = captive_dir;
+  co.command = "freerun pipeline " + file + " --level " + L->name;
+  std::optional<cfd::NativeCaptiveSetup> native;
+  if (L->captive_engine == "cfd") {
+    co.engine = cfd::CaptiveEngine::native;
+    co.np = L->cfd_captive.threads_per_run;
+    co.parallel_runs = L->cfd_captive.parallel_runs;
+    native = cfd::prepare_native_captive(co);
+  } else if (L->captive_engine == "openfoam") {
+    co.engine = cfd::CaptiveEngine::openfoam;
+    co.np = L->cfd_captive.ranks_per_run;
+#ifndef FREERUN_HAVE_OPENFOAM
+    diag.add(file, at + "/captive/engine", "an engine this build has (it has no OpenFOAM backend: \"rom\" or \"cfd\")",
+             "\"openfoam\"");
+#endif
+  }
+  std::optional<cfd::CfdFreeRunSettings> free_settings;
+  if (cfd_free) {
+    free_settings = cfd::read_cfd_free_run_settings(L->cfd_free_run.settings);
+    if (!L->cfd_free_run.mesh.empty())
+      cfd::use_generated_mesh(*free_settings, L->cfd_free_run.mesh, L->cfd_free_run.mesh_level, file,
+                              at + "/free_runs/mesh");
+    for (std::size_t i = 0; i < ms.size(); ++i)
+      if (has_cfd_free_run(i)) cfd::check_cfd_free_run(*free_settings, v, ms[i]);
+  }
+#else
   if (L->captive_engine != "rom")
-    diag.add(file, "/levels/" + L->name + "/captive/engine",
-             "an engine this freerun can run in a pipeline (\"rom\"; the CFD captive runner of issue 5 and the "
-             "OpenFOAM engine of issue 8 are not wired in yet)",
+    diag.add(file, at + "/captive/engine", "an engine this build has (\"rom\": it was built without the CFD solver)",
              "\"" + L->captive_engine + "\"");
-  if (L->free_run_engine == "cfd")
-    diag.add(file, "/levels/" + L->name + "/free_runs/engine",
-             "\"none\" (CFD free runs, issue 6, are not available in this version)", "\"cfd\"");
+  if (cfd_free)
+    diag.add(file, at + "/free_runs/engine", "\"none\" (this build has no CFD solver)", "\"cfd\"");
+#endif
   diag.throw_if_any();
 
-  const std::string work = out_opt.empty() ? "out/pipeline/" + pc.name + "-" + L->name : out_opt;
   fs::create_directories(work);
   StageRunner runner(work);
   auto forced = [&](const std::string& s) {
@@ -140,23 +325,72 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
   };
 
   // 1. captive campaign
-  const std::string captive_dir = work + "/captive";
   {
     StageSpec s;
     s.name = "captive";
-    s.inputs = {L->programme, L->captive_coefficients};
-    s.parameters = {{"engine", L->captive_engine}, {"noise", L->noise}, {"seed", L->seed}};
     s.outputs = {captive_dir};
-    s.run = [&] {
-      fs::remove_all(captive_dir);
-      const auto prog = identification::load_programme(L->programme);
-      const CoefficientSet truth = load_coefficients(L->captive_coefficients);
-      rom::CaptiveNoise noise;
-      noise.fraction = L->noise;
-      noise.seed = static_cast<std::uint64_t>(L->seed);
-      for (const auto& r : rom::run_virtual_captive(prog, truth, noise, L->captive_coefficients))
-        identification::write_record(captive_dir, r);
-    };
+    if (L->captive_engine == "rom") {
+      s.inputs = {L->programme, L->captive_coefficients};
+      s.parameters = {{"engine", L->captive_engine}, {"noise", L->noise}, {"seed", L->seed}};
+      s.run = [&] {
+        fs::remove_all(captive_dir);
+        const auto prog = identification::load_programme(L->programme);
+        const CoefficientSet truth = load_coefficients(L->captive_coefficients);
+        rom::CaptiveNoise noise;
+        noise.fraction = L->noise;
+        noise.seed = static_cast<std::uint64_t>(L->seed);
+        for (const auto& r : rom::run_virtual_captive(prog, truth, noise, L->captive_coefficients))
+          identification::write_record(captive_dir, r);
+      };
+    } else {
+#ifdef FREERUN_HAVE_CFD
+      // the engine's own bookkeeping skips the runs already done and resumes an
+      // interrupted one from its checkpoint, so the directory is kept
+      const CfdCaptiveLevel& k = L->cfd_captive;
+      s.parameters = {{"engine", L->captive_engine}, {"mesh_level", k.mesh_level}, {"cells_theta", k.cells_theta}};
+      if (native) {
+        s.inputs = native->input_files();
+      } else {
+        s.inputs = {L->programme};
+        if (!k.settings.empty()) s.inputs.push_back(k.settings);
+        const std::string mesh =
+            !k.mesh.empty() ? k.mesh : (fs::path(pc.vehicle).parent_path() / "cfd-mesh.json").string();
+        if (fs::exists(mesh)) s.inputs.push_back(mesh);
+      }
+      s.inputs.push_back(pc.vehicle);
+      s.run = [&] {
+        const auto prog = identification::load_programme(L->programme);
+        std::vector<std::string> run_names;
+        for (const auto& r : prog.runs) run_names.push_back(r.name);
+        prune_campaign(captive_dir, run_names);
+        std::vector<std::string> failed;
+        std::size_t runs = 0;
+        if (native) {
+          const auto sum = cfd::run_captive_programme(native->programme, native->settings, native->options);
+          runs = sum.runs.size();
+          for (const auto& r : sum.runs)
+            if (r.status == cfd::CaptiveRunStatus::failed || r.status == cfd::CaptiveRunStatus::stopped)
+              failed.push_back(r.name + ": " + r.message);
+        } else {
+#ifdef FREERUN_HAVE_OPENFOAM
+          try {
+            const auto sum = cfd::openfoam::run_captive_campaign(co, std::cout);
+            runs = sum.runs;
+            failed = sum.failed;
+          } catch (const cfd::openfoam::FoamError& e) {
+            throw RunFailure(e.what());
+          }
+#endif
+        }
+        if (!failed.empty()) {
+          std::string msg = "captive: " + std::to_string(failed.size()) + " of " + std::to_string(runs) +
+                            " runs gave no record (the runs done are kept; rerun to continue):";
+          for (const auto& f : failed) msg += "\n  " + f;
+          throw RunFailure(msg);
+        }
+      };
+#endif
+    }
     report(s.name, runner.run(s, forced(s.name)));
   }
   // 2. identification
@@ -188,12 +422,13 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
     };
     report(s.name, runner.run(s, forced(s.name)));
   }
-  // 3. fast-model manoeuvres (and their uncertainty), 4. comparison per manoeuvre
+  // 3. fast-model manoeuvres (and their uncertainty), 4. CFD free runs, 5. comparison per manoeuvre
   std::vector<std::string> names_done;
   std::vector<nlohmann::json> metrics;
   for (std::size_t i = 0; i < ms.size(); ++i) {
     const Manoeuvre& m = ms[i];
     const std::string fast = work + "/fast/" + m.name, mc = work + "/montecarlo/" + m.name;
+    const std::string cfd_dir = work + "/cfd/" + m.name;
     {
       StageSpec s;
       s.name = "fast-" + m.name;
@@ -239,16 +474,43 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
       report(s.name, runner.run(s, forced(s.name)));
       runs = {mc};
     }
+    const bool cfd_run = has_cfd_free_run(i);
+#ifdef FREERUN_HAVE_CFD
+    if (cfd_run) {
+      // the free run checkpoints: an interrupted stage resumes in its directory (resume_dir),
+      // a changed input starts it afresh
+      StageSpec s;
+      s.name = "cfd-" + m.name;
+      s.inputs = {pc.vehicle, L->manoeuvres[i]};
+      for (const auto& f : cfd::free_run_input_files(*free_settings)) s.inputs.push_back(f);
+      s.parameters = {{"engine", "cfd"}, {"mesh_level", L->cfd_free_run.mesh_level}};
+      s.outputs = {cfd_dir};
+      s.resume_dir = cfd_dir;
+      s.run = [&] {
+        cfd::CfdFreeRunOptions o;
+        o.output_dir = cfd_dir;
+        o.restart = true;  // from the checkpoint of this key's interrupted run, if there is one
+        o.threads = L->cfd_free_run.threads;
+        const auto r = cfd::run_cfd_free_run(*free_settings, v, m, o);
+        if (!r.finished)
+          throw RunFailure("cfd free run " + m.name + " stopped after " + std::to_string(r.steps) + " steps: " +
+                           r.last.message + " (last good state checkpointed in " + cfd_dir + ")");
+      };
+      report(s.name, runner.run(s, forced(s.name)));
+    }
+#endif
     {
       StageSpec s;
       s.name = "compare-" + m.name;
       s.inputs = runs;
+      if (cfd_run) s.inputs.push_back(cfd_dir);
       if (!pc.reference.empty()) s.inputs.push_back(pc.reference);
       s.outputs = {work + "/report/" + m.name};
       s.run = [&] {
         Report rep;
         rep.title = pc.name + " " + L->name + ": " + m.name;
         rep.runs.push_back(load_report_run(runs.front(), L->mc_samples > 0 ? "fast model (95 % band)" : "fast model"));
+        if (cfd_run) rep.runs.push_back(load_report_run(cfd_dir, "CFD free run"));
         if (!pc.reference.empty()) rep.reference = load_reference_data(pc.reference);
         fs::remove_all(work + "/report/" + m.name);
         write_report(rep, work + "/report/" + m.name);
@@ -257,6 +519,10 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
     }
     names_done.push_back(m.name);
     metrics.push_back(load_json_file((L->mc_samples > 0 ? mc : fast) + "/metrics.json"));
+    if (cfd_run) {
+      names_done.push_back(m.name + " (CFD)");
+      metrics.push_back(load_json_file(cfd_dir + "/metrics.json"));
+    }
   }
   std::cout << "\n" << pc.name << ", level " << L->name << " (" << L->note << "), freerun " << version() << "\n\n"
             << metrics_table(names_done, metrics) << "\nwork directory: " << work << "\n";
