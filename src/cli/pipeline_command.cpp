@@ -72,6 +72,7 @@ struct PipelineLevel {
   int mc_seed = 1;
   std::string free_run_engine = "none";
   CfdFreeRunLevel cfd_free_run;
+  Diagnostics errors;  ///< of this level's keys, reported when the level is run
 };
 
 struct PipelineCase {
@@ -87,7 +88,7 @@ std::optional<std::string> file_key(JsonObjectReader& r, const std::string& pipe
   std::optional<std::string> rel;
   if (required) {
     if (!r.has(key)) {
-      r.string(key, "");  // reports the missing key
+      r.error(key, "key '" + key + "' (" + what + ")", "it missing");
       return std::string();
     }
     rel = r.string(key, "");
@@ -137,9 +138,12 @@ PipelineCase load_pipeline(const std::string& path) {
   pc.reference = file_key(r, path, "reference", false, "a reference-data file").value_or("");
   auto lv = r.object("levels");
   for (const auto& name : lv.keys()) {
-    auto l = lv.object(name);
+    // each level is checked on its own and its errors reported when it is run, so that a
+    // level whose CFD files do not exist yet does not stop the others
     PipelineLevel p;
     p.name = name;
+    const nlohmann::json* lj = lv.raw(name);
+    JsonObjectReader l(*lj, path, lv.path_of(name), p.errors);
     p.note = l.optional_string("description").value_or("");
     {
       auto c = l.object("captive");
@@ -255,6 +259,7 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
     if (l.name == level_name) L = &l;
   }
   if (!L) throw InputError(file, "/levels", "a level named '" + level_name + "' (" + names + ")", "none");
+  L->errors.throw_if_any();
   const std::string at = "/levels/" + L->name;
   const std::string work = out_opt.empty() ? "out/pipeline/" + pc.name + "-" + L->name : out_opt;
   const std::string captive_dir = work + "/captive";
