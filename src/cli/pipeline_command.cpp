@@ -3,6 +3,7 @@
 // skipped when it is up to date (freerun/stages.hpp). This file only wires the stages to
 // the libraries.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -32,6 +33,7 @@
 #include "cfd/free_run.hpp"
 #endif
 #ifdef FREERUN_HAVE_OPENFOAM
+#include "cfd/openfoam/foam_case.hpp"
 #include "cfd/openfoam/foam_environment.hpp"
 #include "cfd/openfoam/openfoam_captive.hpp"
 #endif
@@ -266,7 +268,17 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
   // every input checked before any stage runs
   const Vehicle v = load_vehicle(pc.vehicle);
   Diagnostics diag;
-  identification::parse_programme(load_json_file(L->programme), L->programme, diag);
+  const auto programme = identification::parse_programme(load_json_file(L->programme), L->programme, diag);
+  if (L->captive_engine == "openfoam" && diag.empty()) {
+    // as the native engine's setup checks it (cfd::prepare_native_captive)
+    if (v.name != programme.vehicle)
+      diag.add(pc.vehicle, "/name", "the programme's vehicle \"" + programme.vehicle + "\" (" + L->programme + ")",
+               "\"" + v.name + "\"");
+    if (std::abs(v.reference_length - programme.reference_length) > 1e-9 * programme.reference_length)
+      diag.add(pc.vehicle, "/reference_length_m",
+               "the programme's reference length " + format_number(programme.reference_length) + " m",
+               format_number(v.reference_length) + " m");
+  }
   std::vector<Manoeuvre> ms;
   for (const auto& f : L->manoeuvres) {
     ms.push_back(parse_manoeuvre(load_json_file(f), f, diag));
@@ -297,7 +309,16 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
   } else if (L->captive_engine == "openfoam") {
     co.engine = cfd::CaptiveEngine::openfoam;
     co.np = L->cfd_captive.ranks_per_run;
-#ifndef FREERUN_HAVE_OPENFOAM
+#ifdef FREERUN_HAVE_OPENFOAM
+    // the backend checks the programme, vehicle and mesh spec itself before it writes
+    // anything; its numerics file and the installation are checked here, before any stage
+    if (!co.settings.empty()) (void)cfd::openfoam::read_foam_numerics(co.settings);
+    try {
+      (void)cfd::openfoam::require_openfoam(co.np > 1);
+    } catch (const cfd::openfoam::FoamError& e) {
+      throw RunFailure(std::string("captive engine openfoam: ") + e.what());
+    }
+#else
     diag.add(file, at + "/captive/engine", "an engine this build has (it has no OpenFOAM backend: \"rom\" or \"cfd\")",
              "\"openfoam\"");
 #endif

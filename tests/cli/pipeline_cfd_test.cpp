@@ -177,6 +177,23 @@ TEST(PipelineCfd, CaptiveIdentifyFastAndCfdFreeRunChainSkipsAndRedoesWhatAChange
   EXPECT_NE(r.output.find("resumed at step"), std::string::npos) << r.output;
   EXPECT_EQ(read(cfd / "trajectory.csv"), before);
 
+  // the free run's mesh level changes: the free run (on the coarser mesh) and the comparison
+  const int cells = freerun::load_json_file((cfd / "trajectory.json").string())["mesh_cells"].get<int>();
+  EXPECT_EQ(cells, 1792);
+  c.pipeline["levels"]["tiny"]["free_runs"]["mesh_level"] = "coarse";
+  c.write();
+  r = run(cmd);
+  ASSERT_EQ(r.status, 0) << r.output;
+  s = stages(r.output);
+  EXPECT_FALSE(s["captive"]);
+  EXPECT_FALSE(s["identify"]);
+  EXPECT_FALSE(s["fast-" + kMan]);
+  EXPECT_TRUE(s["cfd-" + kMan]);
+  EXPECT_TRUE(s["compare-" + kMan]);
+  const auto coarse = freerun::load_json_file((cfd / "trajectory.json").string());
+  EXPECT_LT(coarse["mesh_cells"].get<int>(), cells);
+  EXPECT_EQ(coarse["settings"]["mesh_override"]["level"], "coarse");
+
   // an interrupted captive stage: the finished runs are kept, only the missing one is computed
   std::string gone;
   for (const auto& e : fs::directory_iterator(work / "captive"))
