@@ -1,7 +1,18 @@
 // `freerun pipeline CASE`: the chain from captive runs to fitted coefficients to fast
 // predictions (and CFD free runs) to the comparison report, one stage at a time, each
 // skipped when it is up to date (freerun/stages.hpp). This file only wires the stages to
-// the libraries.
+// the libraries:
+//   captive        engine rom: rom/virtual_captive; cfd: cfd::prepare_native_captive +
+//                  run_captive_programme (the path of `freerun cfd captive --engine native`,
+//                  whose per-run keys skip finished runs and resume interrupted ones, so the
+//                  campaign directory is kept); openfoam: cfd::openfoam::run_captive_campaign
+//   identify       identification::identify
+//   fast-<m>, montecarlo-<m>   rom::simulate, rom::monte_carlo
+//   cfd-<m>        cfd::run_cfd_free_run (the path of `freerun cfd simulate`), restarted from
+//                  its checkpoint in a directory marked with the stage key (resume_dir)
+//   compare-<m>    write_report with the fast model, the CFD free run and the reference
+// The selected level is read and checked completely (its files, their keys, the settings
+// against the programme and vehicle) before any stage runs; the other levels only when run.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
