@@ -2,11 +2,12 @@
 // (tests/cli/data/pipeline-spheroid: Re 300, 1,792 cells): native captive runs ->
 // identification -> a 0.2 s straight run with the fast model and as a CFD free run -> the
 // report with both. Asserts that the chain completes with records that identify, that the
-// CFD free run is in the report beside the fast model, that a second invocation skips every
-// stage, that a change of the free-run settings redoes only the free run and the comparison,
-// that interrupted CFD stages resume (finished captive runs are not redone, the free run
-// continues from its checkpoint), and that bad keys fail with exit status 2 before anything
-// is written.
+// CFD free run is in the report beside the fast model (only for the manoeuvres free_runs
+// lists) and agrees with it, that a second invocation skips every stage, that a change of
+// the free-run settings or mesh level redoes only the free run and the comparison, that
+// interrupted CFD stages resume (finished captive runs are not redone, the free run
+// continues from its checkpoint), and that bad keys fail with exit status 2 before
+// anything is written.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -45,7 +46,9 @@ std::string read(const fs::path& p) {
 }
 
 const std::string kMan = "thrust-60N";
-const std::vector<std::string> kStages = {"captive", "identify", "fast-" + kMan, "cfd-" + kMan, "compare-" + kMan};
+const std::string kFastOnly = "thrust-65N";  // a manoeuvre of the level left out of free_runs.manoeuvres
+const std::vector<std::string> kStages = {"captive",         "identify",          "fast-" + kMan, "cfd-" + kMan,
+                                          "compare-" + kMan, "fast-" + kFastOnly, "compare-" + kFastOnly};
 
 /// Stage name -> ran (true) or skipped (false), from the pipeline's stage lines.
 std::map<std::string, bool> stages(const std::string& out) {
@@ -72,6 +75,11 @@ struct Case {
       fs::copy_file(e.path(), dir / e.path().filename());
     pipeline = freerun::load_json_file((dir / "pipeline.json").string());
     pipeline["vehicle"] = src("cases/spheroid/vehicle.json");
+    auto m = freerun::load_json_file((dir / "manoeuvre-thrust.json").string());
+    m["name"] = kFastOnly;
+    m["propulsion"]["thrust_N"] = 65.0;
+    std::ofstream(dir / "manoeuvre-65.json") << m.dump(2);
+    pipeline["levels"]["tiny"]["manoeuvres"].push_back("manoeuvre-65.json");
     write();
   }
   void write() const { std::ofstream(dir / "pipeline.json") << pipeline.dump(2); }
@@ -131,6 +139,9 @@ TEST(PipelineCfd, CaptiveIdentifyFastAndCfdFreeRunChainSkipsAndRedoesWhatAChange
   EXPECT_NE(md.find("CFD free run"), std::string::npos);
   EXPECT_NE(md.find("diff %"), std::string::npos);
   EXPECT_NE(read(work / "report" / kMan / "report.html").find("CFD free run"), std::string::npos);
+  // a manoeuvre not in free_runs.manoeuvres: the fast model only
+  EXPECT_FALSE(fs::exists(work / "cfd" / kFastOnly));
+  EXPECT_EQ(read(work / "report" / kFastOnly / "report.md").find("CFD free run"), std::string::npos);
   EXPECT_NE(r.output.find(kMan + " (CFD)"), std::string::npos) << r.output;  // the closing metrics table
   // the fast model flies coefficients identified from the same solver's captive runs: under
   // the same thrust, from the same steady tow, both slow down (thrust 60 N below the
@@ -161,6 +172,8 @@ TEST(PipelineCfd, CaptiveIdentifyFastAndCfdFreeRunChainSkipsAndRedoesWhatAChange
   EXPECT_FALSE(s["fast-" + kMan]);
   EXPECT_TRUE(s["cfd-" + kMan]);
   EXPECT_TRUE(s["compare-" + kMan]);
+  EXPECT_FALSE(s["fast-" + kFastOnly]);
+  EXPECT_FALSE(s["compare-" + kFastOnly]);
   EXPECT_EQ(r.output.find("resumed at step"), std::string::npos) << r.output;
   EXPECT_EQ(freerun::load_json_file((cfd / "trajectory.json").string())["settings"]["coupling"]["tolerance"].get<double>(),
             2e-5);
