@@ -28,6 +28,7 @@ function(freerun_add_test)
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${T_NAME} PRIVATE FREERUN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR})  # tests/support/
   freerun_warnings(${T_NAME})
   # one OpenMP thread per test: ctest runs tests side by side on the cores, and OpenMP
   # threads on top of that oversubscribe the machine (5x slower CFD tests were seen)

@@ -20,23 +20,13 @@
 #include <sstream>
 
 #include "freerun/json_input.hpp"
+#include "tests/support/run_cli.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int status;
-  std::string output;
-};
-Result run(const std::string& args) {
-  const std::string cmd = std::string(FREERUN_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int rc = pclose(p);
-  return {WEXITSTATUS(rc), out};
-}
+using Result = freerun::test_support::CliResult;
+Result run(const std::string& args) { return freerun::test_support::run_cli(args); }
 std::string src(const std::string& p) { return std::string(FREERUN_SOURCE_DIR) + "/" + p; }
 std::string read(const fs::path& p) {
   std::ifstream in(p);

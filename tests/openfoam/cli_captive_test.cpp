@@ -4,27 +4,15 @@
 #include <string>
 
 #include "test_support.hpp"
+#include "tests/support/run_cli.hpp"
 
 namespace freerun::cfd::openfoam {
 namespace {
 
 using namespace testing;
 
-struct Result {
-  int status = -1;
-  std::string output;
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = std::string(FREERUN_BINARY) + " " + args + " 2>&1";
-  Result r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  while (p && std::fgets(buf.data(), buf.size(), p)) r.output += buf.data();
-  const int rc = p ? ::pclose(p) : -1;
-  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  return r;
-}
+using Result = freerun::test_support::CliResult;
+Result run(const std::string& args) { return freerun::test_support::run_cli(args); }
 
 std::string common(const fs::path& out) {
   return data("spheroid-tow.json") + " --vehicle " + data("spheroid-vehicle.json") + " --mesh " +

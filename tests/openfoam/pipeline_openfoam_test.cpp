@@ -10,27 +10,15 @@
 
 #include "cfd/openfoam/foam_environment.hpp"
 #include "test_support.hpp"
+#include "tests/support/run_cli.hpp"
 
 namespace freerun::cfd::openfoam {
 namespace {
 
 using namespace testing;
 
-struct Result {
-  int status = -1;
-  std::string output;
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = std::string(FREERUN_BINARY) + " " + args + " 2>&1";
-  Result r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (p && std::fgets(buf, sizeof buf, p)) r.output += buf;
-  const int rc = p ? ::pclose(p) : -1;
-  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  return r;
-}
+using Result = freerun::test_support::CliResult;
+Result run(const std::string& args) { return freerun::test_support::run_cli(args); }
 
 std::map<std::string, bool> stages(const std::string& out) {
   std::map<std::string, bool> ran;
