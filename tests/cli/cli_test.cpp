@@ -173,18 +173,7 @@ TEST(Cli, PipelineRedoesOnlyWhatAChangeTouches) {
                                                {"montecarlo", {{"samples", 12}, {"seed", 1}}}}}}}};
   auto write_pipeline = [&] { std::ofstream(dir / "p.json") << p.dump(2); };
   write_pipeline();
-  auto stages = [&](const std::string& out) {
-    std::map<std::string, bool> ran;
-    std::istringstream in(out);
-    std::string line;
-    while (std::getline(in, line)) {
-      std::istringstream l(line);
-      std::string name, what;
-      l >> name >> what;
-      if (what == "ran" || what == "up") ran[name] = what == "ran";
-    }
-    return ran;
-  };
+  const auto stages = freerun::test_support::pipeline_stages;
   const std::string cmd = "pipeline " + (dir / "p.json").string() + " --level dry-run -o " + (dir / "work").string();
   auto r = run(cmd);
   ASSERT_EQ(r.status, 0) << r.output;

@@ -40,18 +40,11 @@ const std::string kFastOnly = "thrust-65N";  // a manoeuvre of the level left ou
 const std::vector<std::string> kStages = {"captive",         "identify",          "fast-" + kMan, "cfd-" + kMan,
                                           "compare-" + kMan, "fast-" + kFastOnly, "compare-" + kFastOnly};
 
-/// Stage name -> ran (true) or skipped (false), from the pipeline's stage lines.
+/// Stage name -> ran (true) or skipped (false), for the stages of this pipeline.
 std::map<std::string, bool> stages(const std::string& out) {
   std::map<std::string, bool> ran;
-  std::istringstream in(out);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream l(line);
-    std::string name, what;
-    l >> name >> what;
-    if (std::find(kStages.begin(), kStages.end(), name) != kStages.end() && (what == "ran" || what == "up"))
-      ran[name] = what == "ran";
-  }
+  for (const auto& [name, r] : freerun::test_support::pipeline_stages(out))
+    if (std::find(kStages.begin(), kStages.end(), name) != kStages.end()) ran[name] = r;
   return ran;
 }
 

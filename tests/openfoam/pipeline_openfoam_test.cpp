@@ -22,16 +22,9 @@ Result run(const std::string& args) { return freerun::test_support::run_cli(args
 
 std::map<std::string, bool> stages(const std::string& out) {
   std::map<std::string, bool> ran;
-  std::istringstream in(out);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream l(line);
-    std::string name, what;
-    l >> name >> what;
-    if ((name == "captive" || name == "identify" || name.rfind("fast-", 0) == 0 || name.rfind("compare-", 0) == 0) &&
-        (what == "ran" || what == "up"))
-      ran[name] = what == "ran";
-  }
+  for (const auto& [name, r] : freerun::test_support::pipeline_stages(out))
+    if (name == "captive" || name == "identify" || name.rfind("fast-", 0) == 0 || name.rfind("compare-", 0) == 0)
+      ran[name] = r;
   return ran;
 }
 

@@ -4,6 +4,8 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <map>
+#include <sstream>
 #include <string>
 
 namespace freerun::test_support {
@@ -24,6 +26,21 @@ inline CliResult run_cli(const std::string& args) {
   const int rc = ::pclose(p);
   r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;  // -1: killed by a signal
   return r;
+}
+
+/// The stage lines of `freerun pipeline` ("<stage>   ran" or "<stage>   up to date,
+/// skipped"): stage -> whether it ran.
+inline std::map<std::string, bool> pipeline_stages(const std::string& output) {
+  std::map<std::string, bool> ran;
+  std::istringstream in(output);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream l(line);
+    std::string name, what;
+    l >> name >> what;
+    if (what == "ran" || what == "up") ran[name] = what == "ran";
+  }
+  return ran;
 }
 
 }  // namespace freerun::test_support
