@@ -51,7 +51,10 @@ std::map<std::string, bool> stages(const std::string& out) {
 struct Case {
   fs::path dir;
   nlohmann::json pipeline;
-  Case() : dir(fs::path(testing::TempDir()) / "pipeline-cfd") {
+  // one folder per test: ctest runs the tests of this file side by side
+  Case()
+      : dir(fs::path(testing::TempDir()) /
+            ("pipeline-cfd-" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()))) {
     fs::remove_all(dir);
     fs::create_directories(dir);
     for (const auto& e : fs::directory_iterator(src("tests/cli/data/pipeline-spheroid")))
