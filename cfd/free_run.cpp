@@ -69,6 +69,19 @@ CfdFreeRunSettings read_cfd_free_run_settings(const std::string& file) {
     steady_rel = st.string("case");
     st.finish();
   }
+  if (const auto* sn = r.raw("snapshots_s")) {
+    if (!sn->is_array()) {
+      r.error("snapshots_s", "an array of increasing times, s", json_excerpt(*sn));
+    } else {
+      for (const auto& x : *sn) {
+        if (!x.is_number() || x.get<double>() < 0 || (!s.snapshots.empty() && x.get<double>() <= s.snapshots.back())) {
+          r.error("snapshots_s", "increasing times >= 0, s", json_excerpt(*sn));
+          break;
+        }
+        s.snapshots.push_back(x.get<double>());
+      }
+    }
+  }
   s.run_up = r.quantity("run_up", Dimension::time);
   s.checkpoint_interval = r.integer("checkpoint_interval_steps");
   r.require(s.run_up >= 0, "run_up_s", "a run-up time >= 0", format_number(s.run_up));
@@ -147,6 +160,9 @@ void check_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v, const Man
     throw InputError(s.file, "/planes", "the section model of the actuator-surface planes (" + v.name + " has " +
                                             std::to_string(v.planes.planes.size()) + " control planes)",
                      "none");
+  if (!s.snapshots.empty() && s.snapshots.back() > m.duration)
+    throw InputError(s.file, "/snapshots_s", "times within the manoeuvre's duration (" + format_number(m.duration) + " s)",
+                     format_number(s.snapshots.back()) + " s");
   if (m.propulsion.mode == PropulsionMode::rpm_for_speed)
     throw InputError(m.file, "/propulsion/mode",
                      "\"thrust\", \"fixed_rpm\" or \"none\" for a CFD free run (the self-propulsion rpm comes from a "
@@ -165,6 +181,8 @@ void write_atomic(const std::string& path, const std::function<void(std::ostream
   }
   fs::rename(tmp, path);
 }
+
+std::string snapshot_file(double t) { return "snapshots/t" + format_number(t) + "s.vtk"; }
 
 std::string force_header(const std::vector<std::string>& planes, const std::vector<std::string>& patches) {
   std::string h = "step,t_s,subiterations,residual,disk_thrust_N,disk_torque_Nm,disk_J";
@@ -264,6 +282,9 @@ CfdFreeRunSummary run_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v
                 format_number(s.coupling.dt).c_str(), o.restart && start_step > 0 ? "resumed at step " : "run-up ",
                 (o.restart && start_step > 0 ? std::to_string(start_step) : format_number(s.run_up) + " s").c_str());
   int step = start_step;
+  std::size_t next_snapshot = 0;
+  while (next_snapshot < s.snapshots.size() && s.snapshots[next_snapshot] < stepper.time() - 1e-9 * s.coupling.dt)
+    ++next_snapshot;
   const auto t_loop0 = std::chrono::steady_clock::now();
   while (!stepper.finished()) {
     if (o.stop_after_steps >= 0 && step - start_step >= o.stop_after_steps) {
@@ -288,6 +309,14 @@ CfdFreeRunSummary run_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v
              << pf.pressure_N.x() << ',' << pf.viscous_N.x();
     }
     forces << '\n';
+    // a snapshot at the first step end at or after its time (those passed before a
+    // restart were written before it)
+    while (next_snapshot < s.snapshots.size() && stepper.time() >= s.snapshots[next_snapshot] - 1e-9 * s.coupling.dt) {
+      fs::create_directories(o.output_dir + "/snapshots");
+      flow.write_vtk(o.output_dir + "/" + snapshot_file(s.snapshots[next_snapshot]));
+      if (!o.quiet) std::printf("  snapshot at t = %.3f s: %s\n", stepper.time(), snapshot_file(s.snapshots[next_snapshot]).c_str());
+      ++next_snapshot;
+    }
     if (step % s.checkpoint_interval == 0) checkpoint(step);
     if (!o.quiet && (step % 10 == 0 || stepper.finished())) {
       const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_loop0).count();
@@ -327,6 +356,11 @@ CfdFreeRunSummary run_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v
   nlohmann::json ev = nlohmann::json::array();
   for (const auto& e : tr.events) ev.push_back({{"t_s", e.t}, {"kind", e.kind}});
   side["events"] = ev;
+  nlohmann::json snaps = nlohmann::json::array();
+  for (double t : s.snapshots)
+    snaps.push_back({{"requested_s", t}, {"time_s", std::ceil(t / s.coupling.dt - 1e-9) * s.coupling.dt},
+                     {"file", snapshot_file(t)}});
+  side["snapshots"] = snaps;
   side["wall_time_s"] = sum.wall_time_s;
   write_json_atomic(o.output_dir + "/trajectory.json", side);
   nlohmann::json mj = sum.metrics;

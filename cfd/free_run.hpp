@@ -25,7 +25,10 @@
 //                                              speed first (a steady case on the same
 //                                              mesh), carried into the moving frame
 //    "run_up_s": 1.0,                          captive run-up at the initial velocity
-//    "checkpoint_interval_steps": 50}
+//    "checkpoint_interval_steps": 50,
+//    "snapshots_s": [20, 40]}                  optional: field snapshots for ParaView at
+//                                              the first step end at or after each time
+//                                              (snapshots/t<time>s.vtk)
 //
 // Output (DIR): trajectory.csv and trajectory.json (the fast model's format: the same
 // metric extraction and comparison apply), metrics.json, forces.csv (per force patch:
@@ -33,7 +36,8 @@
 // residual), checkpoint.json + checkpoint.bin (coupling state and flow state, written to
 // temporary files and renamed every checkpoint_interval_steps; `restart` continues from
 // them on the same trajectory). Progress: simulated time, speed, heading, sub-iterations
-// and estimated time left.
+// and estimated time left. Field snapshots (snapshots_s): U, U relative to the mesh, p,
+// k, omega, nu_t as legacy VTK in snapshots/, listed in trajectory.json.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -54,6 +58,7 @@ struct CfdFreeRunSettings {
   PlaneSurfaceModel planes;
   double run_up = 0;          ///< s
   int checkpoint_interval = 0;
+  std::vector<double> snapshots;  ///< s, increasing
   nlohmann::json resolved;
 };
 

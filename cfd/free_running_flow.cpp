@@ -8,6 +8,7 @@
 
 #include "cfd/binary_io.hpp"
 #include "cfd/cfd_run.hpp"
+#include "cfd/mesh_io.hpp"
 #include "freerun/json_input.hpp"
 #include "freerun/units.hpp"
 
@@ -208,6 +209,25 @@ void CfdFreeRunningFlow::attach_planes(const Vehicle& v, const PlaneSurfaceModel
 }
 
 int CfdFreeRunningFlow::n_cells() const { return impl_->mesh.n_cells; }
+
+void CfdFreeRunningFlow::write_vtk(const std::string& file) const {
+  const Impl& I = *impl_;
+  const FrameState fr = I.frame.at(I.accepted.time);
+  VtkCellField U{"U", 3, {}}, Ur{"U_relative", 3, {}}, p{"p", 1, {}};
+  for (int c = 0; c < I.mesh.n_cells; ++c) {
+    const Vec3 u = I.accepted.U.c[c], ur = u - fr.velocity_at(I.mesh.C[c]);
+    U.values.insert(U.values.end(), {u.x(), u.y(), u.z()});
+    Ur.values.insert(Ur.values.end(), {ur.x(), ur.y(), ur.z()});
+    p.values.push_back(case_.rho * I.accepted.p.c[c]);
+  }
+  std::vector<VtkCellField> fields{U, Ur, p};
+  if (I.fields.sst && I.have_turbulence_state) {
+    fields.push_back({"k", 1, I.k_acc.c});
+    fields.push_back({"omega", 1, I.omega_acc.c});
+    fields.push_back({"nut", 1, I.nut_acc});
+  }
+  cfd::write_vtk(I.mesh, file, fields);
+}
 
 bool CfdFreeRunningFlow::surge_only(const Vec6& nu) const {
   // lateral velocities and rates (rates times the reference length) below 1e-6 of the

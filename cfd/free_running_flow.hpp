@@ -128,6 +128,10 @@ class CfdFreeRunningFlow final : public CoupledFlow {
   void read_checkpoint(std::istream& in, const std::string& file);
 
   const FreeRunningFlowReport& report() const { return report_; }
+  /// The accepted flow as a legacy-VTK file for ParaView, in mesh coordinates: U (earth
+  /// frame), U_relative (relative to the moving mesh), p (N/m^2), and k, omega, nu_t with
+  /// a turbulence model.
+  void write_vtk(const std::string& file) const;
   int n_cells() const;
   double dt() const { return case_.flow.dt; }
   bool wedge() const { return wedge_scale_ != 1.0; }

@@ -173,7 +173,11 @@ TEST(CfdFreeRunning, SpheroidUnderConstantThrustSettlesWhereItsOwnResistanceEqua
 // A killed free run resumes from its last checkpoint on the same trajectory, bit for bit.
 TEST(CfdFreeRunning, ResumedRunGivesTheSameTrajectory) {
   Files f;
-  const CfdFreeRunSettings s = read_cfd_free_run_settings((f.dir / "freerun.json").string());
+  // with field snapshots at 0.2 s (before the kill) and 0.7 s (after the restart)
+  nlohmann::json fj = load_json_file((f.dir / "freerun.json").string());
+  fj["snapshots_s"] = {0.2, 0.7};
+  std::ofstream(f.dir / "freerun-snapshots.json") << fj.dump(2);
+  const CfdFreeRunSettings s = read_cfd_free_run_settings((f.dir / "freerun-snapshots.json").string());
   const Vehicle v = load_vehicle(src("cases/spheroid/vehicle.json"));
   nlohmann::json mj = load_json_file(src("cases/spheroid/manoeuvres/thrust-3.251N.json"));
   mj["propulsion"]["thrust_N"] = 60.0;
@@ -206,6 +210,32 @@ TEST(CfdFreeRunning, ResumedRunGivesTheSameTrajectory) {
   ASSERT_FALSE(ta.empty());
   EXPECT_EQ(ta, tb);
   EXPECT_EQ(read(f.dir / "whole" / "forces.csv"), read(f.dir / "resumed" / "forces.csv"));
+  // the snapshots (laminar: U, U_relative, p): the one written before the kill, and the one
+  // after the restart equal to the uninterrupted run's; listed in the sidecar with the step
+  // time that wrote them
+  for (const char* snap : {"snapshots/t0.2s.vtk", "snapshots/t0.7s.vtk"}) {
+    const std::string va = read(f.dir / "whole" / snap), vb = read(f.dir / "resumed" / snap);
+    ASSERT_FALSE(va.empty()) << snap;
+    EXPECT_EQ(va, vb) << snap;
+    EXPECT_NE(va.find("CELL_DATA 1792"), std::string::npos) << snap;
+    for (const char* field : {"U_relative", "SCALARS p"}) EXPECT_NE(va.find(field), std::string::npos) << field;
+  }
+  const auto side = load_json_file((f.dir / "resumed" / "trajectory.json").string());
+  ASSERT_EQ(side["snapshots"].size(), 2u);
+  EXPECT_NEAR(side["snapshots"][1]["time_s"].get<double>(), 0.7, 1e-12);
+  EXPECT_EQ(side["snapshots"][1]["file"], "snapshots/t0.7s.vtk");
+  // a snapshot after the end of the manoeuvre is bad input naming the key
+  fj["snapshots_s"] = {0.2, 1.5};
+  std::ofstream(f.dir / "freerun-late.json") << fj.dump(2);
+  CfdFreeRunOptions late = a;
+  late.output_dir = (f.dir / "late").string();
+  try {
+    run_cfd_free_run(read_cfd_free_run_settings((f.dir / "freerun-late.json").string()), v, m, late);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("snapshots_s"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(f.dir / "late"));
   // a restart may change the coupling controls, not the flow case or the start
   CfdFreeRunSettings changed = s;
   changed.resolved["run_up_s"] = 0.5;
