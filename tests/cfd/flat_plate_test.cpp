@@ -8,9 +8,15 @@
 // (Re_x = 4.85e6) on the finest grids (CFL3D/FUN3D). That value is quoted from memory of
 // the resource's 2DZP verification page and could not be re-read here [UNVERIFIED]; the
 // Schultz-Grunow correlation c_f = 0.37 (log10 Re_x)^-2.584 gives 0.00273 at the same
-// Re_x and agrees to within 1 %. The issue's target is 3 % of 0.00271; on this CI-sized
-// 52 x 40 mesh with first-order k/omega convection the solver gives 0.002577 (-4.9 %), so
-// the test holds the achieved 6 % and the miss is reported in cfd/README.md.
+// Re_x and agrees to within 1 %.
+//
+// Mesh: 52 x 160 cells, the wall cell at y+ about 0.19 (h1 = 2e-6). With the cell-centred
+// omega wall treatment (omega fixed in the wall cell, as OpenFOAM's omegaWallFunction)
+// c_f depends on the wall cell's y+: on 40 x 160 cells it is -1.5, -3.0, -4.7 and -6.8 %
+// from the reference at y+_P 0.19, 0.375, 0.75 and 1.5 (cfd/README.md, the friction
+// session); the 40 x 40 mesh at y+_P 0.375 that this test used before gave -4.9 %. At
+// y+_P 0.19 the issue's 3 % holds: -1.5 %, 28 s of CPU. PLATE_NX, PLATE_NY, PLATE_H1 change
+// the mesh for studies.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,10 +62,10 @@ Mesh flat_plate_mesh(int nup, int npl, int ny, double h1) {
 }
 }  // namespace
 
-TEST(FlatPlate, SstSkinFrictionAtRex5e6NearTheTmrReferenceThreePercentTargetMissed) {
+TEST(FlatPlate, SstSkinFrictionAtRex5e6WithinThreePercentOfTheTmrReference) {
   const double U = 1.0, nu = 2e-7;
-  const int npl = getenv("PLATE_NX") ? atoi(getenv("PLATE_NX")) : 40, nyy = getenv("PLATE_NY") ? atoi(getenv("PLATE_NY")) : 40;
-  const double h1 = getenv("PLATE_H1") ? atof(getenv("PLATE_H1")) : 4e-6;
+  const int npl = getenv("PLATE_NX") ? atoi(getenv("PLATE_NX")) : 40, nyy = getenv("PLATE_NY") ? atoi(getenv("PLATE_NY")) : 160;
+  const double h1 = getenv("PLATE_H1") ? atof(getenv("PLATE_H1")) : 2e-6;
   Mesh m = flat_plate_mesh(12, npl, nyy, h1);
   FvMesh fm(m);
   FlowState st;
@@ -160,5 +166,5 @@ TEST(FlatPlate, SstSkinFrictionAtRex5e6NearTheTmrReferenceThreePercentTargetMiss
   const double ref = 0.00271;
   std::printf("flat plate SST: %d iterations, c_f(x = 0.97) = %.6f, reference %.5f, error %.2f %%, max wall y+ %.2f\n",
               it, cf, ref, 100 * (cf / ref - 1), ypmax);
-  EXPECT_NEAR(cf, ref, 0.06 * ref);  // issue target 0.03: missed, see header
+  EXPECT_NEAR(cf, ref, 0.03 * ref);  // the issue's target
 }
