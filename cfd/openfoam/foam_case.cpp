@@ -86,7 +86,8 @@ nlohmann::json FoamNumerics::to_json() const {
           {"turbulence_intensity", turbulence_intensity},
           {"viscosity_ratio", viscosity_ratio},
           {"kinematic_viscosity_m2ps", kinematic_viscosity},
-          {"turbulence_model", turbulence_model}};
+          {"turbulence_model", turbulence_model},
+          {"grad_scheme", grad_scheme}};
 }
 
 FoamNumerics read_foam_numerics(const std::string& file) {
@@ -132,6 +133,9 @@ FoamNumerics read_foam_numerics(const std::string& file) {
   positive("viscosity_ratio", n.viscosity_ratio);
   positive("kinematic_viscosity_m2ps", n.kinematic_viscosity);
   if (r.has("turbulence_model")) n.turbulence_model = r.choice("turbulence_model", {"kOmegaSST", "laminar"});
+  if (r.has("grad_scheme"))
+    n.grad_scheme = r.choice("grad_scheme", {"Gauss linear", "leastSquares", "cellLimited Gauss linear 1",
+                                             "cellLimited leastSquares 1"});
   r.optional_string("note");
   r.finish();
   d.throw_if_any();
@@ -321,7 +325,7 @@ std::string write_foam_case(const FoamCase& c, const std::string& polymesh_dir, 
   {
     std::string s = header("dictionary", "fvSchemes", "system");
     s += std::string("ddtSchemes\n{\n    default         ") + (tr ? "backward" : "steadyState") + ";\n}\n\n";
-    s += "gradSchemes\n{\n    default         Gauss linear;\n}\n\n";
+    s += "gradSchemes\n{\n    default         " + n.grad_scheme + ";\n}\n\n";
     const std::string b = tr ? "" : "bounded ";
     const std::string Uf = c.velocity_field();
     s += "divSchemes\n{\n    default         none;\n    div(phi," + Uf + ")   " + b + "Gauss linearUpwind grad(" + Uf + ");\n"

@@ -59,6 +59,10 @@ struct FoamNumerics {
   double viscosity_ratio = 1.0;        ///< inflow nu_t / nu: omega = k / (ratio nu)
   double kinematic_viscosity = 1.004e-6;  ///< m^2/s
   std::string turbulence_model = "kOmegaSST";  ///< kOmegaSST | laminar
+  /// gradSchemes default: "Gauss linear", "leastSquares", or either limited
+  /// ("cellLimited Gauss linear 1", "cellLimited leastSquares 1", Barth-Jespersen-like as
+  /// the native solver's limited least squares)
+  std::string grad_scheme = "Gauss linear";
   nlohmann::json to_json() const;
 };
 
