@@ -60,6 +60,19 @@ CfdFreeRunSettings read_cfd_free_run_settings(const std::string& file) {
       p.error("omit", "an array of plane names (may be empty)", "none");
     p.finish();
   }
+  if (r.has("sail")) {
+    auto sa = r.object("sail");
+    s.planes.carry_sail = sa.boolean("carried");
+    if (s.planes.carry_sail) {
+      s.planes.sail_thickness = sa.quantity("thickness", Dimension::length);
+      s.planes.sail_strips = sa.integer("strips");
+      sa.require(s.planes.sail_thickness > 0, "thickness_m", "a positive slab thickness",
+                 format_number(s.planes.sail_thickness));
+      sa.require(s.planes.sail_strips >= 1, "strips", "at least one strip", std::to_string(s.planes.sail_strips));
+      r.require(s.have_planes, "planes", "the section model of the actuator surfaces (the sail uses it)", "none");
+    }
+    sa.finish();
+  }
   std::string steady_rel;
   if (r.has("steady_start")) {
     auto st = r.object("steady_start");
@@ -139,6 +152,9 @@ CfdFreeRunSummary run_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v
   if (!v.planes.planes.empty() && !s.have_planes)
     throw InputError(s.file, "/planes", "the section model of the actuator-surface planes (" + v.name + " has " +
                                             std::to_string(v.planes.planes.size()) + " control planes)",
+                     "none");
+  if (v.sail && !s.resolved.contains("sail"))
+    throw InputError(s.file, "/sail", "whether the CFD carries " + v.name + "'s sail: {\"carried\": true, \"thickness_m\", \"strips\"} or {\"carried\": false}",
                      "none");
   if (s.have_planes) flow.attach_planes(v, s.planes);
   flow.set_progress(!o.quiet);

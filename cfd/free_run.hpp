@@ -21,6 +21,12 @@
 //                                              the vehicle's control planes as actuator
 //                                              surfaces (required when it has planes;
 //                                              geometry from the vehicle file)
+//    "sail": {"carried": true, "thickness_m": 0.25, "strips": 4},
+//                                              required when the vehicle has a sail: its
+//                                              fixed sail as one more actuator surface
+//                                              (deflection 0, the planes' section model,
+//                                              its own slab; force columns sail_*), or
+//                                              {"carried": false}
 //    "steady_start": {"case": "steady.json"},  optional: the steady flow at the initial
 //                                              speed first (a steady case on the same
 //                                              mesh), carried into the moving frame

@@ -165,6 +165,24 @@ CfdFreeRunningFlow::CfdFreeRunningFlow(const CfdCase& c, const Vec3& body_origin
   impl_->flow->add_source(disk_.get());
 }
 
+LiftingPlane sail_lifting_plane(const Sail& sail, const PlaneSurfaceModel& model) {
+  LiftingPlane p;
+  p.name = "sail";
+  p.root = sail.leading_edge_root - model.hinge_fraction * sail.chord * Vec3::UnitX();
+  p.span_axis = -Vec3::UnitZ();
+  p.span = sail.height;
+  p.root_chord = p.tip_chord = sail.chord;
+  p.hinge_fraction = model.hinge_fraction;
+  p.thickness = model.sail_thickness;
+  p.aspect_ratio_factor = model.aspect_ratio_factor;
+  p.cd0 = model.cd0;
+  p.oswald = model.oswald;
+  p.alpha_stall = model.alpha_stall;
+  p.alpha_width = model.alpha_width;
+  p.strips = model.sail_strips;
+  return p;
+}
+
 void CfdFreeRunningFlow::attach_planes(const Vehicle& v, const PlaneSurfaceModel& model) {
   const std::string file = v.file.empty() ? v.name : v.file;
   std::vector<LiftingPlane> lp;
@@ -195,6 +213,15 @@ void CfdFreeRunningFlow::attach_planes(const Vehicle& v, const PlaneSurfaceModel
     if (!p.IsValid(&e)) throw InputError(file, "/planes/" + cp.name, "a valid lifting plane", e);
     lp.push_back(p);
     plane_index_.push_back(static_cast<int>(i));
+  }
+  if (model.carry_sail) {
+    if (!v.sail)
+      throw InputError(file, "/sail", "a sail (the free-run settings carry one: sail.carried)", "none");
+    const LiftingPlane p = sail_lifting_plane(*v.sail, model);
+    std::string e;
+    if (!p.IsValid(&e)) throw InputError(file, "/sail", "a valid lifting surface for the sail", e);
+    lp.push_back(p);
+    plane_index_.push_back(-1);
   }
   for (const auto& n : model.omit)
     if (std::none_of(v.planes.planes.begin(), v.planes.planes.end(), [&](const auto& cp) { return cp.name == n; }))
@@ -394,7 +421,7 @@ Vec6 CfdFreeRunningFlow::advance(const BodyMotion& m) {
   }
   if (planes_) {  // deflections at the end of the step, loads from the inflow at its start
     std::vector<double> delta;
-    for (int i : plane_index_) delta.push_back(i < static_cast<int>(m.planes.size()) ? m.planes[i] : 0.0);
+    for (int i : plane_index_) delta.push_back(i >= 0 && i < static_cast<int>(m.planes.size()) ? m.planes[i] : 0.0);
     planes_->set_deflections(delta);
     const FrameState f0 = I.frame.at(m.t0);
     planes_->update(I.mesh, st.U.c, [&](const Vec3& x) { return f0.velocity_at(x); });

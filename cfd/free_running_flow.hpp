@@ -74,7 +74,18 @@ struct PlaneSurfaceModel {
   double alpha_stall = 0, alpha_width = 0;  ///< rad
   int strips = 8;
   std::vector<std::string> omit;  ///< vehicle planes the flow does not carry (held, or no geometry)
+  /// The vehicle's fixed sail as one more actuator surface (deflection 0) with this
+  /// section model, its own slab thickness and strips.
+  bool carry_sail = false;
+  double sail_thickness = 0;  ///< m
+  int sail_strips = 0;
 };
+
+/// The actuator surface of a vehicle's fixed sail: hinge root on the deck at
+/// hinge_fraction chord behind the leading edge, span axis up (-z body), constant chord,
+/// the model's section coefficients (aspect_ratio_factor 2: the deck as reflection plane,
+/// A_eff = 2 h / c), the sail's slab thickness and strips. Named "sail".
+LiftingPlane sail_lifting_plane(const Sail& sail, const PlaneSurfaceModel& model);
 
 struct FreeRunningFlowReport {
   int run_up_steps = 0;               ///< captive run-up before the release
@@ -98,8 +109,10 @@ class CfdFreeRunningFlow final : public CoupledFlow {
   /// curves, hub radius and disk thickness).
   CfdFreeRunningFlow(const CfdCase& c, const Vec3& body_origin_M, const Vehicle& v, bool actuator_disk);
   bool resolves_propeller() const override { return disk_ != nullptr; }
-  /// Carry the vehicle's control planes as actuator surfaces (all but model.omit). Throws
-  /// InputError for a plane without span or chord that is not omitted.
+  bool fixed_step() const override { return true; }  ///< the case's constant PIMPLE step
+  /// Carry the vehicle's control planes as actuator surfaces (all but model.omit), and its
+  /// sail (deflection 0) when model.carry_sail. Throws InputError for a plane without span
+  /// or chord that is not omitted, or for carry_sail on a vehicle without a sail.
   void attach_planes(const Vehicle& v, const PlaneSurfaceModel& model);
   ~CfdFreeRunningFlow() override;
 
@@ -153,7 +166,7 @@ class CfdFreeRunningFlow final : public CoupledFlow {
   Vec3 disk_centre_M_ = Vec3::Zero();
   double density_ = 0;
   std::unique_ptr<ActuatorSurfaces> planes_;
-  std::vector<int> plane_index_;  ///< vehicle plane of each actuator surface
+  std::vector<int> plane_index_;  ///< vehicle plane of each actuator surface (-1: the fixed sail)
 };
 
 }  // namespace freerun::cfd

@@ -130,20 +130,28 @@ StepReport CoupledStepper::step(CoupledFlow& flow) {
   for (int i = 0; i < manoeuvre_event_count; ++i)
     if (g0[i] < 0 && g1[i] >= 0) w_first = std::min(w_first, -g0[i] / (g1[i] - g0[i]));
   std::vector<int> events;
+  std::vector<double> event_w;  ///< where in the step each event falls
+  const bool quantised = flow.fixed_step();
   if (w_first <= 1.0) {
-    for (int i = 0; i < manoeuvre_event_count; ++i)
-      if (g0[i] < 0 && g1[i] >= 0 && -g0[i] / (g1[i] - g0[i]) <= w_first * (1 + 1e-9) + 1e-12) events.push_back(i);
-    if (w_first < 1.0 - 1e-9 && w_first * dt > 1e-9 * set_.dt) {
+    for (int i = 0; i < manoeuvre_event_count; ++i) {
+      if (!(g0[i] < 0 && g1[i] >= 0)) continue;
+      const double w = -g0[i] / (g1[i] - g0[i]);
+      if (quantised || w <= w_first * (1 + 1e-9) + 1e-12) {
+        events.push_back(i);
+        event_w.push_back(quantised ? w : 1.0);
+      }
+    }
+    if (!quantised && w_first < 1.0 - 1e-9 && w_first * dt > 1e-9 * set_.dt) {
       dt *= w_first;
       rep = solve_step(flow, cmd, dt, end, a_k);
       if (rep.status != StepStatus::ok) return rep;
     }
   }
   flow.accept();
-  for (int i : events) {
-    const auto ev = static_cast<ManoeuvreEvent>(i);
+  for (std::size_t k = 0; k < events.size(); ++k) {
+    const auto ev = static_cast<ManoeuvreEvent>(events[k]);
     phase_ = logic_.on_event(ev, end, phase_);
-    record_event(ev, end);
+    record_event(ev, event_w[k] < 1.0 ? interpolate(s_, end, event_w[k]) : end);
   }
   prev_ = s_;
   have_prev_ = true;

@@ -183,6 +183,21 @@ Vehicle parse_vehicle(const nlohmann::json& j, const std::string& file, Diagnost
   r.require(v.planes.servo_time_constant > 0, "servo_time_constant_s",
             "a positive servo time constant", format_number(v.planes.servo_time_constant));
 
+  if (auto so = r.optional_object("sail")) {
+    auto& s = *so;
+    Sail sail;
+    sail.leading_edge_root = s.quantity3("leading_edge_root", Dimension::length);
+    sail.height = s.quantity("height", Dimension::length, 0.0);
+    sail.chord = s.quantity("chord", Dimension::length, 0.0);
+    sail.thickness_ratio = s.number("thickness_ratio", 0.0);
+    s.require(sail.height > 0, "height_m", "a positive sail height", format_number(sail.height) + " m");
+    s.require(sail.chord > 0, "chord_m", "a positive sail chord", format_number(sail.chord) + " m");
+    s.require(sail.thickness_ratio > 0 && sail.thickness_ratio < 1, "thickness_ratio", "0 < t/c < 1",
+              format_number(sail.thickness_ratio));
+    s.finish();
+    v.sail = sail;
+  }
+
   if (auto p = r.optional_object("propeller")) {
     Propeller prop;
     prop.diameter = p->quantity("diameter", Dimension::length, 1.0);
@@ -249,6 +264,13 @@ Vehicle parse_vehicle(const nlohmann::json& j, const std::string& file, Diagnost
                         {"thrust_deduction", p.thrust_deduction},
                         {"rotation", p.rotation_sign > 0 ? "right" : "left"},
                         {"curves", p.curves->describe()}};
+  }
+  if (v.sail) {
+    const auto& S = *v.sail;
+    res["sail"] = {{"leading_edge_root_m", {S.leading_edge_root.x(), S.leading_edge_root.y(), S.leading_edge_root.z()}},
+                   {"height_m", S.height},
+                   {"chord_m", S.chord},
+                   {"thickness_ratio", S.thickness_ratio}};
   }
   const auto& g = v.autopilot;
   res["autopilot_SI"] = {{"Py_radpm", g.Py}, {"Dy_radpmps", g.Dy}, {"Pz_radpm", g.Pz},

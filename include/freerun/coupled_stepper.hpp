@@ -25,7 +25,8 @@
 //      iterations stops the run with a message naming the setting to change;
 //   5. events (execute, reversals, breakpoints, jams) by sign change of the same event
 //      functions over the step, located by linear interpolation; the step is then redone
-//      to end at the event, and the new command applies from there.
+//      to end at the event, and the new command applies from there (for a flow with a
+//      fixed step, CoupledFlow::fixed_step, from the end of the step).
 //
 // A checkpoint (to_json/from_json of the stepper state) holds everything needed to
 // continue, so a killed run resumes on the same trajectory.
@@ -58,6 +59,12 @@ class CoupledFlow {
   /// The propeller's thrust acts through the flow (an actuator disk) rather than as a
   /// body force: then the stepper does not add the propulsion wrench's force part.
   virtual bool resolves_propeller() const { return false; }
+  /// The flow advances only with its own constant step (a URANS solver with a fixed time
+  /// step and BDF2 history). Then an event inside a step does not shorten the step: the
+  /// step ends at t_n + dt, the event is recorded at its interpolated time and state, and
+  /// it takes effect from the end of the step (a command change is late by less than one
+  /// step; heading marks of a turning circle change no command).
+  virtual bool fixed_step() const { return false; }
 };
 
 struct CouplingSettings {

@@ -29,6 +29,17 @@ struct HullReference {
   nlohmann::json definition;     ///< the whole hull object, for the mesher
 };
 
+/// A fixed (undeflected) vertical lifting surface on top of the hull: the sail (fairwater)
+/// of a submarine, a section of chord c and height h standing on the deck. Geometry only:
+/// the fast model does not use it (its effect is in the coefficients); the CFD free run and
+/// captive runs carry it as an actuator surface (cfd/actuator_surface.hpp) with deflection 0.
+struct Sail {
+  Vec3 leading_edge_root = Vec3::Zero();  ///< leading edge at the root (deck), body axes, m
+  double height = 0.0;           ///< root to tip, upwards (-z body), m
+  double chord = 0.0;            ///< m
+  double thickness_ratio = 0.0;  ///< t/c of the section (the actuator surface has no thickness)
+};
+
 struct Vehicle {
   std::string name;
   std::string file;              ///< where it was loaded from
@@ -43,6 +54,7 @@ struct Vehicle {
   HullReference hull;
   ControlPlanes planes;
   std::optional<Propeller> propeller;
+  std::optional<Sail> sail;      ///< fixed sail, for the CFD (absent: not modelled there)
   AutopilotGains autopilot;
   std::string coefficients_file; ///< default coefficient file, resolved path ("" if none)
   nlohmann::json resolved;       ///< resolved configuration in SI, for result sidecars

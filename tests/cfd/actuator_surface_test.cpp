@@ -84,3 +84,62 @@ TEST(ActuatorSurface, DeflectedPlaneOccupiesItsOwnSlab) {
   const Vec3 F = a.loads()[0].force;
   EXPECT_LT((a.integrated_fluid_force(m) + F).norm(), 1e-9 * F.norm());
 }
+
+// BB2's fixed sail (cases/bb2/vehicle.json) as an actuator surface: at a small drift
+// angle beta its side force is the low-aspect-ratio lifting-surface value of the stated
+// representation, Y = -q S CLa beta with Helmbold's CLa for A_eff = 2 h / c (the deck a
+// reflection plane), acting at the quarter chord and mid-height, so that
+// N = x_qc Y and K = -z_mid Y about the body origin; deflection stays 0, and the fluid
+// receives exactly -F.
+#include "cfd/free_running_flow.hpp"
+#include "freerun/vehicle.hpp"
+
+TEST(ActuatorSurface, Bb2SailAtSmallDriftGivesTheLowAspectRatioLiftingSurfaceSideForce) {
+  constexpr double kSailDeg = 3.14159265358979323846 / 180;
+  const Vehicle v = load_vehicle(std::string(FREERUN_SOURCE_DIR) + "/cases/bb2/vehicle.json");
+  ASSERT_TRUE(v.sail.has_value());
+  const Sail& S = *v.sail;
+  PlaneSurfaceModel model;
+  model.hinge_fraction = 0.25;
+  model.aspect_ratio_factor = 2.0;
+  model.cd0 = 0.008;
+  model.oswald = 0.9;
+  model.alpha_stall = 40 * kSailDeg;  // stall blend e^-38 at 2 deg: the linear range
+  model.alpha_width = 1 * kSailDeg;
+  model.carry_sail = true;
+  model.sail_thickness = 0.05;
+  model.sail_strips = 4;
+  const LiftingPlane p = sail_lifting_plane(S, model);
+  // a box round the sail and the sampling points one chord ahead, body axes
+  BoxSpec bs;
+  bs.lo = Vec3(S.leading_edge_root.x() - S.chord - 0.2, -0.2, S.leading_edge_root.z() - S.height - 0.05);
+  bs.hi = Vec3(S.leading_edge_root.x() + S.chord + 0.2, 0.2, S.leading_edge_root.z() + 0.05);
+  bs.nx = 40, bs.ny = 16, bs.nz = 16;
+  Mesh m = make_box_mesh(bs);
+  m.update_geometry();
+  ActuatorSurfaces a({p}, v.density);
+  a.locate(m, BodyPose{});
+  a.set_deflections({0.0});
+  const double U = 1.19, beta = 2 * kSailDeg;
+  const Vec3 v_body(U * std::cos(beta), U * std::sin(beta), 0);  // drifting to starboard
+  a.update(m, std::vector<Vec3>(m.n_cells, Vec3::Zero()), [&](const Vec3&) { return v_body; });
+  const Vec3 F = a.loads()[0].force, M = a.loads()[0].moment;
+
+  const double A = 2 * S.height / S.chord;                             // 1.017
+  const double CLa = 2 * 3.14159265358979323846 * A / (2 + std::sqrt(A * A + 4));  // Helmbold, 1.506 /rad
+  const double area = S.height * S.chord, q = 0.5 * v.density * U * U;
+  const double CL = -CLa * beta, CD = model.cd0 + CL * CL / (3.14159265358979323846 * model.oswald * A);
+  std::printf("BB2 sail at 2 deg drift: Y %.4f N (lifting surface %.4f N), N %.4f N m, K %.4f N m, CLa %.4f /rad\n", F.y(),
+              -q * area * CLa * beta, M.z(), M.x(), CLa);
+  // lift normal to the stream, drag along it: Y = q S (CL cos b - CD sin b)
+  EXPECT_NEAR(F.y(), q * area * (CL * std::cos(beta) - CD * std::sin(beta)), 1e-9 * std::abs(F.y()));
+  EXPECT_NEAR(F.y(), -q * area * CLa * beta, 0.01 * q * area * CLa * beta);
+  EXPECT_NEAR(F.z(), 0.0, 1e-12);
+  EXPECT_LT(F.x(), 0.0);  // drag
+  const double x_qc = S.leading_edge_root.x() - 0.25 * S.chord, z_mid = S.leading_edge_root.z() - 0.5 * S.height;
+  EXPECT_NEAR(M.z(), x_qc * F.y() - 0.0 * F.x(), 1e-9 * std::abs(M.z()));
+  EXPECT_NEAR(M.x(), -z_mid * F.y(), 1e-9 * std::abs(M.x()));
+  EXPECT_LT(M.x(), 0.0);  // a side force to port above the CG rolls the top to port
+  EXPECT_LT((a.integrated_fluid_force(m) + F).norm(), 1e-9 * F.norm());
+  EXPECT_NEAR(a.loads()[0].mean_alpha, -beta, 1e-12);
+}

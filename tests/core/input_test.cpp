@@ -116,3 +116,26 @@ TEST(Input, JsonSyntaxErrorNamesLineAndColumn) {
     EXPECT_EQ(e.diagnostics()[0].path, "line 3, column 8");
   }
 }
+
+TEST(Input, SailGeometryIsCheckedAndResolved) {
+  json j = bb2();
+  ASSERT_TRUE(j.contains("sail"));
+  Diagnostics d0;
+  const Vehicle v = parse_vehicle(j, "v.json", d0);
+  ASSERT_TRUE(d0.empty()) << dump(d0.items());
+  ASSERT_TRUE(v.sail.has_value());
+  EXPECT_DOUBLE_EQ(v.sail->chord, 0.60);
+  EXPECT_DOUBLE_EQ(v.sail->leading_edge_root.z(), -0.311);
+  EXPECT_DOUBLE_EQ(v.resolved.at("sail").at("height_m").get<double>(), 0.305);
+  j["sail"]["chord_m"] = -0.6;
+  j["sail"]["thickness_ratio"] = 1.5;
+  j["sail"]["span_m"] = 0.3;  // unknown key
+  const auto e = vehicle_errors(j);
+  EXPECT_TRUE(has(e, "/sail/chord_m", "positive sail chord")) << dump(e);
+  EXPECT_TRUE(has(e, "/sail/thickness_ratio", "0 < t/c < 1")) << dump(e);
+  EXPECT_TRUE(has(e, "/sail/span_m", "")) << dump(e);
+  json bare = bb2();
+  bare.erase("sail");
+  Diagnostics d1;
+  EXPECT_FALSE(parse_vehicle(bare, "v.json", d1).sail.has_value());
+}
