@@ -176,9 +176,19 @@ void ActuatorSurfaces::update(const Mesh& mesh, const std::vector<Vec3>& U,
                               const std::function<Vec3(const Vec3&)>& frame) {
   assign_cells(mesh);
   for (std::size_t k = 0; k < strips_.size(); ++k) {
-    Vec3 w = Vec3::Zero();
-    for (int c : strips_[k].sample_cells) w += U[c] - (frame ? frame(mesh.C[c]) : Vec3::Zero());
-    compute(k, w / static_cast<double>(strips_[k].sample_cells.size()));
+    // the fluid's velocity from the cells ahead, the plane's own velocity at its quarter
+    // chord: with the frame velocity taken at the sampling point instead, a turning body's
+    // planes would see the rotation with the lever arm of the point one chord ahead
+    const auto& st = strips_[k];
+    const auto& p = planes_[st.plane];
+    Vec3 chord, normal, span;
+    section_axes(p, delta_[st.plane], Eigen::Matrix3d::Identity(), chord, normal, span);
+    const Vec3 hinge = st.le_body - p.hinge_fraction * st.chord * Vec3::UnitX();
+    const Vec3 qc_mesh = pose_.R * (hinge + (0.25 - p.hinge_fraction) * st.chord * chord) + pose_.origin;
+    Vec3 u_fluid = Vec3::Zero();
+    for (int c : st.sample_cells) u_fluid += U[c];
+    u_fluid /= static_cast<double>(st.sample_cells.size());
+    compute(k, u_fluid - (frame ? frame(qc_mesh) : Vec3::Zero()));
   }
   // loads on the vehicle, body axes
   for (auto& l : loads_) l = PlaneLoad{};

@@ -10,8 +10,9 @@
 // chords, hinge at a fraction of the chord from the leading edge.
 //
 // Section forces (per strip k of width ds and chord c_k), with w the inflow relative to
-// the plane (sampled one chord ahead of the strip's leading edge, so that the plane's own
-// induced velocity is largely excluded, minus the velocity of the frame there), its
+// the plane (the fluid velocity sampled one chord ahead of the strip's leading edge, so
+// that the plane's own induced velocity is largely excluded, minus the plane's own
+// velocity, the frame's at the strip's quarter chord), its
 // component in the section plane w2, and alpha the angle between w2 and the deflected chord:
 //
 //   L = 1/2 rho |w2|^2 c_k ds C_L(alpha),  D = 1/2 rho |w2|^2 c_k ds C_D(alpha),

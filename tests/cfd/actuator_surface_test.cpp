@@ -143,3 +143,38 @@ TEST(ActuatorSurface, Bb2SailAtSmallDriftGivesTheLowAspectRatioLiftingSurfaceSid
   EXPECT_LT((a.integrated_fluid_force(m) + F).norm(), 1e-9 * F.norm());
   EXPECT_NEAR(a.loads()[0].mean_alpha, -beta, 1e-12);
 }
+
+// On a turning body the plane's own velocity is the frame's at the plane (its quarter
+// chord), not at the point one chord ahead where the fluid velocity is sampled: a sail
+// forward of the origin on a body yawing at r through still water sees the local incidence
+// atan(r x_qc / u), whatever its sampling distance.
+TEST(ActuatorSurface, RotationEntersWithThePlanesOwnLeverArm) {
+  constexpr double kDeg = 3.14159265358979323846 / 180;
+  LiftingPlane p;
+  p.name = "fin";
+  p.root = Vec3(0.6, 0.0, -0.3);  // hinge root, a quarter chord behind the leading edge
+  p.span_axis = -Vec3::UnitZ();
+  p.span = 0.3;
+  p.root_chord = p.tip_chord = 0.6;
+  p.thickness = 0.05;
+  p.cd0 = 0.0;
+  p.alpha_stall = 40 * kDeg;
+  p.alpha_width = 1 * kDeg;
+  p.strips = 2;
+  BoxSpec bs;
+  bs.lo = Vec3(-0.2, -0.2, -0.7);
+  bs.hi = Vec3(1.6, 0.2, -0.2);
+  bs.nx = 36, bs.ny = 16, bs.nz = 20;
+  Mesh m = make_box_mesh(bs);
+  m.update_geometry();
+  ActuatorSurfaces a({p}, 1000.0);
+  a.locate(m, BodyPose{});
+  a.set_deflections({0.0});
+  const double u = 1.2, r = 0.1;  // yaw rate, rad/s; origin at (0, 0, 0)
+  auto frame = [&](const Vec3& x) -> Vec3 { return Vec3(u, 0, 0) + Vec3(0, 0, r).cross(x); };
+  a.update(m, std::vector<Vec3>(m.n_cells, Vec3::Zero()), frame);
+  const double x_qc = p.root.x();  // hinge at the quarter chord (hinge_fraction 0.25)
+  // the fin moves to starboard at r x_qc: the water comes from starboard, alpha < 0 (n = +y)
+  EXPECT_NEAR(a.loads()[0].mean_alpha, -std::atan2(r * x_qc, u + r * 0.0), 2e-3) << "sampled one chord ahead it would be "
+                                                                                      << -std::atan2(r * (x_qc + 0.75), u);
+}
