@@ -91,6 +91,7 @@ CfdFreeRunSettings read_cfd_free_run_settings(const std::string& file) {
   if (!s.flow_case.transient)
     throw InputError(case_path, "/schemes/ddt", "a transient scheme (euler or bdf2) for a free run", "\"steady\"");
   s.coupling.dt = s.flow_case.flow.dt;
+  s.coupling.whole_steps = true;  // the PIMPLE step is constant (CfdFreeRunningFlow::fixed_step)
   if (!steady_rel.empty()) {
     const std::string sp = resolve_relative(file, steady_rel);
     s.steady_case = read_cfd_case(sp);

@@ -74,6 +74,10 @@ struct CouplingSettings {
   double relaxation = 1.0;         ///< omega in (0, 1]
   Mat6 added_mass_estimate = Mat6::Zero();  ///< M_est
   int divergence_window = 3;
+  /// Only whole steps of dt (a flow with a fixed step, CoupledFlow::fixed_step): the run
+  /// ends with the last whole step that fits in the manoeuvre's duration instead of a
+  /// shortened one.
+  bool whole_steps = false;
   bool IsValid(std::string* error) const;
 };
 
@@ -101,7 +105,11 @@ class CoupledStepper {
   const ManoeuvrePhase& phase() const { return phase_; }
   const Trajectory& trajectory() const { return traj_; }
   double time() const { return s_.t; }
-  bool finished() const { return s_.t >= m_.duration - 1e-9 * m_.duration; }
+  /// Reached the manoeuvre's duration; with whole_steps, the last whole step before it.
+  bool finished() const {
+    const double end = set_.whole_steps ? m_.duration - set_.dt * (1 - 1e-9) : m_.duration - 1e-9 * m_.duration;
+    return s_.t >= end;
+  }
 
   nlohmann::json checkpoint() const;
   void restore(const nlohmann::json& j);

@@ -87,3 +87,21 @@ TEST(CoupledStepper, AFixedStepFlowKeepsItsStepAndRecordsEventsWhereTheyFall) {
     }
   EXPECT_GE(n, 2);
 }
+
+TEST(CoupledStepper, WholeStepsEndWithTheLastStepThatFits) {
+  Case s(30.02);  // not a multiple of the step
+  const CoefficientForceModel model(s.c, s.v.density, s.v.reference_length);
+  const PropulsionModel prop = resolve_propulsion(s.v, s.m, [&](double u) { return model.resistance(u); });
+  CouplingSettings cs;
+  cs.dt = 0.04;
+  cs.added_mass_estimate = model.added_mass();
+  cs.whole_steps = true;
+  CoupledStepper st(s.v, s.m, prop, cs);
+  st.start();
+  FixedStepRomFlow f(s.v, model, prop);
+  ASSERT_EQ(st.run(f).status, StepStatus::ok);
+  EXPECT_TRUE(st.finished());
+  EXPECT_EQ(f.steps.size(), 750u);
+  for (double h : f.steps) EXPECT_NEAR(h, 0.04, 1e-12);
+  EXPECT_NEAR(st.time(), 30.0, 1e-9);
+}
