@@ -7,8 +7,8 @@ Each OUT_DIR is a finished `freerun cfd simulate` run (metrics.json, trajectory.
 trajectory.csv, forces.csv). The manoeuvre name is read from the run (turn-port-20-cfd is
 reported under turn-port-20, the MARIN key). The fast model runs here with build/freerun on
 both the original manoeuvre file and the CFD's fixed-rpm variant. Writes summary.json and a
-coarse copy (every 1 s) of each CFD trajectory as LABEL-trajectory-1s.csv, its sidecar
-(LABEL-trajectory.json: resolved vehicle, manoeuvre, settings, version, wall time) and metrics. Nothing is fitted or scaled.
+coarse copy (every 1 s) of each CFD trajectory as MANOEUVRE-LABEL-trajectory-1s.csv, its sidecar
+(MANOEUVRE-LABEL-trajectory.json: resolved vehicle, manoeuvre, settings, version, wall time) and metrics. Nothing is fitted or scaled.
 """
 import csv, json, os, subprocess, sys, tempfile
 
@@ -84,10 +84,10 @@ for arg in sys.argv[1:]:
     c["run"]["plane_stall_angle_deg"] = settings.get("planes", {}).get("alpha_stall_deg")
     entry["cfd"][label] = c
     import shutil
-    shutil.copy(os.path.join(run, "trajectory.json"), os.path.join(here, "%s-trajectory.json" % label))
-    shutil.copy(os.path.join(run, "metrics.json"), os.path.join(here, "%s-metrics.json" % label))
+    shutil.copy(os.path.join(run, "trajectory.json"), os.path.join(here, "%s-%s-trajectory.json" % (key, label)))
+    shutil.copy(os.path.join(run, "metrics.json"), os.path.join(here, "%s-%s-metrics.json" % (key, label)))
     rows = list(csv.reader(open(os.path.join(run, "trajectory.csv"))))
-    with open(os.path.join(here, "%s-trajectory-1s.csv" % label), "w", newline="") as f:
+    with open(os.path.join(here, "%s-%s-trajectory-1s.csv" % (key, label)), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(rows[0])
         for r in rows[1:]:
