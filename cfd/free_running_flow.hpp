@@ -110,6 +110,14 @@ class CfdFreeRunningFlow final : public CoupledFlow {
   CfdFreeRunningFlow(const CfdCase& c, const Vec3& body_origin_M, const Vehicle& v, bool actuator_disk);
   bool resolves_propeller() const override { return disk_ != nullptr; }
   bool fixed_step() const override { return true; }  ///< the case's constant PIMPLE step
+  /// The actuator disk's T, Q and J of the last accepted step.
+  bool propeller_force(PropellerForce* pf) const override {
+    if (!disk_) return false;
+    pf->J = report_.J;
+    pf->thrust = report_.thrust_N;
+    pf->torque = report_.torque_Nm;
+    return true;
+  }
   /// Carry the vehicle's control planes as actuator surfaces (all but model.omit), and its
   /// sail (deflection 0) when model.carry_sail. Throws InputError for a plane without span
   /// or chord that is not omitted, or for carry_sail on a vehicle without a sail.

@@ -41,13 +41,23 @@ void CoupledStepper::start() {
   sample();
 }
 
+PropellerForce CoupledStepper::propeller_force(const Vec6& nu) const {
+  PropellerForce pf;
+  prop_.wrench(v_, nu, &pf);
+  if (have_flow_propeller_) {
+    pf.J = flow_propeller_.J;
+    pf.thrust = flow_propeller_.thrust;
+    pf.torque = flow_propeller_.torque;
+  }
+  return pf;
+}
+
 void CoupledStepper::sample() {
   while (next_output_ <= s_.t + 1e-9 * std::max(1.0, s_.t)) {
     // the output falls on this state within round-off, or was passed: take this state
     const BodyRates rates = body_rates(s_);
     const ControlCommands c = logic_.commands(s_, rates, phase_);
-    PropellerForce pf;
-    prop_.wrench(v_, s_.nu, &pf);
+    const PropellerForce pf = propeller_force(s_.nu);
     TrajectorySample x = make_sample(v_, s_, c, prop_.rps, pf);
     x.t = s_.t;
     traj_.samples.push_back(x);
@@ -95,8 +105,7 @@ StepReport CoupledStepper::step(CoupledFlow& flow) {
     TrajectoryEvent te;
     te.t = at.t;
     te.kind = logic_.event_label(ev, phase_);
-    PropellerForce pf;
-    prop_.wrench(v_, at.nu, &pf);
+    const PropellerForce pf = propeller_force(at.nu);
     te.state = make_sample(v_, at, cmd, prop_.rps, pf);
     traj_.events.push_back(te);
   };
@@ -148,6 +157,7 @@ StepReport CoupledStepper::step(CoupledFlow& flow) {
     }
   }
   flow.accept();
+  have_flow_propeller_ = flow.propeller_force(&flow_propeller_);
   for (std::size_t k = 0; k < events.size(); ++k) {
     const auto ev = static_cast<ManoeuvreEvent>(events[k]);
     phase_ = logic_.on_event(ev, end, phase_);
@@ -159,8 +169,7 @@ StepReport CoupledStepper::step(CoupledFlow& flow) {
   while (next_output_ < end.t - 1e-9 * std::max(1.0, end.t)) {
     const double w = (next_output_ - s_.t) / dt;
     const BodyState at = interpolate(s_, end, w);
-    PropellerForce pf;
-    prop_.wrench(v_, at.nu, &pf);
+    const PropellerForce pf = propeller_force(at.nu);
     TrajectorySample x = make_sample(v_, at, cmd, prop_.rps, pf);
     x.t = next_output_;
     traj_.samples.push_back(x);

@@ -65,6 +65,14 @@ class CoupledFlow {
   /// it takes effect from the end of the step (a command change is late by less than one
   /// step; heading marks of a turning circle change no command).
   virtual bool fixed_step() const { return false; }
+  /// The propeller's thrust, torque and J as the flow resolved them over the last accepted
+  /// step (an actuator disk); false when the flow does not resolve the propeller. The
+  /// trajectory then records these instead of the open-water formula at the vehicle's
+  /// wake fraction.
+  virtual bool propeller_force(PropellerForce* pf) const {
+    (void)pf;
+    return false;
+  }
 };
 
 struct CouplingSettings {
@@ -131,6 +139,9 @@ class CoupledStepper {
   Trajectory traj_;
   double next_output_ = 0.0;
   long steps_ = 0;
+  bool have_flow_propeller_ = false;  ///< the flow's propeller force of the last step
+  PropellerForce flow_propeller_;
+  PropellerForce propeller_force(const Vec6& nu) const;
 };
 
 }  // namespace freerun

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -252,6 +253,12 @@ TEST(CfdFreeRunning, SelfPropelledByAnActuatorDiskWithAPositiveThrustDeduction) 
   // last row of forces.csv: disk thrust
   const std::vector<double> fr = read_csv(f.dir / "selfprop" / "forces.csv").rows.back();
   const double T = fr.at(4), J = fr.at(6), X_hull = fr.at(7);
+  // the trajectory records the disk's thrust (the flow's), not the open-water formula at the
+  // vehicle's wake fraction: the last sample is the last step's
+  const auto& hdr = tr.header;
+  const auto thrust_col = std::find(hdr.begin(), hdr.end(), "thrust_N") - hdr.begin();
+  ASSERT_LT(thrust_col, static_cast<long>(hdr.size()));
+  EXPECT_NEAR(tr.rows.back().at(thrust_col), T, 1e-6 * T);
   // steady towed resistance of the body without the disk at the settled speed
   nlohmann::json sc = load_json_file((f.dir / "steady.json").string());
   sc["flow"]["speed_mps"] = u_star;
@@ -298,6 +305,11 @@ TEST(CfdFreeRunning, RuddersAsActuatorSurfacesTurnTheBodyToPort) {
   s.planes.cd0 = 0.01;
   s.planes.alpha_stall = 20 * pi / 180;
   s.planes.alpha_width = 4 * pi / 180;
+  // this test asserts the direction of the turn, not the coupling: with 2 outer correctors
+  // and linear solves to 1 % the PIMPLE force jumps by about 2.5e-4 of X between nearby
+  // motions, and after the rudder goes over the sub-iterations fell into a 2-cycle with a
+  // residual of 1.0e-3 at t = 0.6 s (measured), so the tolerance sits above that floor
+  s.coupling.tolerance = 2e-3;
   CfdFreeRunOptions o;
   o.quiet = true;
   o.output_dir = (f.dir / "turn").string();
