@@ -41,13 +41,23 @@ void CoupledStepper::start() {
   sample();
 }
 
+PropellerForce CoupledStepper::propeller_force(const Vec6& nu) const {
+  PropellerForce pf;
+  prop_.wrench(v_, nu, &pf);
+  if (have_flow_propeller_) {
+    pf.J = flow_propeller_.J;
+    pf.thrust = flow_propeller_.thrust;
+    pf.torque = flow_propeller_.torque;
+  }
+  return pf;
+}
+
 void CoupledStepper::sample() {
   while (next_output_ <= s_.t + 1e-9 * std::max(1.0, s_.t)) {
     // the output falls on this state within round-off, or was passed: take this state
     const BodyRates rates = body_rates(s_);
     const ControlCommands c = logic_.commands(s_, rates, phase_);
-    PropellerForce pf;
-    prop_.wrench(v_, s_.nu, &pf);
+    const PropellerForce pf = propeller_force(s_.nu);
     TrajectorySample x = make_sample(v_, s_, c, prop_.rps, pf);
     x.t = s_.t;
     traj_.samples.push_back(x);
@@ -95,8 +105,7 @@ StepReport CoupledStepper::step(CoupledFlow& flow) {
     TrajectoryEvent te;
     te.t = at.t;
     te.kind = logic_.event_label(ev, phase_);
-    PropellerForce pf;
-    prop_.wrench(v_, at.nu, &pf);
+    const PropellerForce pf = propeller_force(at.nu);
     te.state = make_sample(v_, at, cmd, prop_.rps, pf);
     traj_.events.push_back(te);
   };
@@ -130,20 +139,29 @@ StepReport CoupledStepper::step(CoupledFlow& flow) {
   for (int i = 0; i < manoeuvre_event_count; ++i)
     if (g0[i] < 0 && g1[i] >= 0) w_first = std::min(w_first, -g0[i] / (g1[i] - g0[i]));
   std::vector<int> events;
+  std::vector<double> event_w;  ///< where in the step each event falls
+  const bool quantised = flow.fixed_step();
   if (w_first <= 1.0) {
-    for (int i = 0; i < manoeuvre_event_count; ++i)
-      if (g0[i] < 0 && g1[i] >= 0 && -g0[i] / (g1[i] - g0[i]) <= w_first * (1 + 1e-9) + 1e-12) events.push_back(i);
-    if (w_first < 1.0 - 1e-9 && w_first * dt > 1e-9 * set_.dt) {
+    for (int i = 0; i < manoeuvre_event_count; ++i) {
+      if (!(g0[i] < 0 && g1[i] >= 0)) continue;
+      const double w = -g0[i] / (g1[i] - g0[i]);
+      if (quantised || w <= w_first * (1 + 1e-9) + 1e-12) {
+        events.push_back(i);
+        event_w.push_back(quantised ? w : 1.0);
+      }
+    }
+    if (!quantised && w_first < 1.0 - 1e-9 && w_first * dt > 1e-9 * set_.dt) {
       dt *= w_first;
       rep = solve_step(flow, cmd, dt, end, a_k);
       if (rep.status != StepStatus::ok) return rep;
     }
   }
   flow.accept();
-  for (int i : events) {
-    const auto ev = static_cast<ManoeuvreEvent>(i);
+  have_flow_propeller_ = flow.propeller_force(&flow_propeller_);
+  for (std::size_t k = 0; k < events.size(); ++k) {
+    const auto ev = static_cast<ManoeuvreEvent>(events[k]);
     phase_ = logic_.on_event(ev, end, phase_);
-    record_event(ev, end);
+    record_event(ev, event_w[k] < 1.0 ? interpolate(s_, end, event_w[k]) : end);
   }
   prev_ = s_;
   have_prev_ = true;
@@ -151,8 +169,7 @@ StepReport CoupledStepper::step(CoupledFlow& flow) {
   while (next_output_ < end.t - 1e-9 * std::max(1.0, end.t)) {
     const double w = (next_output_ - s_.t) / dt;
     const BodyState at = interpolate(s_, end, w);
-    PropellerForce pf;
-    prop_.wrench(v_, at.nu, &pf);
+    const PropellerForce pf = propeller_force(at.nu);
     TrajectorySample x = make_sample(v_, at, cmd, prop_.rps, pf);
     x.t = next_output_;
     traj_.samples.push_back(x);

@@ -25,7 +25,8 @@
 //      iterations stops the run with a message naming the setting to change;
 //   5. events (execute, reversals, breakpoints, jams) by sign change of the same event
 //      functions over the step, located by linear interpolation; the step is then redone
-//      to end at the event, and the new command applies from there.
+//      to end at the event, and the new command applies from there (for a flow with a
+//      fixed step, CoupledFlow::fixed_step, from the end of the step).
 //
 // A checkpoint (to_json/from_json of the stepper state) holds everything needed to
 // continue, so a killed run resumes on the same trajectory.
@@ -58,6 +59,20 @@ class CoupledFlow {
   /// The propeller's thrust acts through the flow (an actuator disk) rather than as a
   /// body force: then the stepper does not add the propulsion wrench's force part.
   virtual bool resolves_propeller() const { return false; }
+  /// The flow advances only with its own constant step (a URANS solver with a fixed time
+  /// step and BDF2 history). Then an event inside a step does not shorten the step: the
+  /// step ends at t_n + dt, the event is recorded at its interpolated time and state, and
+  /// it takes effect from the end of the step (a command change is late by less than one
+  /// step; heading marks of a turning circle change no command).
+  virtual bool fixed_step() const { return false; }
+  /// The propeller's thrust, torque and J as the flow resolved them over the last accepted
+  /// step (an actuator disk); false when the flow does not resolve the propeller. The
+  /// trajectory then records these instead of the open-water formula at the vehicle's
+  /// wake fraction.
+  virtual bool propeller_force(PropellerForce* pf) const {
+    (void)pf;
+    return false;
+  }
 };
 
 struct CouplingSettings {
@@ -67,6 +82,10 @@ struct CouplingSettings {
   double relaxation = 1.0;         ///< omega in (0, 1]
   Mat6 added_mass_estimate = Mat6::Zero();  ///< M_est
   int divergence_window = 3;
+  /// Only whole steps of dt (a flow with a fixed step, CoupledFlow::fixed_step): the run
+  /// ends with the last whole step that fits in the manoeuvre's duration instead of a
+  /// shortened one.
+  bool whole_steps = false;
   bool IsValid(std::string* error) const;
 };
 
@@ -94,7 +113,11 @@ class CoupledStepper {
   const ManoeuvrePhase& phase() const { return phase_; }
   const Trajectory& trajectory() const { return traj_; }
   double time() const { return s_.t; }
-  bool finished() const { return s_.t >= m_.duration - 1e-9 * m_.duration; }
+  /// Reached the manoeuvre's duration; with whole_steps, the last whole step before it.
+  bool finished() const {
+    const double end = set_.whole_steps ? m_.duration - set_.dt * (1 - 1e-9) : m_.duration - 1e-9 * m_.duration;
+    return s_.t >= end;
+  }
 
   nlohmann::json checkpoint() const;
   void restore(const nlohmann::json& j);
@@ -116,6 +139,9 @@ class CoupledStepper {
   Trajectory traj_;
   double next_output_ = 0.0;
   long steps_ = 0;
+  bool have_flow_propeller_ = false;  ///< the flow's propeller force of the last step
+  PropellerForce flow_propeller_;
+  PropellerForce propeller_force(const Vec6& nu) const;
 };
 
 }  // namespace freerun
