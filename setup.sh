@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # freerun: install dependencies (Debian packages only), build, and run.
 #
-#   bash setup.sh run     install, build, run the main job (BB2 turns + zig-zag, fast model)
+#   bash setup.sh run     install, build, run the main job (BB2's quick pipeline, CFD to report)
 #   bash setup.sh test    install, build, run the test suite (what CI runs)
 #   bash setup.sh build   install and build only
 #   bash setup.sh deps    install the Debian packages only
@@ -55,10 +55,18 @@ case "$mode" in
   deps)  install_deps ;;
   build) install_deps; build ;;
   run)   install_deps; build
-         # the main job: BB2 20 and 30 deg turns and the 20/20 zig-zag with the fast model
-         "$build_dir/freerun" simulate cases/bb2/vehicle.json \
-           cases/bb2/manoeuvres/turn-port-20.json cases/bb2/manoeuvres/turn-port-30.json \
-           cases/bb2/manoeuvres/zigzag-20-20.json -o out/bb2 ;;
+         # the main job: BB2's quick pipeline (captive CFD campaign on the coarse mesh ->
+         # identification -> fast-model turns and zig-zag with bands -> CFD free runs of
+         # the 20 and 30 deg turns -> reports against MARIN), about half an hour on 2 cores;
+         # a rerun skips what is up to date. FREERUN_MAIN=fast runs only the fast model's
+         # BB2 turns and zig-zag with the provisional coefficients (seconds).
+         if [ "${FREERUN_MAIN:-pipeline}" = fast ]; then
+           "$build_dir/freerun" simulate cases/bb2/vehicle.json \
+             cases/bb2/manoeuvres/turn-port-20.json cases/bb2/manoeuvres/turn-port-30.json \
+             cases/bb2/manoeuvres/zigzag-20-20.json -o out/bb2
+         else
+           OMP_NUM_THREADS=1 "$build_dir/freerun" pipeline cases/bb2/pipeline.json --level quick -o out/bb2-quick
+         fi ;;
   test)  install_deps; build; ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" --timeout 900 ;;
   *) echo "usage: bash setup.sh [deps|build|run|test]" >&2; exit 2 ;;
 esac
