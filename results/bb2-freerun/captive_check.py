@@ -6,6 +6,8 @@
     build/freerun captive cases/bb2/programme-cfd-check.json --model rom \
         --coefficients cases/bb2/coefficients-provisional.json -o out/captive-check-rom
     python3 results/bb2-freerun/captive_check.py out/captive-check-coarse out/captive-check-rom
+    (medium: --level medium -o out/captive-check-medium, then
+     python3 results/bb2-freerun/captive_check.py out/captive-check-medium out/captive-check-rom captive-check-medium.json)
 
 Writes captive-check.json: per run the converged wrench (body axes about the CG, N and N m), the CFD's
 per-component loads (hull = total minus the actuator surfaces) and the fast model's wrench. The
@@ -58,7 +60,8 @@ for name in ["tow", "drift_b4", "drift_b8", "arm_r0.3_b0"]:
     e["cfd_minus_fast_percent"] = {k: (round(100 * (e["cfd_total"][k] - e["fast_model"][k]) / e["fast_model"][k], 1)
                                       if abs(e["fast_model"][k]) > 1e-9 else None) for k in CH}
     out["runs"][name] = e
-json.dump(out, open(os.path.join(here, "captive-check.json"), "w"), indent=1)
+out["mesh"] = json.load(open(os.path.join(cfd, "campaign.json"))).get("mesh")
+json.dump(out, open(os.path.join(here, sys.argv[3] if len(sys.argv) > 3 else "captive-check.json"), "w"), indent=1)
 for n, e in out["runs"].items():
     print(n)
     for k in ["fast_model", "cfd_total"]:
