@@ -38,6 +38,8 @@ struct ReferenceData {
 struct Report {
   std::string title;
   std::vector<ReportRun> runs;
+  /// Things the reader must know first, e.g. a run that diverged and so is not shown.
+  std::vector<std::string> notes;
   std::optional<ReferenceData> reference;
 };
 

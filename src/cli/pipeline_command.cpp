@@ -138,6 +138,22 @@ int positive_integer(JsonObjectReader& r, const std::string& key, int fallback, 
   return n;
 }
 
+/// A run that diverged is an outcome, not a broken stage: its directory holds failed.json
+/// (what, why), no trajectory; the comparison shows the others and says so.
+void write_failure(const std::string& dir, const std::string& manoeuvre, const std::string& what,
+                   const std::string& message) {
+  fs::create_directories(dir);
+  write_json_atomic(dir + "/failed.json", {{"freerun_version", version()}, {"manoeuvre", manoeuvre},
+                                           {"run", what}, {"message", message}});
+}
+std::optional<std::string> failure_of(const std::string& dir) {
+  const std::string f = dir + "/failed.json";
+  if (!fs::exists(f)) return std::nullopt;
+  const auto j = load_json_file(f);
+  return j.value("run", std::string("a run")) + " of " + j.value("manoeuvre", std::string()) + " did not complete: " +
+         j.value("message", std::string());
+}
+
 PipelineCase load_pipeline(const std::string& path) {
   const auto j = load_json_file(path);
   Diagnostics d;
@@ -460,7 +476,7 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
     report(s.name, runner.run(s, forced(s.name)));
   }
   // 3. fast-model manoeuvres (and their uncertainty), 4. CFD free runs, 5. comparison per manoeuvre
-  std::vector<std::string> names_done;
+  std::vector<std::string> names_done, failures;
   std::vector<nlohmann::json> metrics;
   for (std::size_t i = 0; i < ms.size(); ++i) {
     const Manoeuvre& m = ms[i];
@@ -475,8 +491,11 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
         CoefficientSet c = load_coefficients(coeff);
         c.provenance["file"] = coeff;
         const auto r = rom::simulate(v, c, m);
-        if (r.summary.status != rom::RunStatus::completed) throw RunFailure(m.name + ": " + r.summary.message);
         fs::remove_all(fast);
+        if (r.summary.status != rom::RunStatus::completed) {
+          write_failure(fast, m.name, "the fast model", r.summary.message);
+          return;
+        }
         rom::write_simulation(fast, r, c);
       };
       report(s.name, runner.run(s, forced(s.name)));
@@ -495,8 +514,11 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
         st.samples = L->mc_samples;
         st.seed = static_cast<unsigned>(L->mc_seed);
         const auto r = rom::monte_carlo(v, c, m, {}, st);
-        if (r.nominal.summary.status != rom::RunStatus::completed) throw RunFailure(m.name + ": " + r.nominal.summary.message);
         fs::remove_all(mc);
+        if (r.nominal.summary.status != rom::RunStatus::completed) {
+          write_failure(mc, m.name, "the fast model (nominal of the Monte Carlo)", r.nominal.summary.message);
+          return;
+        }
         rom::write_simulation(mc, r.nominal, c);
         Trajectory lo = r.nominal.trajectory, hi = r.nominal.trajectory;
         lo.samples = r.band_low;
@@ -546,7 +568,10 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
       s.run = [&] {
         Report rep;
         rep.title = pc.name + " " + L->name + ": " + m.name;
-        rep.runs.push_back(load_report_run(runs.front(), L->mc_samples > 0 ? "fast model (95 % band)" : "fast model"));
+        if (const auto f = failure_of(runs.front()))
+          rep.notes.push_back(*f);
+        else
+          rep.runs.push_back(load_report_run(runs.front(), L->mc_samples > 0 ? "fast model (95 % band)" : "fast model"));
         if (cfd_run) rep.runs.push_back(load_report_run(cfd_dir, "CFD free run"));
         if (!pc.reference.empty()) rep.reference = load_reference_data(pc.reference);
         fs::remove_all(work + "/report/" + m.name);
@@ -555,7 +580,12 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
       report(s.name, runner.run(s, forced(s.name)));
     }
     names_done.push_back(m.name);
-    metrics.push_back(load_json_file((L->mc_samples > 0 ? mc : fast) + "/metrics.json"));
+    if (const auto f = failure_of(L->mc_samples > 0 ? mc : fast)) {
+      failures.push_back(*f);
+      metrics.push_back(nlohmann::json::object());
+    } else {
+      metrics.push_back(load_json_file((L->mc_samples > 0 ? mc : fast) + "/metrics.json"));
+    }
     if (cfd_run) {
       names_done.push_back(m.name + " (CFD)");
       metrics.push_back(load_json_file(cfd_dir + "/metrics.json"));
@@ -563,6 +593,11 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
   }
   std::cout << "\n" << pc.name << ", level " << L->name << " (" << L->note << "), freerun " << version() << "\n\n"
             << metrics_table(names_done, metrics) << "\nwork directory: " << work << "\n";
+  if (!failures.empty()) {
+    std::string msg = std::to_string(failures.size()) + " run(s) did not complete (their columns are empty; the reports say why):";
+    for (const auto& f : failures) msg += "\n  " + f;
+    throw RunFailure(msg);
+  }
 }
 
 }  // namespace

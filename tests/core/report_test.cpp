@@ -62,3 +62,14 @@ TEST(Report, SvgHasOnePolylinePerSeriesWithAllPoints) {
   ASSERT_EQ(ticks.size(), 6u);
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(ticks[i], 0.2 * i, 1e-15);
 }
+
+// A run that diverged is not drawn; the report says so first, also when nothing else is left.
+TEST(Report, NotesComeFirstAndAReportWithoutRunsIsStillWritten) {
+  Report rep;
+  rep.title = "bb2 quick: zigzag-20-20";
+  rep.notes.push_back("the fast model of zigzag-20-20 did not complete: runaway at t = 47.9 s");
+  const std::string md = report_markdown(rep, "report"), html = report_html(rep);
+  EXPECT_LT(md.find("runaway at t = 47.9 s"), md.find("## ITTC metrics"));
+  EXPECT_NE(html.find("<strong>Note.</strong> the fast model of zigzag-20-20"), std::string::npos);
+  EXPECT_NO_THROW(report_plots(rep));
+}
