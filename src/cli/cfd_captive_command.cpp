@@ -15,13 +15,33 @@
 #ifdef FREERUN_HAVE_CFD
 #include "cfd/captive_options.hpp"
 #include "cfd/captive_runner.hpp"
+#include "cfd/cfd_case.hpp"
+#include "cfd/free_run.hpp"
+#include "cfd/revolution_mesher.hpp"
 #endif
 #ifdef FREERUN_HAVE_OPENFOAM
+#include "cfd/openfoam/foam_case.hpp"
 #include "cfd/openfoam/foam_environment.hpp"
 #include "cfd/openfoam/openfoam_captive.hpp"
+#include "cfd/openfoam/snappy_mesh.hpp"
 #endif
 
 namespace freerun::cli {
+
+bool check_cfd_file(const std::string& tag, const std::string& file) {
+#ifdef FREERUN_HAVE_CFD
+  if (tag == "cfd_case") return (void)cfd::read_cfd_case(file), true;
+  if (tag == "cfd_mesh") return (void)cfd::read_revolution_mesh_spec(file), true;
+  if (tag == "cfd_freerun") return (void)cfd::read_cfd_free_run_settings(file), true;
+  if (tag == "cfd_captive") return (void)cfd::read_captive_cfd_settings(file), true;
+#endif
+#ifdef FREERUN_HAVE_OPENFOAM
+  if (tag == "openfoam_settings") return (void)cfd::openfoam::read_foam_numerics(file), true;
+  if (tag == "openfoam_snappy_mesh") return (void)cfd::openfoam::read_snappy_mesh_spec(file), true;
+#endif
+  (void)tag, (void)file;
+  return false;
+}
 
 #ifdef FREERUN_HAVE_CFD
 namespace {

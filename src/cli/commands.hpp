@@ -28,4 +28,10 @@ void add_cfd_freerun_command(CLI::App& cfd_group);  // cfd simulate (cfd_freerun
 void add_compare_commands(CLI::App& app);   // compare
 void add_pipeline_commands(CLI::App& app);  // pipeline
 
+/// `freerun check` for the CFD and pipeline file types ("cfd_case", "cfd_mesh",
+/// "cfd_freerun", "cfd_captive", "openfoam_settings", "openfoam_snappy_mesh", "pipeline"):
+/// false for another type; throws InputError naming every error it finds.
+bool check_cfd_file(const std::string& tag, const std::string& file);
+bool check_pipeline_file(const std::string& tag, const std::string& file);
+
 }  // namespace freerun::cli

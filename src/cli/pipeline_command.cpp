@@ -602,6 +602,12 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
 
 }  // namespace
 
+bool check_pipeline_file(const std::string& tag, const std::string& file) {
+  if (tag != "pipeline") return false;
+  (void)load_pipeline(file);  // the structure of every level; a level's files are checked when it runs
+  return true;
+}
+
 void add_pipeline_commands(CLI::App& app) {
   auto* cmd = app.add_subcommand("pipeline", "Captive runs -> identification -> fast predictions -> reports, skipping up-to-date stages");
   static std::string file, level = "quick", out;

@@ -88,6 +88,28 @@ TEST(Cli, CheckReportsEveryErrorOfEveryFile) {
   EXPECT_NE(r.output.find("ok      " + src("cases/bb2/manoeuvres/zigzag-20-20.json")), std::string::npos);
 }
 
+// Every case file of the project passes `freerun check`, the CFD, OpenFOAM and pipeline
+// files too; a CFD mesh spec with keys missing is bad input naming each key.
+TEST(Cli, CheckKnowsEveryCaseFileType) {
+  std::string files;
+  int n = 0;
+  for (const auto& d : fs::directory_iterator(src("cases")))
+    for (const auto& e : fs::directory_iterator(d.path()))
+      if (e.path().extension() == ".json") files += " " + e.path().string(), ++n;
+  auto r = run("check" + files);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("(cfd_mesh)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(pipeline)"), std::string::npos) << r.output;
+  EXPECT_GE(n, 40);
+  const auto dir = fresh_dir("check-cfd");
+  fs::create_directories(dir);
+  std::ofstream(dir / "mesh.json") << R"({"freerun": "cfd_mesh", "hull": "suboff"})";
+  r = run("check " + (dir / "mesh.json").string());
+  EXPECT_EQ(r.status, 2);
+  for (const char* key : {"/topology", "/refinement_ratio", "/first_cell"})
+    EXPECT_NE(r.output.find(key), std::string::npos) << key << "\n" << r.output;
+}
+
 TEST(Cli, DivergingRunExitsThreeNamesTimeAndStateAndWritesNothing) {
   const auto dir = fresh_dir("diverge");
   fs::create_directories(dir);
