@@ -63,6 +63,18 @@ ReferenceData load_reference_data(const std::string& path) {
     }
     ref.metrics[k] = *v;
   }
+  // other manoeuvre names for the same test, e.g. the CFD's fixed-rpm version of a turn:
+  // {"turn-port-20-cfd": "turn-port-20"}
+  if (auto a = r.optional_object("aliases")) {
+    for (const auto& k : a->keys()) {
+      const std::string target = a->string(k, "");
+      if (ref.metrics.count(target))
+        ref.metrics[k] = ref.metrics[target];
+      else if (!target.empty())
+        a->error(k, "the name of a manoeuvre of this file", "\"" + target + "\"");
+    }
+    a->finish();
+  }
   r.finish();
   d.throw_if_any();
   return ref;

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
+#include "freerun/input_error.hpp"
 #include "freerun/svg_plot.hpp"
 
 using namespace freerun;
@@ -72,4 +75,23 @@ TEST(Report, NotesComeFirstAndAReportWithoutRunsIsStillWritten) {
   EXPECT_LT(md.find("runaway at t = 47.9 s"), md.find("## ITTC metrics"));
   EXPECT_NE(html.find("<strong>Note.</strong> the fast model of zigzag-20-20"), std::string::npos);
   EXPECT_NO_THROW(report_plots(rep));
+}
+
+// The reference file's aliases give another manoeuvre name the same data (the CFD's
+// fixed-rpm version of a turn); an alias of a manoeuvre the file does not have is bad input.
+TEST(Report, ReferenceAliasesNameTheSameTest) {
+  const std::string f = testing::TempDir() + "/marin-aliases.json";
+  { std::ofstream(f) << R"({"freerun": "reference_metrics", "name": "EXP", "source": "test",
+      "manoeuvres": {"turn-port-20": {"advance_L": 2.5}}, "aliases": {"turn-port-20-cfd": "turn-port-20"}})"; }
+  const ReferenceData ref = load_reference_data(f);
+  ASSERT_EQ(ref.metrics.count("turn-port-20-cfd"), 1u);
+  EXPECT_EQ(ref.metrics.at("turn-port-20-cfd")["advance_L"], 2.5);
+  { std::ofstream(f) << R"({"freerun": "reference_metrics", "name": "EXP", "source": "test",
+      "manoeuvres": {"turn-port-20": {"advance_L": 2.5}}, "aliases": {"turn-port-20-cfd": "turn-port-40"}})"; }
+  try {
+    load_reference_data(f);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("turn-port-40"), std::string::npos) << e.what();
+  }
 }
