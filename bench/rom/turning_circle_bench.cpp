@@ -98,12 +98,13 @@ int main(int argc, char** argv) {
                                   {"max_position_error_L", position_error},
                                   {"tactical_diameter_L", r.metrics["tactical_diameter_L"]}});
   }
-  // sweep scaling: 64 rudder angles on 1..hardware threads, with the fast setting
+  // sweep scaling: 512 rudder angles on 1..hardware threads, with the fast setting
   // (exprk4 at rtol = atol = 1e-4)
   std::vector<Manoeuvre> cases;
-  for (int i = 0; i < 64; ++i) {
+  const int n_sweep = 512;  // about half a second per thread: long enough to time
+  for (int i = 0; i < n_sweep; ++i) {
     Manoeuvre k = m;
-    k.rudder = -(5.0 + 25.0 * i / 63.0) * deg;
+    k.rudder = -(5.0 + 25.0 * i / (n_sweep - 1.0)) * deg;
     cases.push_back(k);
   }
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
@@ -116,7 +117,7 @@ int main(int argc, char** argv) {
     run_parallel(v, c, cases, fast, th);
     const double dt = std::chrono::duration<double>(clock_type::now() - t0).count();
     if (th == 1) t1 = dt;
-    std::cout << "  sweep of 64 turns (exprk4 1e-4) on " << th << " thread(s): " << dt << " s, speed-up " << t1 / dt << "\n";
+    std::cout << "  sweep of " << n_sweep << " turns (exprk4 1e-4) on " << th << " thread(s): " << dt << " s, speed-up " << t1 / dt << "\n";
     out["sweep"].push_back({{"threads", th}, {"seconds", dt}, {"speedup", t1 / dt}});
   }
   if (!json_out.empty()) std::ofstream(json_out) << out.dump(2) << "\n";
