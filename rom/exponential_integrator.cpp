@@ -269,7 +269,7 @@ class ExponentialRk4Integrator final : public Integrator {
     for (std::size_t i = 0; i < n_; ++i) tmp_[i] = B4 * (f1_[i] - Nc_[i]);
     for (const auto& c : stiff_) tmp_[c.i] = c.B4 * (f1_[c.i] - L_[c.i] * y1_[c.i] - Nc_[c.i]);
     for (std::size_t i = 0; i < n_; ++i) {
-      const double w = 1.0 / (s_.atol + s_.rtol * std::max(std::abs(y0_[i]), std::abs(y1_[i])));
+      const double w = weight(std::max(std::abs(y0_[i]), std::abs(y1_[i])));
       sum += (tmp_[i] * w) * (tmp_[i] * w);
     }
     return std::sqrt(sum / static_cast<double>(n_));

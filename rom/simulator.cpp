@@ -246,12 +246,11 @@ SimulationResult simulate(const Vehicle& v, const CoefficientSet& c, const Manoe
     ode.observe(st, e);
     return make_sample(v, st, e.rates.euler, e.commands, prop.rps, e.propeller);
   };
-  const long n_samples = static_cast<long>(std::floor(m.duration / m.output_interval + 1e-9)) + 1;
-  tr.samples.reserve(static_cast<std::size_t>(n_samples));
+  const long n_out = static_cast<long>(std::floor(m.duration / m.output_interval + 1e-9));
+  tr.samples.reserve(static_cast<std::size_t>(n_out + 1));
   tr.samples.push_back(record(s));
 
   const double limit = settings.runaway_speed_factor * std::max(m.initial_speed, 0.1);
-  const long n_out = static_cast<long>(std::floor(m.duration / m.output_interval + 1e-9));
   double t = 0.0;
   for (long k = 1; k <= n_out; ++k) {
     const double t_out = std::min(m.duration, k * m.output_interval);
