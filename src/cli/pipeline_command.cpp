@@ -10,7 +10,11 @@
 //   fast-<m>, montecarlo-<m>   rom::simulate, rom::monte_carlo
 //   cfd-<m>        cfd::run_cfd_free_run (the path of `freerun cfd simulate`), restarted from
 //                  its checkpoint in a directory marked with the stage key (resume_dir)
-//   compare-<m>    write_report with the fast model, the CFD free run and the reference
+//   refine         rom::refine_coefficients: the captive fit as prior, fitted to the CFD free
+//                  runs that "refine"/"fit_to" names (output error through the fast model)
+//   refined-<m>    rom::simulate with the refined set, for every manoeuvre (fitted or held out)
+//   compare-<m>    write_report with the fast model (captive fit, and refined), the CFD free
+//                  run and the reference
 // The selected level is read and checked completely (its files, their keys, the settings
 // against the programme and vehicle) before any stage runs; the other levels only when run.
 #include <algorithm>
@@ -35,6 +39,7 @@
 #include "identification/captive_record.hpp"
 #include "identification/identify.hpp"
 #include "rom/monte_carlo.hpp"
+#include "rom/output_error_fit.hpp"
 #include "rom/simulator.hpp"
 #include "rom/virtual_captive.hpp"
 
@@ -72,6 +77,13 @@ struct CfdFreeRunLevel {
   std::vector<std::string> manoeuvres;  ///< files (resolved), a subset of the level's; all when not listed
 };
 
+/// Hybrid refinement of a level: the captive fit refined against CFD free runs.
+struct RefineLevel {
+  std::vector<std::string> fit_to;  ///< manoeuvre files (resolved), each one of the level's CFD free runs
+  std::vector<std::string> terms;   ///< coefficients to refine
+  double sample_interval = 1.0;     ///< s, thinning of the target samples
+};
+
 struct PipelineLevel {
   std::string name, note;
   std::string captive_engine, programme, captive_coefficients;
@@ -85,6 +97,7 @@ struct PipelineLevel {
   int mc_seed = 1;
   std::string free_run_engine = "none";
   CfdFreeRunLevel cfd_free_run;
+  std::optional<RefineLevel> refine;
   Diagnostics errors;  ///< of this level's keys, reported when the level is run
 };
 
@@ -250,6 +263,34 @@ PipelineCase load_pipeline(const std::string& path) {
         }
       }
       fr->finish();
+    }
+    if (auto rf = l.optional_object("refine")) {
+      RefineLevel k;
+      const auto listed = string_list(*rf, "fit_to", "an array of manoeuvre files (the CFD free runs to fit)");
+      if (!rf->has("fit_to") || listed.empty())
+        rf->error("fit_to", "at least one of the level's CFD free-run manoeuvres", rf->has("fit_to") ? "[]" : "it missing");
+      for (std::size_t i = 0; i < listed.size(); ++i) {
+        const std::string f = resolve_relative(path, listed[i]);
+        const auto& fm = p.cfd_free_run.manoeuvres;
+        if (p.free_run_engine != "cfd" || std::find(fm.begin(), fm.end(), f) == fm.end())
+          rf->error("fit_to/" + std::to_string(i), "one of the level's CFD free runs (\"free_runs\": engine \"cfd\", its manoeuvres)",
+                    "\"" + listed[i] + "\"");
+        else if (std::find(k.fit_to.begin(), k.fit_to.end(), f) != k.fit_to.end())
+          rf->error("fit_to/" + std::to_string(i), "each manoeuvre once", "\"" + listed[i] + "\" again");
+        else
+          k.fit_to.push_back(f);
+      }
+      k.terms = string_list(*rf, "terms", "an array of term names");
+      if (k.terms.empty()) rf->error("terms", "at least one term to refine", rf->has("terms") ? "[]" : "it missing");
+      k.sample_interval = rf->optional_number("sample_interval_s").value_or(1.0);
+      rf->require(k.sample_interval > 0, "sample_interval_s", "a positive interval (s) between the fitted samples",
+                  format_number(k.sample_interval));
+      rom::RefinementOptions o;
+      o.terms = k.terms;
+      std::string err;
+      if (!k.terms.empty() && !o.IsValid(&err)) rf->error("terms", "terms the fast model can refine", err);
+      rf->finish();
+      p.refine = k;
     }
     l.finish();
     pc.levels.push_back(p);
@@ -476,12 +517,14 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
     report(s.name, runner.run(s, forced(s.name)));
   }
   // 3. fast-model manoeuvres (and their uncertainty), 4. CFD free runs, 5. comparison per manoeuvre
-  std::vector<std::string> names_done, failures;
-  std::vector<nlohmann::json> metrics;
+  auto fast_dir = [&](const Manoeuvre& m) { return work + "/fast/" + m.name; };
+  auto mc_dir = [&](const Manoeuvre& m) { return work + "/montecarlo/" + m.name; };
+  auto cfd_dir_of = [&](const Manoeuvre& m) { return work + "/cfd/" + m.name; };
+  // the fast model's run of a manoeuvre in the report: the Monte Carlo nominal and band, or the single run
+  auto fast_runs = [&](const Manoeuvre& m) { return std::vector<std::string>{L->mc_samples > 0 ? mc_dir(m) : fast_dir(m)}; };
   for (std::size_t i = 0; i < ms.size(); ++i) {
     const Manoeuvre& m = ms[i];
-    const std::string fast = work + "/fast/" + m.name, mc = work + "/montecarlo/" + m.name;
-    const std::string cfd_dir = work + "/cfd/" + m.name;
+    const std::string fast = fast_dir(m), mc = mc_dir(m), cfd_dir = cfd_dir_of(m);
     {
       StageSpec s;
       s.name = "fast-" + m.name;
@@ -500,7 +543,6 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
       };
       report(s.name, runner.run(s, forced(s.name)));
     }
-    std::vector<std::string> runs = {fast};
     if (L->mc_samples > 0) {
       StageSpec s;
       s.name = "montecarlo-" + m.name;
@@ -531,7 +573,6 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
                                                      {"metric_statistics", r.metric_statistics}});
       };
       report(s.name, runner.run(s, forced(s.name)));
-      runs = {mc};
     }
     const bool cfd_run = has_cfd_free_run(i);
 #ifdef FREERUN_HAVE_CFD
@@ -558,11 +599,107 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
       report(s.name, runner.run(s, forced(s.name)));
     }
 #endif
+  }
+  // 6. hybrid refinement: the captive fit as the prior, fitted to the CFD free runs of
+  // "fit_to"; then every manoeuvre with the refined set, the fitted ones and the held out
+  const std::string refine_dir = work + "/refine", refined_coeff = refine_dir + "/coefficients.json";
+  std::optional<std::string> refine_failure;
+  std::string fitted_names;
+  if (L->refine) {
+    for (const auto& f : L->refine->fit_to)
+      for (std::size_t i = 0; i < ms.size(); ++i)
+        if (L->manoeuvres[i] == f) fitted_names += (fitted_names.empty() ? "" : ", ") + ms[i].name;
+    StageSpec s;
+    s.name = "refine";
+    s.inputs = {pc.vehicle, coeff};
+    for (const auto& f : L->refine->fit_to) {
+      s.inputs.push_back(f);
+      for (std::size_t i = 0; i < ms.size(); ++i)
+        if (L->manoeuvres[i] == f) s.inputs.push_back(cfd_dir_of(ms[i]));
+    }
+    s.parameters = {{"terms", L->refine->terms}, {"sample_interval_s", L->refine->sample_interval}};
+    s.outputs = {refine_dir};
+    s.run = [&] {
+      CoefficientSet prior = load_coefficients(coeff);
+      prior.provenance["file"] = coeff;
+      std::vector<rom::RefinementTarget> targets;
+      std::vector<std::string> runs;
+      for (const auto& f : L->refine->fit_to)
+        for (std::size_t i = 0; i < ms.size(); ++i)
+          if (L->manoeuvres[i] == f) {
+            targets.push_back({ms[i], read_trajectory_csv(cfd_dir_of(ms[i]) + "/trajectory.csv")});
+            runs.push_back(cfd_dir_of(ms[i]));
+          }
+      rom::RefinementOptions o;
+      o.terms = L->refine->terms;
+      o.sample_interval = L->refine->sample_interval;
+      const auto res = rom::refine_coefficients(v, prior, targets, o);
+      fs::remove_all(refine_dir);
+      fs::create_directories(refine_dir);
+      nlohmann::json terms = nlohmann::json::array();
+      for (const auto& t : res.terms)
+        terms.push_back({{"term", t.name}, {"prior", t.prior}, {"prior_std_error", t.prior_std_error},
+                         {"refined", t.refined}, {"posterior_std_error", t.posterior_std_error},
+                         {"change_pct", t.prior != 0 ? 100 * (t.refined - t.prior) / std::abs(t.prior) : 0.0},
+                         {"shift_in_prior_std_errors", t.shift_in_prior_sigmas()}});
+      write_json_atomic(refine_dir + "/refinement.json",
+                        {{"freerun_version", version()}, {"prior", coeff}, {"fitted_to", runs}, {"converged", res.converged},
+                         {"message", res.message}, {"iterations", res.iterations},
+                         {"misfit_weighted_rms", {{"prior", res.initial_rms}, {"refined", res.final_rms}}},
+                         {"terms", terms}});
+      if (!res.converged) {
+        write_failure(refine_dir, fitted_names, "the refinement", res.message);
+        return;
+      }
+      CoefficientSet out = res.refined;
+      out.provenance["refinement"]["freerun_version"] = version();
+      out.provenance["refinement"]["runs"] = runs;
+      out.provenance["refinement"]["prior"] = coeff;
+      write_json_atomic(refined_coeff, to_json(out));
+    };
+    report(s.name, runner.run(s, forced(s.name)));
+    refine_failure = failure_of(refine_dir);
+  }
+  auto refined_dir = [&](const Manoeuvre& m) { return work + "/refined/" + m.name; };
+  const bool have_refined = L->refine && !refine_failure;
+
+  // 7. comparison per manoeuvre
+  std::vector<std::string> names_done, failures;
+  std::vector<nlohmann::json> metrics;
+  if (refine_failure) failures.push_back(*refine_failure);
+  for (std::size_t i = 0; i < ms.size(); ++i) {
+    const Manoeuvre& m = ms[i];
+    const std::string fast = fast_dir(m), mc = mc_dir(m), cfd_dir = cfd_dir_of(m);
+    const std::vector<std::string> runs = fast_runs(m);
+    const bool cfd_run = has_cfd_free_run(i);
+    const bool fitted = L->refine && std::find(L->refine->fit_to.begin(), L->refine->fit_to.end(), L->manoeuvres[i]) !=
+                                         L->refine->fit_to.end();
+    const std::string refined_label =
+        std::string("fast model, refined") + (fitted ? " (fitted to this CFD run)" : " (held out: fitted to " + fitted_names + ")");
+    if (have_refined) {
+      StageSpec s;
+      s.name = "refined-" + m.name;
+      s.inputs = {pc.vehicle, L->manoeuvres[i], refined_coeff};
+      s.outputs = {refined_dir(m)};
+      s.run = [&] {
+        CoefficientSet c = load_coefficients(refined_coeff);
+        c.provenance["file"] = refined_coeff;
+        const auto r = rom::simulate(v, c, m);
+        fs::remove_all(refined_dir(m));
+        if (r.summary.status != rom::RunStatus::completed) {
+          write_failure(refined_dir(m), m.name, "the refined fast model", r.summary.message);
+          return;
+        }
+        rom::write_simulation(refined_dir(m), r, c);
+      };
+      report(s.name, runner.run(s, forced(s.name)));
+    }
     {
       StageSpec s;
       s.name = "compare-" + m.name;
       s.inputs = runs;
       if (cfd_run) s.inputs.push_back(cfd_dir);
+      if (have_refined) s.inputs.push_back(refined_dir(m));
       if (!pc.reference.empty()) s.inputs.push_back(pc.reference);
       s.outputs = {work + "/report/" + m.name};
       s.run = [&] {
@@ -572,6 +709,12 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
           rep.notes.push_back(*f);
         else
           rep.runs.push_back(load_report_run(runs.front(), L->mc_samples > 0 ? "fast model (95 % band)" : "fast model"));
+        if (have_refined) {
+          if (const auto f = failure_of(refined_dir(m)))
+            rep.notes.push_back(*f);
+          else
+            rep.runs.push_back(load_report_run(refined_dir(m), refined_label));
+        }
         if (cfd_run) rep.runs.push_back(load_report_run(cfd_dir, "CFD free run"));
         if (!pc.reference.empty()) rep.reference = load_reference_data(pc.reference);
         fs::remove_all(work + "/report/" + m.name);
@@ -585,6 +728,15 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
       metrics.push_back(nlohmann::json::object());
     } else {
       metrics.push_back(load_json_file((L->mc_samples > 0 ? mc : fast) + "/metrics.json"));
+    }
+    if (have_refined) {
+      names_done.push_back(m.name + (fitted ? " (refined, fitted)" : " (refined, held out)"));
+      if (const auto f = failure_of(refined_dir(m))) {
+        failures.push_back(*f);
+        metrics.push_back(nlohmann::json::object());
+      } else {
+        metrics.push_back(load_json_file(refined_dir(m) + "/metrics.json"));
+      }
     }
     if (cfd_run) {
       names_done.push_back(m.name + " (CFD)");

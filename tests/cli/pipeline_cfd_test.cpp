@@ -6,8 +6,10 @@
 // lists) and agrees with it, that a second invocation skips every stage, that a change of
 // the free-run settings or mesh level redoes only the free run and the comparison, that
 // interrupted CFD stages resume (finished captive runs are not redone, the free run
-// continues from its checkpoint), and that bad keys fail with exit status 2 before
-// anything is written.
+// continues from its checkpoint), that the hybrid refinement stage fits the captive set to
+// the CFD free run and flies every manoeuvre with the refined set (a change of its terms
+// redoes only the refinement and what follows it), and that bad keys fail with exit status
+// 2 before anything is written.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -219,6 +221,60 @@ TEST(PipelineCfd, CaptiveIdentifyFastAndCfdFreeRunChainSkipsAndRedoesWhatAChange
   EXPECT_FALSE(s["cfd-" + kMan]);  // the free run does not depend on the captive campaign
 }
 
+// The refinement stage: the captive fit as prior, Xu|u| refined against the CFD free run of
+// kMan; both manoeuvres flown with the refined set, the fitted one and the held-out one, and
+// shown in their reports beside the captive fit and the CFD run.
+TEST(PipelineCfd, RefineStageFitsTheCfdFreeRunAndAChangeOfItsTermsRedoesOnlyWhatFollowsIt) {
+  Case c;
+  c.pipeline["levels"]["tiny"]["refine"] = {
+      {"fit_to", {"manoeuvre-thrust.json"}}, {"terms", {"Xuabsu"}}, {"sample_interval_s", 0.05}};
+  c.write();
+  const fs::path work = c.dir / "work";
+  const std::string cmd = c.command(work);
+  auto r = run(cmd);
+  ASSERT_EQ(r.status, 0) << r.output;
+  auto s = freerun::test_support::pipeline_stages(r.output);
+  for (const std::string& n : std::vector<std::string>{"refine", "refined-" + kMan, "refined-" + kFastOnly}) {
+    ASSERT_TRUE(s.count(n)) << n << "\n" << r.output;
+    EXPECT_TRUE(s[n]) << n;
+  }
+  // the refinement record: the prior, the refined value, the misfit (which the fit cannot raise:
+  // the prior term is zero at the start)
+  const auto rec = freerun::load_json_file((work / "refine" / "refinement.json").string());
+  EXPECT_TRUE(rec["converged"].get<bool>()) << rec.dump();
+  ASSERT_EQ(rec["terms"].size(), 1u);
+  EXPECT_EQ(rec["terms"][0]["term"], "Xuabsu");
+  const double prior = rec["terms"][0]["prior"].get<double>(), refined = rec["terms"][0]["refined"].get<double>();
+  const auto fitted = freerun::load_json_file((work / "coefficients.json").string());
+  EXPECT_EQ(prior, fitted["terms"]["Xuabsu"]["value"].get<double>());
+  EXPECT_LE(rec["misfit_weighted_rms"]["refined"].get<double>(), rec["misfit_weighted_rms"]["prior"].get<double>());
+  const auto rc = freerun::load_json_file((work / "refine" / "coefficients.json").string());
+  EXPECT_EQ(rc["terms"]["Xuabsu"]["value"].get<double>(), refined);
+  EXPECT_TRUE(rc["provenance"].contains("refinement")) << rc.dump();
+  // the refined runs, and the reports that show them with the fitted / held-out label
+  for (const auto& m : {kMan, kFastOnly}) EXPECT_TRUE(fs::exists(work / "refined" / m / "trajectory.csv")) << m;
+  EXPECT_NE(read(work / "report" / kMan / "report.md").find("refined (fitted to this CFD run)"), std::string::npos);
+  EXPECT_NE(read(work / "report" / kFastOnly / "report.md").find("refined (held out: fitted to " + kMan + ")"),
+            std::string::npos);
+  EXPECT_NE(r.output.find(kFastOnly + " (refined, held out)"), std::string::npos) << r.output;
+
+  // nothing changed: nothing runs
+  r = run(cmd);
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const auto& [n, ran] : freerun::test_support::pipeline_stages(r.output)) EXPECT_FALSE(ran) << n;
+
+  // another term set: the refinement, the refined runs and the reports; nothing before them
+  c.pipeline["levels"]["tiny"]["refine"]["terms"] = {"Xuabsu", "Xudot"};
+  c.write();
+  r = run(cmd);
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const auto& [n, ran] : freerun::test_support::pipeline_stages(r.output)) {
+    const bool after = n == "refine" || n.rfind("refined-", 0) == 0 || n.rfind("compare-", 0) == 0;
+    EXPECT_EQ(ran, after) << n;
+  }
+  EXPECT_EQ(freerun::load_json_file((work / "refine" / "refinement.json").string())["terms"].size(), 2u);
+}
+
 // Bad keys of the CFD stages: exit status 2, the message names the file, the JSON path, what
 // was expected and what was found, and nothing is written (the work directory is not made).
 TEST(PipelineCfd, BadKeysFailWithExitTwoBeforeAnythingIsWritten) {
@@ -245,6 +301,16 @@ TEST(PipelineCfd, BadKeysFailWithExitTwoBeforeAnythingIsWritten) {
       {"manoeuvre not of the level",
        [](nlohmann::json& p) { p["levels"]["tiny"]["free_runs"]["manoeuvres"] = {"cfd-mesh.json"}; },
        "/levels/tiny/free_runs/manoeuvres/0", "one of the level's manoeuvres"},
+      {"refinement target without a CFD free run",
+       [](nlohmann::json& p) {
+         p["levels"]["tiny"]["refine"] = {{"fit_to", {"manoeuvre-65.json"}}, {"terms", {"Xuabsu"}}};
+       },
+       "/levels/tiny/refine/fit_to/0", "one of the level's CFD free runs"},
+      {"refinement of an unknown term",
+       [](nlohmann::json& p) {
+         p["levels"]["tiny"]["refine"] = {{"fit_to", {"manoeuvre-thrust.json"}}, {"terms", {"Xuu"}}};
+       },
+       "/levels/tiny/refine/terms", "no hydrodynamic term named 'Xuu'"},
       {"free-run key with engine none",
        [](nlohmann::json& p) { p["levels"]["tiny"]["free_runs"]["engine"] = "none"; },
        "/levels/tiny/free_runs/settings", "settings"},
