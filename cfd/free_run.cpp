@@ -80,6 +80,16 @@ CfdFreeRunSettings read_cfd_free_run_settings(const std::string& file) {
   if (r.has("steady_start")) {
     auto st = r.object("steady_start");
     steady_rel = st.string("case");
+    if (auto sp = st.optional_object("self_propulsion")) {
+      s.have_self_propulsion = true;
+      s.self_propulsion_tolerance = sp->number("tolerance");
+      s.self_propulsion_interval = sp->integer("update_interval_iterations");
+      sp->require(s.self_propulsion_tolerance > 0 && s.self_propulsion_tolerance < 0.5, "tolerance",
+                  "a fraction of the thrust between 0 and 0.5", format_number(s.self_propulsion_tolerance));
+      sp->require(s.self_propulsion_interval > 0, "update_interval_iterations", "a positive number of iterations",
+                  std::to_string(s.self_propulsion_interval));
+      sp->finish();
+    }
     st.finish();
   }
   if (const auto* sn = r.raw("snapshots_s")) {
@@ -180,11 +190,16 @@ void check_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v, const Man
   if (!s.snapshots.empty() && s.snapshots.back() > m.duration)
     throw InputError(s.file, "/snapshots_s", "times within the manoeuvre's duration (" + format_number(m.duration) + " s)",
                      format_number(s.snapshots.back()) + " s");
-  if (m.propulsion.mode == PropulsionMode::rpm_for_speed)
-    throw InputError(m.file, "/propulsion/mode",
-                     "\"thrust\", \"fixed_rpm\" or \"none\" for a CFD free run (the self-propulsion rpm comes from a "
-                     "captive CFD run, not from coefficients)",
-                     "\"rpm_for_speed\"");
+  if (m.propulsion.mode == PropulsionMode::rpm_for_speed) {
+    if (!s.have_steady_start || !s.have_self_propulsion)
+      throw InputError(s.file, s.have_steady_start ? "/steady_start/self_propulsion" : "/steady_start",
+                       "a steady start with a self-propulsion search ({\"case\", \"self_propulsion\": {\"tolerance\", "
+                       "\"update_interval_iterations\"}}) for the \"rpm_for_speed\" of " + m.file,
+                       "none");
+    if (!v.propeller || !v.propeller->curves)
+      throw InputError(m.file, "/propulsion/mode", "a propulsion " + v.name + " can fly (it has no propeller with curves)",
+                       "\"rpm_for_speed\"");
+  }
 }
 
 namespace {
@@ -198,6 +213,12 @@ void write_atomic(const std::string& path, const std::function<void(std::ostream
   }
   fs::rename(tmp, path);
 }
+
+}  // namespace
+
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(SelfPropulsionPoint, rps, thrust_N, torque_Nm, J, net_X_N, updates)
+
+namespace {
 
 std::string snapshot_file(double t) { return "snapshots/t" + format_number(t) + "s.vtk"; }
 
@@ -220,19 +241,38 @@ CfdFreeRunSummary run_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v
   if (o.threads > 0) omp_set_num_threads(o.threads);
   const CfdCase& c = s.flow_case;
   const Vec3 origin_M = c.mesh_axes == "x_aft" ? Vec3(v.nose_x, 0, 0) : Vec3::Zero();
-  const PropulsionModel prop = resolve_propulsion(v, m, {});
+  const bool self_propelled = m.propulsion.mode == PropulsionMode::rpm_for_speed;
+  // rpm_for_speed: the rpm comes from the steady start's self-propulsion search; until then
+  // (and as its first guess) the rpm of J = 0.8 at the initial speed and wake fraction
+  Manoeuvre m_fixed = m;
+  if (self_propelled) {
+    m_fixed.propulsion.mode = PropulsionMode::fixed_rpm;
+    m_fixed.propulsion.rps = m.initial_speed * (1.0 - v.propeller->wake_fraction) / (0.8 * v.propeller->diameter);
+  }
+  auto propulsion_at = [&](double rps) {
+    Manoeuvre mf = m_fixed;
+    if (self_propelled) mf.propulsion.rps = rps;
+    PropulsionModel p = resolve_propulsion(v, mf, {});
+    if (self_propelled)
+      p.self_propulsion_J = m.initial_speed * (1.0 - v.propeller->wake_fraction) / (rps * v.propeller->diameter);
+    return p;
+  };
+  PropulsionModel prop = propulsion_at(m_fixed.propulsion.rps);
   // a turning propeller is an actuator disk in the flow; a prescribed thrust a body force
   const bool disk = prop.rps > 0 && m.propulsion.mode != PropulsionMode::thrust;
   CfdFreeRunningFlow flow(c, origin_M, v, disk);
   if (s.have_planes) flow.attach_planes(v, s.planes);
   flow.set_progress(!o.quiet);
-  CoupledStepper stepper(v, m, prop, s.coupling);
+  // the coupling; rebuilt with the self-propulsion rpm once the steady start has found it
+  std::optional<CoupledStepper> stepper;
+  stepper.emplace(v, m, prop, s.coupling);
   fs::create_directories(o.output_dir);
   const std::string ckp_json = o.output_dir + "/checkpoint.json", ckp_bin = o.output_dir + "/checkpoint.bin";
   const std::string forces_csv = o.output_dir + "/forces.csv";
   const int run_up_steps = static_cast<int>(std::lround(s.run_up / s.coupling.dt));
 
   std::vector<std::string> patch_names = c.force_patches;
+  std::optional<SelfPropulsionPoint> self_point;
   int start_step = 0;
   nlohmann::json restarted_with;
   if (o.restart && fs::exists(ckp_json) && fs::exists(ckp_bin)) {
@@ -254,7 +294,14 @@ CfdFreeRunSummary run_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v
     if (old_settings.value("coupling", nlohmann::json()) != s.resolved.value("coupling", nlohmann::json()) && !o.quiet)
       std::printf("  restart with changed coupling settings (the steps before the restart keep the old ones)\n");
     restarted_with = old_settings.value("coupling", nlohmann::json());
-    stepper.restore(j.at("stepper"));
+    if (self_propelled) {  // the rpm the search found before the checkpoint
+      if (!j.contains("self_propulsion"))
+        throw InputError(ckp_json, "/self_propulsion", "the self-propulsion point of the run (rpm_for_speed)", "none");
+      self_point = j.at("self_propulsion").get<SelfPropulsionPoint>();
+      prop = propulsion_at(self_point->rps);
+      stepper.emplace(v, m, prop, s.coupling);
+    }
+    stepper->restore(j.at("stepper"));
     std::ifstream in(ckp_bin, std::ios::binary);
     flow.read_checkpoint(in, ckp_bin);
     start_step = j.at("steps").get<int>();
@@ -267,12 +314,24 @@ CfdFreeRunSummary run_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v
     std::ofstream fout(forces_csv);
     for (const auto& l : keep) fout << l << '\n';
   } else {
-    stepper.start();
-    if (s.have_steady_start) {
-      const int its = flow.start_steady(0.0, stepper.state().nu, run_up_steps, s.steady_case);
+    stepper->start();
+    if (s.have_steady_start && self_propelled) {
+      SelfPropulsionSearch search{m_fixed.propulsion.rps, s.self_propulsion_tolerance, s.self_propulsion_interval};
+      const int its = flow.start_steady(0.0, stepper->state().nu, run_up_steps, s.steady_case, &search);
+      self_point = *flow.report().self_propulsion;
+      prop = propulsion_at(search.rps);
+      stepper.emplace(v, m, prop, s.coupling);
+      stepper->start();
+      if (!o.quiet)
+        std::printf("  steady start: %d SIMPLE iterations; self-propulsion at %s m/s: %.3f rpm, thrust %.5g N, J %.4f "
+                    "(net X %.3g N after %d rpm updates)\n",
+                    its, format_number(m.initial_speed).c_str(), 60 * search.rps, self_point->thrust_N, self_point->J,
+                    self_point->net_X_N, self_point->updates);
+    } else if (s.have_steady_start) {
+      const int its = flow.start_steady(0.0, stepper->state().nu, run_up_steps, s.steady_case);
       if (!o.quiet) std::printf("  steady start: %d SIMPLE iterations\n", its);
     } else {
-      flow.start(0.0, stepper.state().nu, run_up_steps);
+      flow.start(0.0, stepper->state().nu, run_up_steps);
     }
     std::ofstream(forces_csv) << force_header(flow.report().plane_names, patch_names) << '\n';
   }
@@ -286,7 +345,8 @@ CfdFreeRunSummary run_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v
     j["manoeuvre"] = m.resolved;
     j["vehicle"] = v.resolved;
     j["steps"] = steps;
-    j["stepper"] = stepper.checkpoint();
+    j["stepper"] = stepper->checkpoint();
+    if (self_point) j["self_propulsion"] = *self_point;
     forces.flush();
     write_atomic(ckp_bin, [&](std::ostream& out) { flow.write_checkpoint(out); }, true);
     write_atomic(ckp_json, [&](std::ostream& out) { out << j.dump(1) << '\n'; }, false);
@@ -300,22 +360,22 @@ CfdFreeRunSummary run_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v
                 (o.restart && start_step > 0 ? std::to_string(start_step) : format_number(s.run_up) + " s").c_str());
   int step = start_step;
   std::size_t next_snapshot = 0;
-  while (next_snapshot < s.snapshots.size() && s.snapshots[next_snapshot] < stepper.time() - 1e-9 * s.coupling.dt)
+  while (next_snapshot < s.snapshots.size() && s.snapshots[next_snapshot] < stepper->time() - 1e-9 * s.coupling.dt)
     ++next_snapshot;
   const auto t_loop0 = std::chrono::steady_clock::now();
-  while (!stepper.finished()) {
+  while (!stepper->finished()) {
     if (o.stop_after_steps >= 0 && step - start_step >= o.stop_after_steps) {
       checkpoint(step);
       break;
     }
-    const StepReport rep = stepper.step(flow);
+    const StepReport rep = stepper->step(flow);
     sum.last = rep;
     if (rep.status != StepStatus::ok) {
       checkpoint(step);  // the last good state
       break;
     }
     ++step;
-    forces << step << ',' << stepper.time() << ',' << rep.subiterations << ',' << rep.residual << ','
+    forces << step << ',' << stepper->time() << ',' << rep.subiterations << ',' << rep.residual << ','
            << flow.report().thrust_N << ',' << flow.report().torque_Nm << ',' << flow.report().J;
     for (const auto& l : flow.report().plane_loads)
       forces << ',' << l.force.x() << ',' << l.force.y() << ',' << l.force.z() << ',' << l.moment.x() << ',' << l.moment.y()
@@ -328,30 +388,31 @@ CfdFreeRunSummary run_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v
     forces << '\n';
     // a snapshot at the first step end at or after its time (those passed before a
     // restart were written before it)
-    while (next_snapshot < s.snapshots.size() && stepper.time() >= s.snapshots[next_snapshot] - 1e-9 * s.coupling.dt) {
+    while (next_snapshot < s.snapshots.size() && stepper->time() >= s.snapshots[next_snapshot] - 1e-9 * s.coupling.dt) {
       fs::create_directories(o.output_dir + "/snapshots");
       flow.write_vtk(o.output_dir + "/" + snapshot_file(s.snapshots[next_snapshot]));
-      if (!o.quiet) std::printf("  snapshot at t = %.3f s: %s\n", stepper.time(), snapshot_file(s.snapshots[next_snapshot]).c_str());
+      if (!o.quiet) std::printf("  snapshot at t = %.3f s: %s\n", stepper->time(), snapshot_file(s.snapshots[next_snapshot]).c_str());
       ++next_snapshot;
     }
     if (step % s.checkpoint_interval == 0) checkpoint(step);
-    if (!o.quiet && (step % 10 == 0 || stepper.finished())) {
+    if (!o.quiet && (step % 10 == 0 || stepper->finished())) {
       const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_loop0).count();
       const double done = (step - start_step) * s.coupling.dt;  // simulated in this session
-      const double left = done > 0 ? el / done * (T - stepper.time()) : 0.0;
+      const double left = done > 0 ? el / done * (T - stepper->time()) : 0.0;
       std::printf("  t = %7.3f of %g s  u = %.5f m/s  heading %.2f deg  depth %.4f m  sub-its %d  left %.0f s\n",
-                  stepper.time(), T, stepper.state().nu(0), to_deg(stepper.state().euler().psi), stepper.state().p_N.z(),
+                  stepper->time(), T, stepper->state().nu(0), to_deg(stepper->state().euler().psi), stepper->state().p_N.z(),
                   rep.subiterations, left);
       std::fflush(stdout);
     }
   }
   sum.steps = step;
-  sum.finished = stepper.finished();
+  sum.self_propulsion = self_point;
+  sum.finished = stepper->finished();
   sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_wall0).count();
   if (!sum.finished) return sum;
 
   checkpoint(step);
-  Trajectory tr = stepper.trajectory();
+  Trajectory tr = stepper->trajectory();
   tr.plane_names.clear();
   for (const auto& p : v.planes.planes) tr.plane_names.push_back(p.name);
   nlohmann::json meta;
@@ -363,6 +424,7 @@ CfdFreeRunSummary run_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v
   meta["mesh_cells"] = flow.n_cells();
   if (!restarted_with.is_null() && restarted_with != s.resolved.value("coupling", nlohmann::json()))
     meta["coupling_before_restart"] = restarted_with;
+  if (self_point) meta["self_propulsion"] = *self_point;
   meta["coupling_steps"] = step;
   meta["pimple_steps"] = flow.report().pimple_steps;
   tr.metadata = meta;

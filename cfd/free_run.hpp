@@ -30,6 +30,15 @@
 //    "steady_start": {"case": "steady.json"},  optional: the steady flow at the initial
 //                                              speed first (a steady case on the same
 //                                              mesh), carried into the moving frame
+//        "self_propulsion": {"tolerance": 0.005, "update_interval_iterations": 20}
+//                                              required for a manoeuvre with
+//                                              "rpm_for_speed": the steady start then
+//                                              finds the self-propulsion rpm (the disk's
+//                                              thrust balances the towed vehicle's axial
+//                                              force to this fraction of the thrust;
+//                                              CfdFreeRunningFlow::start_steady) and the
+//                                              run holds it, as the fast model holds its
+//                                              own self-propulsion rpm
 //    "run_up_s": 1.0,                          captive run-up at the initial velocity
 //    "checkpoint_interval_steps": 50,
 //    "snapshots_s": [20, 40]}                  optional: field snapshots for ParaView at
@@ -60,6 +69,9 @@ struct CfdFreeRunSettings {
   CouplingSettings coupling;  ///< dt = the case's time step
   bool have_steady_start = false;
   CfdCase steady_case;        ///< the steady start's numerics
+  bool have_self_propulsion = false;  ///< steady_start.self_propulsion given
+  double self_propulsion_tolerance = 0;
+  int self_propulsion_interval = 0;
   bool have_planes = false;
   PlaneSurfaceModel planes;
   double run_up = 0;          ///< s
@@ -85,7 +97,8 @@ std::vector<std::string> free_run_input_files(const CfdFreeRunSettings& s);
 
 /// The checks run_cfd_free_run makes before it builds the flow: the manoeuvre fits the
 /// vehicle, a vehicle with control planes has the planes' section model in the settings,
-/// the propulsion is one a CFD free run can fly (not rpm_for_speed). InputError.
+/// the propulsion is one a CFD free run can fly (rpm_for_speed needs the actuator disk and
+/// the steady start's self-propulsion search). InputError.
 void check_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v, const Manoeuvre& m);
 
 struct CfdFreeRunOptions {
@@ -98,6 +111,7 @@ struct CfdFreeRunOptions {
 
 struct CfdFreeRunSummary {
   StepReport last;            ///< status of the last step
+  std::optional<SelfPropulsionPoint> self_propulsion;  ///< found by the steady start (rpm_for_speed)
   bool finished = false;      ///< reached the manoeuvre's duration
   int steps = 0;
   double wall_time_s = 0;

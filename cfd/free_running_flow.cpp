@@ -281,7 +281,8 @@ void CfdFreeRunningFlow::start(double t0, const Vec6& nu0, int hold_steps) {
   run_up(t0, hold_steps);
 }
 
-int CfdFreeRunningFlow::start_steady(double t0, const Vec6& nu0, int hold_steps, const CfdCase& steady) {
+int CfdFreeRunningFlow::start_steady(double t0, const Vec6& nu0, int hold_steps, const CfdCase& steady,
+                                     SelfPropulsionSearch* sp) {
   Impl& I = *impl_;
   const std::string file = steady.file.empty() ? "steady case" : steady.file;
   if (steady.transient) throw InputError(file, "/schemes/ddt", "\"steady\" for the steady start", "a transient scheme");
@@ -298,6 +299,22 @@ int CfdFreeRunningFlow::start_steady(double t0, const Vec6& nu0, int hold_steps,
   FlowState& ss = F.state;
   sflow.initialise(ss);
   if (sc.initial_field == "potential") sflow.potential_initialise(ss, U_inf, 3);
+  // the self-propulsion search: the disk, planes and sail in the steady flow too (the body
+  // at rest in this frame, so the planes' and the disk's own velocity is zero)
+  if (sp) {
+    if (!disk_) throw std::invalid_argument("the self-propulsion search needs the propeller as an actuator disk");
+    if (!(sp->rps > 0 && sp->tolerance > 0 && sp->interval > 0))
+      throw std::invalid_argument("the self-propulsion search needs a first rps, a tolerance and an update interval > 0");
+    sflow.add_source(disk_.get());
+    if (planes_) {
+      planes_->set_deflections(std::vector<double>(plane_index_.size(), 0.0));
+      sflow.add_source(planes_.get());
+    }
+  }
+  const auto at_rest = [](const Vec3&) { return Vec3::Zero(); };
+  SelfPropulsionPoint point;
+  double n = sp ? sp->rps : 0.0;
+  int last_update = 0;
   // convergence as `freerun cfd run` judges it: every residual below the tolerance, or the
   // relative change of the axial force over the force window below the force tolerance
   ForceReference ref = I.ref;
@@ -305,6 +322,11 @@ int CfdFreeRunningFlow::start_steady(double t0, const Vec6& nu0, int hold_steps,
   int it = 0;
   bool converged = false, diverged = false;
   for (it = 1; it <= sc.iterations; ++it) {
+    if (sp) {
+      const double VA = disk_->inflow_speed(I.mesh, ss.U.c, at_rest);
+      point.J = disk_->set_load_from_curves(*propeller_->curves, propeller_->diameter, n, VA);
+      if (planes_) planes_->update(I.mesh, ss.U.c, at_rest);
+    }
     const IterationResiduals r = sflow.simple_iteration(ss);
     double rmax = std::max(r.U.maxCoeff(), r.p);
     for (const auto& [n, v] : r.turbulence) rmax = std::max(rmax, v);
@@ -321,14 +343,39 @@ int CfdFreeRunningFlow::start_steady(double t0, const Vec6& nu0, int hold_steps,
       const auto [lo, hi] = std::minmax_element(history.end() - sc.force_window, history.end());
       dF = (*hi - *lo) / std::max(std::abs(X), 1e-300);
     }
-    if (progress_ && (it % std::max(1, sc.progress_interval) == 0))
-      std::printf("  steady start iter %5d  residual %.2e  X %.6g N  dX/X %.1e\n", it, rmax, X, dF == 1e300 ? 0.0 : dF), std::fflush(stdout);
-    if (rmax < sc.residual_tolerance || dF < sc.force_tolerance) {
+    bool balanced = true;
+    if (sp) {
+      double Xp = 0;
+      if (planes_)
+        for (const auto& l : planes_->loads()) Xp += l.force.x();
+      const double T = disk_->thrust();
+      point.net_X_N = X + Xp + T;
+      balanced = T > 0 && std::abs(point.net_X_N) <= sp->tolerance * T && point.updates > 0;
+      if (it - last_update >= sp->interval && !(T > 0 && std::abs(point.net_X_N) <= 0.5 * sp->tolerance * T)) {
+        const double ratio = T > 0 ? std::clamp((T - point.net_X_N) / T, 0.64, 1.5625) : 1.5625;
+        n *= std::sqrt(ratio);
+        last_update = it;
+        ++point.updates;
+      }
+    }
+    if (progress_ && (it % std::max(1, sc.progress_interval) == 0)) {
+      std::printf("  steady start iter %5d  residual %.2e  X %.6g N  dX/X %.1e", it, rmax, X, dF == 1e300 ? 0.0 : dF);
+      if (sp) std::printf("  rpm %.2f  T %.4g N  net X %.3g N", 60 * n, disk_->thrust(), point.net_X_N);
+      std::printf("\n");
+      std::fflush(stdout);
+    }
+    if ((rmax < sc.residual_tolerance || dF < sc.force_tolerance) && balanced) {
       converged = true;
       break;
     }
   }
   if (diverged) throw std::runtime_error("the steady start at " + format_number(sc.speed) + " m/s diverged at iteration " + std::to_string(it));
+  if (!converged && sp)
+    throw std::runtime_error("the self-propulsion search at " + format_number(sc.speed) + " m/s did not converge in " +
+                             std::to_string(sc.iterations) + " iterations of " + file + ": at " + format_number(60 * n) +
+                             " rpm the net axial force is " + format_number(point.net_X_N) + " N against a thrust of " +
+                             format_number(disk_->thrust()) + " N (tolerance " + format_number(sp->tolerance) +
+                             " of the thrust); raise the steady case's iterations or the tolerance");
   if (!converged)
     throw std::runtime_error("the steady start at " + format_number(sc.speed) + " m/s did not converge (residual tolerance " +
                              format_number(sc.residual_tolerance) + ", force tolerance " + format_number(sc.force_tolerance) +
@@ -349,6 +396,13 @@ int CfdFreeRunningFlow::start_steady(double t0, const Vec6& nu0, int hold_steps,
   if (I.fields.sst) I.fields.sst->refresh_boundaries(st);
   run_up(t0, hold_steps);
   report_.steady_start_iterations = it;
+  if (sp) {
+    sp->rps = n;
+    point.rps = n;
+    point.thrust_N = disk_->thrust();
+    point.torque_Nm = disk_->torque();
+    report_.self_propulsion = point;
+  }
   return it;
 }
 

@@ -33,6 +33,7 @@
 // which the adapter checks.
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -87,9 +88,26 @@ struct PlaneSurfaceModel {
 /// A_eff = 2 h / c), the sail's slab thickness and strips. Named "sail".
 LiftingPlane sail_lifting_plane(const Sail& sail, const PlaneSurfaceModel& model);
 
+/// The search for the self-propulsion point in a steady start: the rpm at which the actuator
+/// disk's thrust balances the towed vehicle's axial force (hull, planes and sail at zero
+/// deflection, with the disk's suction on the hull) at the initial speed.
+struct SelfPropulsionSearch {
+  double rps = 0;         ///< in: the first guess; out: the self-propulsion rps
+  double tolerance = 0;   ///< |net X| / T at which the search has converged
+  int interval = 0;       ///< SIMPLE iterations between rpm updates
+};
+
+/// The self-propulsion point a steady start found.
+struct SelfPropulsionPoint {
+  double rps = 0, thrust_N = 0, torque_Nm = 0, J = 0;
+  double net_X_N = 0;     ///< axial force on the towed vehicle with the disk at the end
+  int updates = 0;        ///< rpm updates
+};
+
 struct FreeRunningFlowReport {
   int run_up_steps = 0;               ///< captive run-up before the release
   int steady_start_iterations = 0;    ///< SIMPLE iterations of a steady start (0: none)
+  std::optional<SelfPropulsionPoint> self_propulsion;  ///< of a steady start with the search
   int steps = 0;                      ///< accepted PIMPLE steps
   long pimple_steps = 0;              ///< including sub-iterations
   IterationResiduals last_residuals;
@@ -136,7 +154,14 @@ class CfdFreeRunningFlow final : public CoupledFlow {
   /// (U_abs = U - U_inf, same relative fluxes, k, omega, nu_t) before the run-up. Returns
   /// the steady iterations; throws std::runtime_error when the steady start does not
   /// converge within the case's iterations.
-  int start_steady(double t0, const Vec6& nu0, int hold_steps, const CfdCase& steady);
+  /// With `self_propulsion` (a flow with an actuator disk): the disk and the planes (at zero
+  /// deflection) and the sail act in the steady solution too, the disk loaded from its inflow
+  /// at the search's rps, and every `interval` iterations the rps is corrected, n <- n
+  /// sqrt((T - X_net) / T) (the change limited to 25 %), until |X_net| <= tolerance T and
+  /// the flow has converged as above: the self-propulsion point at the initial speed. The
+  /// rps found is written back and the point is in report().self_propulsion.
+  int start_steady(double t0, const Vec6& nu0, int hold_steps, const CfdCase& steady,
+                   SelfPropulsionSearch* self_propulsion = nullptr);
   void set_progress(bool on) { progress_ = on; }
 
   Vec6 advance(const BodyMotion& m) override;

@@ -308,6 +308,85 @@ TEST(CfdFreeRunning, SelfPropelledByAnActuatorDiskWithAPositiveThrustDeduction) 
   EXPECT_LT(t_ded, 0.4);
 }
 
+// "rpm_for_speed" in a CFD free run: the steady start searches the self-propulsion point, the
+// rpm at which the disk's thrust balances the towed body's axial force (with the disk's own
+// suction on the afterbody) at the initial speed, and the run holds that rpm. Released at
+// that point the body must keep its speed, to the consistency of the steady and the PIMPLE
+// solutions on this mesh (1 % in force, SteadyStartCarriesTheTowedFlowIntoTheMovingFrame,
+// about 0.5 % in speed); the same run at 10 % less rpm must slow down far more. A
+// checkpointed run resumed half-way gives the same trajectory, with the rpm from the
+// checkpoint. Without the search in the settings the manoeuvre is refused.
+TEST(CfdFreeRunning, RpmForSpeedFindsTheSelfPropulsionPointAndTheBodyKeepsItsSpeed) {
+  Files f;
+  nlohmann::json vj = load_json_file(src("cases/spheroid/vehicle.json"));
+  vj["propeller"] = {{"diameter_m", 0.15}, {"hub_radius_m", 0.02}, {"disk_thickness_m", 0.12},
+                     {"position_m", {-0.84, 0.0, 0.0}}, {"wake_fraction", 0.0}, {"thrust_deduction", 0.0},
+                     {"rotation", "right"},
+                     {"curves", {{"kind", "wageningen-b"}, {"blades", 4}, {"pitch_ratio", 1.0}, {"area_ratio", 0.55}}}};
+  const Vehicle v = vehicle_from(vj, "spheroid with a propeller");
+  nlohmann::json mj = load_json_file(src("cases/spheroid/manoeuvres/thrust-3.251N.json"));
+  mj["propulsion"] = {{"mode", "rpm_for_speed"}};
+  mj["initial"]["speed_mps"] = 1.0;
+  mj["duration_s"] = 2.0;
+  mj["output_interval_s"] = 0.25;
+  const Manoeuvre m = manoeuvre_from(mj, "self-propelled at 1 m/s");
+  nlohmann::json fj = load_json_file((f.dir / "freerun.json").string());
+  // refused without the search
+  fj["steady_start"] = {{"case", "steady.json"}};
+  std::ofstream(f.dir / "freerun-nosearch.json") << fj.dump(2);
+  CfdFreeRunSettings bad = read_cfd_free_run_settings((f.dir / "freerun-nosearch.json").string());
+  try {
+    check_cfd_free_run(bad, v, m);
+    ADD_FAILURE() << "rpm_for_speed without a self-propulsion search accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/steady_start/self_propulsion"), std::string::npos) << e.what();
+  }
+  fj["steady_start"]["self_propulsion"] = {{"tolerance", 0.002}, {"update_interval_iterations", 20}};
+  std::ofstream(f.dir / "freerun-sp.json") << fj.dump(2);
+  CfdFreeRunSettings s = read_cfd_free_run_settings((f.dir / "freerun-sp.json").string());
+  CfdFreeRunOptions o;
+  o.quiet = true;
+  o.output_dir = (f.dir / "sp").string();
+  const auto r = run_cfd_free_run(s, v, m, o);
+  ASSERT_TRUE(r.finished) << r.last.message;
+  ASSERT_TRUE(r.self_propulsion.has_value());
+  const SelfPropulsionPoint sp = *r.self_propulsion;
+  EXPECT_GT(sp.thrust_N, 0.0);
+  EXPECT_LE(std::abs(sp.net_X_N), 0.002 * sp.thrust_N);
+  EXPECT_GT(sp.updates, 0);
+  const Csv tr = read_csv(f.dir / "sp" / "trajectory.csv");
+  const auto col = [&](const std::string& n) { return std::find(tr.header.begin(), tr.header.end(), n) - tr.header.begin(); };
+  const double u_end = tr.rows.back().at(col("u_mps"));
+  EXPECT_NEAR(tr.rows.back().at(col("rpm")), 60 * sp.rps, 1e-9 * sp.rps);
+  EXPECT_TRUE(load_json_file((f.dir / "sp" / "trajectory.json").string()).contains("self_propulsion"));
+  // the same body at 10 % less rpm (fixed) slows down
+  mj["propulsion"] = {{"mode", "fixed_rpm"}, {"speed_rpm", 0.9 * 60 * sp.rps}};
+  CfdFreeRunOptions o2 = o;
+  o2.output_dir = (f.dir / "slow").string();
+  const auto r2 = run_cfd_free_run(s, v, manoeuvre_from(mj, "10 % less rpm"), o2);
+  ASSERT_TRUE(r2.finished) << r2.last.message;
+  const Csv slow = read_csv(f.dir / "slow" / "trajectory.csv");
+  const double u_slow = slow.rows.back().at(col("u_mps"));
+  std::printf("self-propulsion of the laminar spheroid at 1 m/s: %.3f rpm, T = %.5f N, J = %.4f, net X %.2e N after %d "
+              "updates; u(2 s) = %.5f m/s; at 90 %% of the rpm u(2 s) = %.5f m/s\n",
+              60 * sp.rps, sp.thrust_N, sp.J, sp.net_X_N, sp.updates, u_end, u_slow);
+  EXPECT_NEAR(u_end, 1.0, 0.01);
+  EXPECT_LT(u_slow, 1.0 - 10 * std::abs(u_end - 1.0));
+  // stopped after 12 steps and resumed: the same trajectory, at the checkpoint's rpm
+  CfdFreeRunOptions o3 = o;
+  o3.output_dir = (f.dir / "resumed").string();
+  o3.stop_after_steps = 12;
+  ASSERT_FALSE(run_cfd_free_run(s, v, m, o3).finished);
+  o3.stop_after_steps = -1;
+  o3.restart = true;
+  const auto r3 = run_cfd_free_run(s, v, m, o3);
+  ASSERT_TRUE(r3.finished) << r3.last.message;
+  const Csv resumed = read_csv(f.dir / "resumed" / "trajectory.csv");
+  ASSERT_EQ(resumed.rows.size(), tr.rows.size());
+  for (std::size_t i = 0; i < tr.rows.size(); ++i)
+    for (std::size_t k = 0; k < tr.rows[i].size(); ++k) EXPECT_EQ(resumed.rows[i][k], tr.rows[i][k]) << i << " " << tr.header[k];
+}
+
 // The vehicle's control planes as actuator surfaces in a free run: a spheroid with a
 // cruciform stern, pushed by a constant thrust, puts its rudders over to port at t = 0.5 s.
 // The planes' side force must push the stern to starboard and turn the body to port
