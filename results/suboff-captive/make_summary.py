@@ -160,6 +160,114 @@ def lstsq(cols, y):
     return a, se, math.sqrt(sum(e * e for e in res) / n)
 
 
+def band_prime(r, b):
+    """The iterative band of a run (band_from_history) in prime form."""
+    q = 0.5 * r["rho"] * r["U"] ** 2
+    return {c: float("%.3g" % (b[c]["range"] / (q * L_BP ** (2 if c in "XYZ" else 3)))) for c in CH}
+
+
+def fit_set(fit_dir, prefix=""):
+    """The identify fits of a folder (L_OA prime) in L_BP, and the derivatives taken from them: Yv, Nv from the
+    small-angle drift fit, Yr, Nr from the small-r' arm fit, the acceleration derivatives from the fit with the PMM runs."""
+    fits = {}
+    for tag in ("drift-linear", "drift-full", "arm-linear", "arm-full", "pmm"):
+        f = os.path.join(fit_dir, "identify-%s.json" % tag)
+        if os.path.exists(f):
+            fits[tag] = identify_in_lbp(f)
+    derivs = {}
+    for tag, keys in (("drift-linear", ("Yv", "Nv")), ("arm-linear", ("Yr", "Nr")),
+                      ("pmm", ("Yvdot", "Nvdot", "Yrdot", "Nrdot"))):
+        for k in keys:
+            if k in fits.get(tag, {}):
+                derivs[k] = dict(fits[tag][k], fit=prefix + tag)
+    return fits, derivs
+
+
+def pmm_list(folder, wall_of):
+    """The PMM runs of a records folder: the test, the solution, the cycle-to-cycle check."""
+    out = []
+    for side in sorted(glob.glob(os.path.join(folder, "*.json"))):
+        meta = json.load(open(side))
+        cyc = meta["producer"].get("cycles", {})
+        e = {"name": meta["name"], "test": meta["test"], "solution": meta["producer"].get("solution"),
+             "first_harmonic_amplitude_per_cycle": cyc.get("first_harmonic_amplitude_per_cycle"),
+             "last_two_cycles_max_relative_change": cyc.get("last_two_cycles_max_relative_change")}
+        if wall_of.get(meta["name"]) is not None:
+            e["wall_time_s"] = round(wall_of[meta["name"]], 1)
+        out.append(e)
+    return out
+
+
+APPENDED = {
+    "sail": ("the hull with its fairwater (sail), no stern appendages", "settings/cfd-captive-sail.json"),
+    "planes": ("the hull with its four stern appendages (cruciform, baseline position, no ring wing), no sail",
+               "settings/cfd-captive-planes.json"),
+}
+REPRESENTATION = ("The appendages are fixed actuator surfaces (cfd/actuator_surface.hpp), not meshed: a lifting line per "
+                  "strip with the inflow sampled from the flow one chord ahead, Helmbold lift slope at A_eff = 2 A (hull as "
+                  "reflection plane), Oswald 0.9, stall blend at 18 deg, zero-lift drag from Hoerner's section formula; no "
+                  "added mass, no junction or tip vortex resolved. The hull, mesh and numerics are those of the bare-hull "
+                  "runs, so their grid and scheme uncertainty applies; the representation's own uncertainty is not measured "
+                  "(no resolved-appendage run on this machine: results/openfoam-appended).")
+
+
+def appended(cfg, conv, walls, bare_rows, bare_derivs):
+    """The summary entry of an appended configuration from records/<cfg>/{medium,arm,pmm} and fit/<cfg>/."""
+    what, settings = APPENDED[cfg]
+    med = load_records(os.path.join(HERE, "records", cfg, "medium"))
+    if not med:
+        return None
+    def prime_row(r, label, key):
+        row = {key: r[key]} if key else {}
+        row.update({c: float("%.6g" % r["prime"][c]) for c in CH})
+        b = conv.get(label, {}).get(r["name"])
+        if b:
+            row["iterative_band"] = band_prime(r, b)
+            row["iterations"] = b["iterations"]
+        return row
+    rows = [prime_row(r, cfg + "-medium", "beta_deg") for r in med]
+    for row, r in zip(rows, med):
+        row["solution"] = r["iterations"]
+        w = walls.get(cfg + "-medium", {}).get(r["name"])
+        if w is not None:
+            row["wall_time_s"] = round(w, 1)
+    arm = []
+    for r in load_records(os.path.join(HERE, "records", cfg, "arm")):
+        row = prime_row(r, cfg + "-arm", None)
+        row["r_prime_LOA"] = r["r_prime"]
+        row["r_prime_LBP"] = round(r["r_prime"] * L_BP / L_OA, 6)
+        arm.append(row)
+    pmm = pmm_list(os.path.join(HERE, "records", cfg, "pmm"), walls.get(cfg + "-pmm", {}))
+    fits, derivs = fit_set(os.path.join(HERE, "fit", cfg), cfg + "/")
+    inc = {}
+    for k, d in derivs.items():
+        if k in bare_derivs and bare_derivs[k]["value"]:
+            inc[k] = {"appended_minus_bare": float("%.4g" % (d["value"] - bare_derivs[k]["value"])),
+                      "pct_of_bare": round(100 * (d["value"] - bare_derivs[k]["value"]) / abs(bare_derivs[k]["value"]), 1)}
+    b0 = next((r for r in med if abs(r["beta_deg"]) < 1e-9), None)
+    bare0 = next((r for r in bare_rows if abs(r["beta_deg"]) < 1e-9), None)
+    if b0 and bare0:
+        inc["X_at_beta_0"] = {"appended_N": round(b0["dim"]["X"], 2), "bare_N": round(bare0["dim"]["X"], 2),
+                              "drag_increment_N": round(bare0["dim"]["X"] - b0["dim"]["X"], 2)}
+    return {
+        "configuration": what,
+        "representation": REPRESENTATION,
+        "settings_file": "results/suboff-captive/" + settings,
+        "settings": med[0]["settings"],
+        "freerun_version": med[0]["version"],
+        "cells": med[0]["cells"],
+        "derivatives": derivs,
+        "derivatives_note": DERIV_NOTE.replace("fit/identify", "fit/%s/identify" % cfg),
+        "fits": fits,
+        "not_obtained": [k for k in ("Yv", "Nv", "Yr", "Nr", "Yvdot", "Nvdot", "Yrdot", "Nrdot") if k not in derivs],
+        "change_from_bare": inc,
+        "sweep": [{k: r[k] for k in ("beta_deg",) + tuple(CH)} for r in rows],
+        "sweep_runs": [{k: r[k] for k in r if k not in CH} for r in rows],
+        "rotating_arm": arm,
+        "pmm": pmm,
+    }
+
+
 def main():
     args = sys.argv[1:]
     hist_dirs = []
@@ -192,8 +300,7 @@ def main():
         row.update({c: float("%.6g" % r["prime"][c]) for c in CH})
         b = conv.get("medium", {}).get(r["name"])
         if b:
-            q = 0.5 * r["rho"] * r["U"] ** 2
-            row["iterative_band"] = {c: float("%.3g" % (b[c]["range"] / (q * L_BP ** (2 if c in "XYZ" else 3)))) for c in CH}
+            row["iterative_band"] = band_prime(r, b)
             row["iterations"] = b["iterations"]
         if walls.get("medium", {}).get(r["name"]) is not None:
             row["wall_time_s"] = round(walls["medium"][r["name"]], 1)
@@ -233,17 +340,7 @@ def main():
 
     # freerun identify fits (L_OA prime) converted to L_BP: the term table's power of L of each term
     # (include/freerun/hydrodynamic_terms.hpp) gives the factor (L_OA / L_BP)^k
-    fits = {}
-    for tag in ("drift-linear", "drift-full", "arm-linear", "arm-full", "pmm"):
-        f = os.path.join(HERE, "fit", "identify-%s.json" % tag)
-        if os.path.exists(f):
-            fits[tag] = identify_in_lbp(f)
-    derivs = {}
-    for tag, keys in (("drift-linear", ("Yv", "Nv")), ("arm-linear", ("Yr", "Nr")),
-                      ("pmm", ("Yvdot", "Nvdot", "Yrdot", "Nrdot"))):
-        for k in keys:
-            if k in fits.get(tag, {}):
-                derivs[k] = dict(fits[tag][k], fit=tag)
+    fits, derivs = fit_set(os.path.join(HERE, "fit"))
     if "Yv" not in derivs:
         derivs.update({k: dict(lin[k], fit="make_summary.py least squares, beta <= 4 deg") for k in lin})
 
@@ -253,8 +350,7 @@ def main():
         row.update({c: float("%.6g" % r["prime"][c]) for c in CH})
         b = conv.get("arm", {}).get(r["name"])
         if b:
-            q = 0.5 * r["rho"] * r["U"] ** 2
-            row["iterative_band"] = {c: float("%.3g" % (b[c]["range"] / (q * L_BP ** (2 if c in "XYZ" else 3)))) for c in CH}
+            row["iterative_band"] = band_prime(r, b)
             row["iterations"] = b["iterations"]
         row["r_prime_LOA"] = r["r_prime"]
         row["r_prime_LBP"] = round(r["r_prime"] * L_BP / L_OA, 6)
@@ -262,16 +358,7 @@ def main():
             row["wall_time_s"] = round(walls["arm"][r["name"]], 1)
         arm_rows.append(row)
 
-    pmm_runs = []
-    for side in sorted(glob.glob(os.path.join(HERE, "records", "pmm", "*.json"))):
-        meta = json.load(open(side))
-        cyc = meta["producer"].get("cycles", {})
-        e = {"name": meta["name"], "test": meta["test"], "solution": meta["producer"].get("solution"),
-             "first_harmonic_amplitude_per_cycle": cyc.get("first_harmonic_amplitude_per_cycle"),
-             "last_two_cycles_max_relative_change": cyc.get("last_two_cycles_max_relative_change")}
-        if walls.get("pmm", {}).get(meta["name"]) is not None:
-            e["wall_time_s"] = round(walls["pmm"][meta["name"]], 1)
-        pmm_runs.append(e)
+    pmm_runs = pmm_list(os.path.join(HERE, "records", "pmm"), walls.get("pmm", {}))
 
     # two-level grid difference where the fine level exists
     grid = []
@@ -375,11 +462,12 @@ def main():
             "grid_two_level": grid,
             "grid_three_level": gci,
         },
-        "sail": None,
-        "sail_reason": missing + " (the native mesher makes bodies of revolution only; a sail needs an imported or gmsh mesh)",
-        "planes": None,
-        "planes_reason": missing + " (neither resolved planes nor the runner's actuator-surface planes were run)",
     }
+    for cfg in ("sail", "planes"):
+        e = appended(cfg, conv, walls, med, derivs)
+        s[cfg] = e
+        if e is None:
+            s[cfg + "_reason"] = missing
     out = os.path.join(HERE, "summary.json")
     with open(out, "w") as f:
         json.dump(s, f, indent=1)
