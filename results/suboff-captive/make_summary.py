@@ -211,7 +211,7 @@ REPRESENTATION = ("The appendages are fixed actuator surfaces (cfd/actuator_surf
                   "(no resolved-appendage run on this machine: results/openfoam-appended).")
 
 
-def appended(cfg, conv, walls, bare_rows, bare_derivs):
+def appended(cfg, conv, walls, bare_rows, bare_derivs, bare_dt48):
     """The summary entry of an appended configuration from records/<cfg>/{medium,arm,pmm} and fit/<cfg>/."""
     what, settings = APPENDED[cfg]
     med = load_records(os.path.join(HERE, "records", cfg, "medium"))
@@ -241,9 +241,12 @@ def appended(cfg, conv, walls, bare_rows, bare_derivs):
     fits, derivs = fit_set(os.path.join(HERE, "fit", cfg), cfg + "/")
     inc = {}
     for k, d in derivs.items():
-        if k in bare_derivs and bare_derivs[k]["value"]:
-            inc[k] = {"appended_minus_bare": float("%.4g" % (d["value"] - bare_derivs[k]["value"])),
-                      "pct_of_bare": round(100 * (d["value"] - bare_derivs[k]["value"]) / abs(bare_derivs[k]["value"]), 1)}
+        # acceleration derivatives against the bare hull's at the same 48 steps per period
+        b = bare_dt48.get(k) if k.endswith("dot") else (bare_derivs.get(k) or {}).get("value")
+        if b:
+            inc[k] = {"appended_minus_bare": float("%.4g" % (d["value"] - b)),
+                      "pct_of_bare": round(100 * (d["value"] - b) / abs(b), 1),
+                      "bare": b}
     b0 = next((r for r in med if abs(r["beta_deg"]) < 1e-9), None)
     bare0 = next((r for r in bare_rows if abs(r["beta_deg"]) < 1e-9), None)
     if b0 and bare0:
@@ -257,7 +260,11 @@ def appended(cfg, conv, walls, bare_rows, bare_derivs):
         "freerun_version": med[0]["version"],
         "cells": med[0]["cells"],
         "derivatives": derivs,
-        "derivatives_note": DERIV_NOTE.replace("fit/identify", "fit/%s/identify" % cfg),
+        "derivatives_note": DERIV_NOTE.replace("fit/identify", "fit/%s/identify" % cfg) + (
+            " The PMM runs of the appended configurations ran at 48 time steps per period (settings pmm block), the bare "
+            "hull's at 96: change_from_bare compares their acceleration derivatives with the bare hull's 48-step "
+            "values (bare.pmm_time_step_check). A linear arm fit from one record (r' = 0.2) where the "
+            "r' = 0.1 run did not converge (sweep_runs, README.md)."),
         "fits": fits,
         "not_obtained": [k for k in ("Yv", "Nv", "Yr", "Nr", "Yvdot", "Nvdot", "Yrdot", "Nrdot") if k not in derivs],
         "change_from_bare": inc,
@@ -464,7 +471,8 @@ def main():
         },
     }
     for cfg in ("sail", "planes"):
-        e = appended(cfg, conv, walls, med, derivs)
+        e = appended(cfg, conv, walls, med, derivs,
+                     {k: v["48_steps_per_period"] for k, v in pmm_dt.items() if isinstance(v, dict)})
         s[cfg] = e
         if e is None:
             s[cfg + "_reason"] = missing
