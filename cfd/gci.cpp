@@ -1,5 +1,6 @@
 #include "cfd/gci.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace freerun::cfd {
@@ -44,6 +45,44 @@ GciResult grid_convergence_index(double h1, double h2, double h3, double f1, dou
   g.gci_medium = 1.25 * std::abs((f2 - f3) / f2) / (std::pow(r32, p) - 1);
   if (g.oscillatory) g.note = "oscillatory convergence (e32/e21 < 0)";
   return g;
+}
+
+std::vector<MetricUncertainty> metric_grid_uncertainty(const std::array<nlohmann::json, 3>& metrics,
+                                                       const std::array<double, 3>& h) {
+  std::vector<MetricUncertainty> out;
+  if (!metrics[0].is_object()) return out;
+  for (auto it = metrics[0].begin(); it != metrics[0].end(); ++it) {
+    MetricUncertainty u;
+    u.name = it.key();
+    bool all = true;
+    for (int k = 0; k < 3; ++k) {
+      const auto v = metrics[k].find(u.name);
+      if (v == metrics[k].end() || !v->is_number() || !std::isfinite(v->get<double>())) {
+        all = false;
+        break;
+      }
+      u.f[k] = v->get<double>();
+    }
+    if (!all) continue;
+    const double mn = *std::min_element(u.f.begin(), u.f.end()), mx = *std::max_element(u.f.begin(), u.f.end());
+    u.gci = grid_convergence_index(h[0], h[1], h[2], u.f[0], u.f[1], u.f[2]);
+    if (u.gci.diverging) {
+      u.kind = "diverging";
+      u.low = mn, u.high = mx;
+    } else if (!u.gci.converged || u.f[0] == 0) {
+      u.kind = "no order";
+      u.low = mn, u.high = mx;
+    } else if (u.gci.oscillatory) {
+      u.kind = "oscillatory";
+      u.low = u.f[0] - 0.5 * (mx - mn), u.high = u.f[0] + 0.5 * (mx - mn);
+    } else {
+      u.kind = "monotone";
+      const double d = u.gci.gci_fine * std::abs(u.f[0]);
+      u.low = u.f[0] - d, u.high = u.f[0] + d;
+    }
+    out.push_back(u);
+  }
+  return out;
 }
 
 }  // namespace freerun::cfd

@@ -9,7 +9,10 @@
 // Oscillatory convergence (e32/e21 < 0) is reported as such. Monotonic divergence (the
 // change grows on refinement, 0 < e32/e21 < 1) has no apparent order: it is reported
 // (diverging, note) with p, f_ext and the GCIs left at 0.
+#include <array>
+#include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace freerun::cfd {
 
@@ -28,5 +31,25 @@ struct GciResult {
 
 /// h: representative cell sizes (h = (V/N)^(1/dim)); f: solutions.
 GciResult grid_convergence_index(double h1, double h2, double h3, double f1, double f2, double f3);
+
+/// The grid uncertainty of one metric of a fine-medium-coarse series of runs, as an interval
+/// about the fine value:
+///   monotone convergence: f1 -+ GCI_fine |f1| (the 1.25 safety factor of Celik et al.);
+///   oscillatory convergence: f1 -+ (max - min) / 2 of the three solutions (Stern et al.
+///     2001, the oscillation's half range);
+///   monotonic divergence (no order): [min, max] of the three, marked as such;
+///   equal on two meshes: [min, max] of the three.
+struct MetricUncertainty {
+  std::string name;
+  std::array<double, 3> f{};  ///< fine, medium, coarse
+  GciResult gci;
+  std::string kind;           ///< "monotone", "oscillatory", "diverging", "no order"
+  double low = 0, high = 0;   ///< the interval
+};
+
+/// Every numeric metric present in all three `metrics` objects (fine, medium, coarse), on
+/// meshes of representative sizes h (fine < medium < coarse).
+std::vector<MetricUncertainty> metric_grid_uncertainty(const std::array<nlohmann::json, 3>& metrics,
+                                                       const std::array<double, 3>& h);
 
 }  // namespace freerun::cfd

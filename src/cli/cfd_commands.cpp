@@ -2,7 +2,12 @@
 //   freerun mesh MESH_SPEC --level L -o DIR      body-of-revolution mesh -> polyMesh + VTK + quality
 //   freerun cfd run CASE [--restart]             SIMPLE/PIMPLE run (exit 3 if it diverged)
 //   freerun cfd gci --h H1 H2 H3 --f F1 F2 F3     grid convergence index (Celik et al. 2008)
+//   freerun cfd gci --runs FINE MEDIUM COARSE [-o uncertainty.json]
+//                                                the grid uncertainty of every metric of three
+//                                                runs (metrics.json, mesh_cells of trajectory.json)
 //   freerun cfd captive ... / cfd simulate ...    captive programmes, free runs (own files)
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +15,8 @@
 
 #include "cli/commands.hpp"
 #include "freerun/input_error.hpp"
+#include "freerun/json_input.hpp"
+#include "freerun/trajectory.hpp"
 #include "freerun/version.hpp"
 
 #ifdef FREERUN_HAVE_CFD
@@ -72,16 +79,75 @@ void add_cfd_commands(CLI::App& app) {
     auto* cmd = cfd->add_subcommand("gci", "Grid convergence index from coarse-medium-fine solutions");
     auto h = std::make_shared<std::vector<double>>();
     auto f = std::make_shared<std::vector<double>>();
+    auto runs = std::make_shared<std::vector<std::string>>();
+    auto out = std::make_shared<std::string>();
     cmd->add_option("--h", *h, "representative cell sizes h1 (fine) h2 h3 (coarse), or cell counts with --cells")
-        ->expected(3)
-        ->required();
-    cmd->add_option("--f", *f, "solutions f1 (fine) f2 f3 (coarse)")->expected(3)->required();
+        ->expected(3);
+    cmd->add_option("--f", *f, "solutions f1 (fine) f2 f3 (coarse)")->expected(3);
+    cmd->add_option("--runs", *runs,
+                    "instead of --h/--f: three run directories, fine medium coarse (free runs of `freerun cfd simulate` or "
+                    "fast-model runs: metrics.json, and mesh_cells in trajectory.json)")
+        ->expected(3);
+    cmd->add_option("-o,--output", *out,
+                    "with --runs: write the intervals as uncertainty.json (metric_intervals, which `freerun compare` "
+                    "shows for a run whose directory holds it)");
     auto cells = std::make_shared<bool>(false);
     auto dim = std::make_shared<int>(3);
     cmd->add_flag("--cells", *cells, "--h gives cell counts N; h = N^(-1/dim)");
-    cmd->add_option("--dim", *dim, "dimension for --cells (2 for a wedge, 3)");
-    set_action(cmd, [h, f, cells, dim] {
+    cmd->add_option("--dim", *dim, "dimension for --cells and --runs (2 for a wedge, 3)");
+    set_action(cmd, [h, f, runs, out, cells, dim] {
       using namespace freerun::cfd;
+      if (!runs->empty()) {
+        if (!h->empty() || !f->empty()) throw InputError("", "--runs", "either --runs or --h and --f", "both");
+        std::array<nlohmann::json, 3> m;
+        std::array<double, 3> hh{};
+        std::array<long, 3> n{};
+        for (int k = 0; k < 3; ++k) {
+          const std::string dir = (*runs)[k];
+          for (const char* file : {"metrics.json", "trajectory.json"})
+            if (!std::filesystem::exists(dir + "/" + file))
+              throw InputError(dir, "", std::string("a run directory with ") + file, "none");
+          m[k] = load_json_file(dir + "/metrics.json");
+          const auto side = load_json_file(dir + "/trajectory.json");
+          if (!side.contains("mesh_cells") || !side["mesh_cells"].is_number_integer())
+            throw InputError(dir + "/trajectory.json", "/mesh_cells", "the mesh's cell count (a CFD run)", "none");
+          n[k] = side["mesh_cells"].get<long>();
+          hh[k] = std::pow(static_cast<double>(n[k]), -1.0 / *dim);
+        }
+        if (!(n[0] > n[1] && n[1] > n[2]))
+          throw InputError("", "--runs", "fine, medium, coarse: decreasing cell counts",
+                           std::to_string(n[0]) + ", " + std::to_string(n[1]) + ", " + std::to_string(n[2]));
+        const auto us = metric_grid_uncertainty(m, hh);
+        nlohmann::json metrics = nlohmann::json::object(), intervals = nlohmann::json::object();
+        std::printf("%-28s %12s %12s %12s  %-11s %7s %10s  %s\n", "metric", "fine", "medium", "coarse", "kind", "p", "GCI_fine",
+                    "interval");
+        for (const auto& u : us) {
+          std::printf("%-28s %12.6g %12.6g %12.6g  %-11s %7.3g %9.3g%%  [%.6g, %.6g]\n", u.name.c_str(), u.f[0], u.f[1], u.f[2],
+                      u.kind.c_str(), u.gci.p, 100 * u.gci.gci_fine, u.low, u.high);
+          nlohmann::json e = {{"fine", u.f[0]}, {"medium", u.f[1]}, {"coarse", u.f[2]}, {"kind", u.kind},
+                              {"interval", {u.low, u.high}}};
+          if (u.kind == "monotone" || u.kind == "oscillatory")
+            e.update({{"p", u.gci.p}, {"f_extrapolated", u.gci.f_ext}, {"gci_fine", u.gci.gci_fine},
+                      {"gci_medium", u.gci.gci_medium}});
+          metrics[u.name] = e;
+          intervals[u.name] = {u.low, u.high};
+        }
+        if (!out->empty()) {
+          write_json_atomic(*out, {{"freerun", "grid_uncertainty"},
+                                   {"freerun_version", version()},
+                                   {"method", "Celik et al. (2008) GCI about the fine run; oscillatory: half the range of "
+                                              "the three (Stern et al. 2001); diverging or no order: the range of the three"},
+                                   {"runs", *runs},
+                                   {"cells", n},
+                                   {"dim", *dim},
+                                   {"metrics", metrics},
+                                   {"metric_intervals", intervals}});
+          std::printf("written to %s\n", out->c_str());
+        }
+        return;
+      }
+      if (h->size() != 3 || f->size() != 3)
+        throw InputError("", "--h, --f", "three cell sizes and three solutions (or --runs)", "");
       std::vector<double> hh = *h;
       if (*cells)
         for (auto& x : hh) x = std::pow(x, -1.0 / *dim);

@@ -2,8 +2,10 @@
 // rejected with a diagnostic, the body-of-revolution mesher's volumes, GCI arithmetic.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
+#include <map>
 
 #include "cfd/gci.hpp"
 #include "cfd/mesh_builder.hpp"
@@ -139,6 +141,34 @@ TEST(Gci, MonotonicDivergenceHasNoOrder) {
   EXPECT_NE(g.note.find("divergence"), std::string::npos);
   const auto c = grid_convergence_index(h1, h2, h3, 6.063, 5.972, 5.863);
   EXPECT_FALSE(c.diverging);
+}
+
+// The grid uncertainty of the metrics of three runs: Celik's example as a monotone metric
+// (interval f1 -+ GCI_fine |f1|, GCI_fine 2.17 %), an oscillatory one (half the range), a
+// diverging one (the range, no order), and metrics that are not numbers in all three skipped.
+TEST(Gci, MetricIntervalsOfAFineMediumCoarseSeries) {
+  const std::array<double, 3> h = {std::pow(18000.0, -0.5), std::pow(8000.0, -0.5), std::pow(4500.0, -0.5)};
+  const std::array<nlohmann::json, 3> m = {
+      nlohmann::json{{"tactical_diameter_L", 6.063}, {"advance_L", 2.0}, {"transfer_L", 6.063}, {"steady_rpm", nullptr}, {"name", "a"}},
+      nlohmann::json{{"tactical_diameter_L", 5.972}, {"advance_L", 2.1}, {"transfer_L", 5.954}, {"steady_rpm", 1.0}, {"name", "b"}},
+      nlohmann::json{{"tactical_diameter_L", 5.863}, {"advance_L", 1.95}, {"transfer_L", 5.863}, {"steady_rpm", 1.0}, {"name", "c"}}};
+  const auto us = metric_grid_uncertainty(m, h);
+  ASSERT_EQ(us.size(), 3u);  // steady_rpm (null on the fine run) and the string are skipped
+  std::map<std::string, MetricUncertainty> by;
+  for (const auto& u : us) by[u.name] = u;
+  const auto& td = by.at("tactical_diameter_L");
+  EXPECT_EQ(td.kind, "monotone");
+  EXPECT_NEAR(td.gci.gci_fine, 0.0217, 0.0005);
+  EXPECT_NEAR(td.high - 6.063, td.gci.gci_fine * 6.063, 1e-12);
+  EXPECT_NEAR(6.063 - td.low, td.gci.gci_fine * 6.063, 1e-12);
+  const auto& ad = by.at("advance_L");  // 2.0, 2.1, 1.95: e21 = 0.1, e32 = -0.15
+  EXPECT_EQ(ad.kind, "oscillatory");
+  EXPECT_NEAR(ad.low, 2.0 - 0.075, 1e-12);
+  EXPECT_NEAR(ad.high, 2.0 + 0.075, 1e-12);
+  const auto& tr = by.at("transfer_L");  // the changes grow on refinement
+  EXPECT_EQ(tr.kind, "diverging");
+  EXPECT_EQ(tr.low, 5.863);
+  EXPECT_EQ(tr.high, 6.063);
 }
 
 TEST(Gci, CelikExampleReproduced) {

@@ -275,6 +275,52 @@ TEST(PipelineCfd, RefineStageFitsTheCfdFreeRunAndAChangeOfItsTermsRedoesOnlyWhat
   EXPECT_EQ(freerun::load_json_file((work / "refine" / "refinement.json").string())["terms"].size(), 2u);
 }
 
+// `freerun cfd gci --runs FINE MEDIUM COARSE -o FINE/uncertainty.json`: the grid uncertainty
+// of every metric of three runs (here three copies of one fast-model turn whose tactical
+// diameter is set to the values of Celik et al.'s example, cell counts 18000 / 8000 / 4500
+// in 2-D: GCI_fine 2.17 %), which
+// `freerun compare` then shows as the fine run's intervals.
+TEST(CfdGci, ThreeRunsGiveMetricIntervalsThatTheReportShows) {
+  const fs::path dir = fs::path(testing::TempDir()) / "cfd-gci-runs";
+  fs::remove_all(dir);
+  auto r = run("simulate " + src("cases/bb2/vehicle.json") + " " + src("cases/bb2/manoeuvres/turn-port-20.json") + " -o " +
+               (dir / "base").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::vector<std::string> names = {"fine", "medium", "coarse"};
+  const std::vector<double> td = {6.063, 5.972, 5.863};
+  const std::vector<int> cells = {18000, 8000, 4500};
+  for (int k = 0; k < 3; ++k) {
+    fs::copy(dir / "base", dir / names[k], fs::copy_options::recursive);
+    auto m = freerun::load_json_file((dir / names[k] / "metrics.json").string());
+    m["tactical_diameter_L"] = td[k];
+    std::ofstream(dir / names[k] / "metrics.json") << m.dump(1);
+    auto t = freerun::load_json_file((dir / names[k] / "trajectory.json").string());
+    t["mesh_cells"] = cells[k];
+    std::ofstream(dir / names[k] / "trajectory.json") << t.dump(1);
+  }
+  const fs::path out = dir / "fine" / "uncertainty.json";
+  r = run("cfd gci --runs " + (dir / "fine").string() + " " + (dir / "medium").string() + " " + (dir / "coarse").string() +
+          " --dim 2 -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto u = freerun::load_json_file(out.string());
+  const auto& e = u["metrics"]["tactical_diameter_L"];
+  EXPECT_EQ(e["kind"], "monotone");
+  EXPECT_NEAR(e["p"].get<double>(), 1.53, 0.01);
+  EXPECT_NEAR(e["gci_fine"].get<double>(), 0.0217, 0.0005);
+  const double lo = u["metric_intervals"]["tactical_diameter_L"][0].get<double>();
+  const double hi = u["metric_intervals"]["tactical_diameter_L"][1].get<double>();
+  EXPECT_LT(lo, 6.063);
+  EXPECT_GT(hi, 6.063);
+  EXPECT_TRUE(u.contains("freerun_version"));
+  r = run("compare " + (dir / "fine").string() + " --label \"CFD, grid uncertainty\" -o " + (dir / "report").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(read(dir / "report" / "report.md").find("6.063 ["), std::string::npos) << read(dir / "report" / "report.md");
+  // the cell counts must fall from fine to coarse
+  r = run("cfd gci --runs " + (dir / "coarse").string() + " " + (dir / "medium").string() + " " + (dir / "fine").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("decreasing cell counts"), std::string::npos) << r.output;
+}
+
 // Bad keys of the CFD stages: exit status 2, the message names the file, the JSON path, what
 // was expected and what was found, and nothing is written (the work directory is not made).
 TEST(PipelineCfd, BadKeysFailWithExitTwoBeforeAnythingIsWritten) {
