@@ -85,6 +85,17 @@ Manoeuvre manoeuvre_from(const nlohmann::json& j, const std::string& name) {
   return m;
 }
 
+// The spheroid with a propeller (a Wageningen B4-55 of 0.15 m) behind its tail, for the
+// actuator-disk free runs.
+Vehicle spheroid_with_propeller() {
+  nlohmann::json vj = load_json_file(src("cases/spheroid/vehicle.json"));
+  vj["propeller"] = {{"diameter_m", 0.15}, {"hub_radius_m", 0.02}, {"disk_thickness_m", 0.12},
+                     {"position_m", {-0.84, 0.0, 0.0}}, {"wake_fraction", 0.0}, {"thrust_deduction", 0.0},
+                     {"rotation", "right"},
+                     {"curves", {{"kind", "wageningen-b"}, {"blades", 4}, {"pitch_ratio", 1.0}, {"area_ratio", 0.55}}}};
+  return vehicle_from(vj, "spheroid with a propeller");
+}
+
 struct Csv {
   std::vector<std::string> header;
   std::vector<std::vector<double>> rows;
@@ -251,12 +262,7 @@ TEST(CfdFreeRunning, ResumedRunGivesTheSameTrajectory) {
 // inflow would make the body stop, run away, or give t <= 0.
 TEST(CfdFreeRunning, SelfPropelledByAnActuatorDiskWithAPositiveThrustDeduction) {
   Files f;
-  nlohmann::json vj = load_json_file(src("cases/spheroid/vehicle.json"));
-  vj["propeller"] = {{"diameter_m", 0.15}, {"hub_radius_m", 0.02}, {"disk_thickness_m", 0.12},
-                     {"position_m", {-0.84, 0.0, 0.0}}, {"wake_fraction", 0.0}, {"thrust_deduction", 0.0},
-                     {"rotation", "right"},
-                     {"curves", {{"kind", "wageningen-b"}, {"blades", 4}, {"pitch_ratio", 1.0}, {"area_ratio", 0.55}}}};
-  const Vehicle v = vehicle_from(vj, "spheroid with a propeller");
+  const Vehicle v = spheroid_with_propeller();
   nlohmann::json mj = load_json_file(src("cases/spheroid/manoeuvres/thrust-3.251N.json"));
   mj["propulsion"] = {{"mode", "fixed_rpm"}, {"speed_rpm", 1200.0}};
   mj["initial"]["speed_mps"] = 0.8;
@@ -318,12 +324,7 @@ TEST(CfdFreeRunning, SelfPropelledByAnActuatorDiskWithAPositiveThrustDeduction) 
 // checkpoint. Without the search in the settings the manoeuvre is refused.
 TEST(CfdFreeRunning, RpmForSpeedFindsTheSelfPropulsionPointAndTheBodyKeepsItsSpeed) {
   Files f;
-  nlohmann::json vj = load_json_file(src("cases/spheroid/vehicle.json"));
-  vj["propeller"] = {{"diameter_m", 0.15}, {"hub_radius_m", 0.02}, {"disk_thickness_m", 0.12},
-                     {"position_m", {-0.84, 0.0, 0.0}}, {"wake_fraction", 0.0}, {"thrust_deduction", 0.0},
-                     {"rotation", "right"},
-                     {"curves", {{"kind", "wageningen-b"}, {"blades", 4}, {"pitch_ratio", 1.0}, {"area_ratio", 0.55}}}};
-  const Vehicle v = vehicle_from(vj, "spheroid with a propeller");
+  const Vehicle v = spheroid_with_propeller();
   nlohmann::json mj = load_json_file(src("cases/spheroid/manoeuvres/thrust-3.251N.json"));
   mj["propulsion"] = {{"mode", "rpm_for_speed"}};
   mj["initial"]["speed_mps"] = 1.0;
