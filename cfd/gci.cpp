@@ -66,7 +66,10 @@ std::vector<MetricUncertainty> metric_grid_uncertainty(const std::array<nlohmann
     if (!all) continue;
     const double mn = *std::min_element(u.f.begin(), u.f.end()), mx = *std::max_element(u.f.begin(), u.f.end());
     u.gci = grid_convergence_index(h[0], h[1], h[2], u.f[0], u.f[1], u.f[2]);
-    if (u.gci.diverging) {
+    if (mx - mn <= 1e-9 * std::max(std::abs(mx), std::abs(mn))) {
+      u.kind = "unchanged";  // a setting, not a solution (e.g. a fixed rpm)
+      u.low = mn, u.high = mx;
+    } else if (u.gci.diverging) {
       u.kind = "diverging";
       u.low = mn, u.high = mx;
     } else if (!u.gci.converged || u.f[0] == 0) {

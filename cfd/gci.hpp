@@ -38,12 +38,13 @@ GciResult grid_convergence_index(double h1, double h2, double h3, double f1, dou
 ///   oscillatory convergence: f1 -+ (max - min) / 2 of the three solutions (Stern et al.
 ///     2001, the oscillation's half range);
 ///   monotonic divergence (no order): [min, max] of the three, marked as such;
-///   equal on two meshes: [min, max] of the three.
+///   equal on two meshes: [min, max] of the three;
+///   the same on all three (to 1e-9): "unchanged", the value itself.
 struct MetricUncertainty {
   std::string name;
   std::array<double, 3> f{};  ///< fine, medium, coarse
   GciResult gci;
-  std::string kind;           ///< "monotone", "oscillatory", "diverging", "no order"
+  std::string kind;           ///< "monotone", "oscillatory", "diverging", "no order", "unchanged"
   double low = 0, high = 0;   ///< the interval
 };
 

@@ -122,11 +122,17 @@ void add_cfd_commands(CLI::App& app) {
         std::printf("%-28s %12s %12s %12s  %-11s %7s %10s  %s\n", "metric", "fine", "medium", "coarse", "kind", "p", "GCI_fine",
                     "interval");
         for (const auto& u : us) {
-          std::printf("%-28s %12.6g %12.6g %12.6g  %-11s %7.3g %9.3g%%  [%.6g, %.6g]\n", u.name.c_str(), u.f[0], u.f[1], u.f[2],
-                      u.kind.c_str(), u.gci.p, 100 * u.gci.gci_fine, u.low, u.high);
+          const bool ordered = u.kind == "monotone" || u.kind == "oscillatory";
+          char p[32] = "-", gci[32] = "-";
+          if (ordered) {
+            std::snprintf(p, sizeof p, "%.3g", u.gci.p);
+            std::snprintf(gci, sizeof gci, "%.3g%%", 100 * u.gci.gci_fine);
+          }
+          std::printf("%-28s %12.6g %12.6g %12.6g  %-11s %7s %10s  [%.6g, %.6g]\n", u.name.c_str(), u.f[0], u.f[1], u.f[2],
+                      u.kind.c_str(), p, gci, u.low, u.high);
           nlohmann::json e = {{"fine", u.f[0]}, {"medium", u.f[1]}, {"coarse", u.f[2]}, {"kind", u.kind},
                               {"interval", {u.low, u.high}}};
-          if (u.kind == "monotone" || u.kind == "oscillatory")
+          if (ordered)
             e.update({{"p", u.gci.p}, {"f_extrapolated", u.gci.f_ext}, {"gci_fine", u.gci.gci_fine},
                       {"gci_medium", u.gci.gci_medium}});
           metrics[u.name] = e;

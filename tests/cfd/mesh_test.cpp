@@ -149,11 +149,14 @@ TEST(Gci, MonotonicDivergenceHasNoOrder) {
 TEST(Gci, MetricIntervalsOfAFineMediumCoarseSeries) {
   const std::array<double, 3> h = {std::pow(18000.0, -0.5), std::pow(8000.0, -0.5), std::pow(4500.0, -0.5)};
   const std::array<nlohmann::json, 3> m = {
-      nlohmann::json{{"tactical_diameter_L", 6.063}, {"advance_L", 2.0}, {"transfer_L", 6.063}, {"steady_rpm", nullptr}, {"name", "a"}},
-      nlohmann::json{{"tactical_diameter_L", 5.972}, {"advance_L", 2.1}, {"transfer_L", 5.954}, {"steady_rpm", 1.0}, {"name", "b"}},
-      nlohmann::json{{"tactical_diameter_L", 5.863}, {"advance_L", 1.95}, {"transfer_L", 5.863}, {"steady_rpm", 1.0}, {"name", "c"}}};
+      nlohmann::json{{"tactical_diameter_L", 6.063}, {"advance_L", 2.0}, {"transfer_L", 6.063}, {"steady_rpm", nullptr},
+                     {"rpm", 273.9}, {"name", "a"}},
+      nlohmann::json{{"tactical_diameter_L", 5.972}, {"advance_L", 2.1}, {"transfer_L", 5.954}, {"steady_rpm", 1.0},
+                     {"rpm", 273.9}, {"name", "b"}},
+      nlohmann::json{{"tactical_diameter_L", 5.863}, {"advance_L", 1.95}, {"transfer_L", 5.863}, {"steady_rpm", 1.0},
+                     {"rpm", 273.9 * (1 + 1e-14)}, {"name", "c"}}};
   const auto us = metric_grid_uncertainty(m, h);
-  ASSERT_EQ(us.size(), 3u);  // steady_rpm (null on the fine run) and the string are skipped
+  ASSERT_EQ(us.size(), 4u);  // steady_rpm (null on the fine run) and the string are skipped
   std::map<std::string, MetricUncertainty> by;
   for (const auto& u : us) by[u.name] = u;
   const auto& td = by.at("tactical_diameter_L");
@@ -169,6 +172,8 @@ TEST(Gci, MetricIntervalsOfAFineMediumCoarseSeries) {
   EXPECT_EQ(tr.kind, "diverging");
   EXPECT_EQ(tr.low, 5.863);
   EXPECT_EQ(tr.high, 6.063);
+  EXPECT_EQ(by.at("rpm").kind, "unchanged");  // a setting the same on every level: no order, no interval
+  EXPECT_NEAR(by.at("rpm").high - by.at("rpm").low, 0.0, 1e-10);
 }
 
 TEST(Gci, CelikExampleReproduced) {
