@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <numeric>
+#include <random>
 #include <set>
 
 #include "freerun/json_input.hpp"
@@ -594,6 +595,50 @@ nlohmann::json fit_summary_json(const FitResult& fit) {
   for (const auto& i : fit.issues) issues.push_back(i.message);
   if (!issues.empty()) j["identifiability"] = issues;
   return j;
+}
+
+nlohmann::json add_numerical_uncertainty(FitResult& fit, const std::vector<CaptiveRecord>& records, const FitOptions& o,
+                                         const NumericalUncertainty& u) {
+  const auto p = static_cast<Eigen::Index>(fit.estimates.size());
+  if (!fit.ok() || !(u.relative > 0) || u.refits < 2 || p == 0) return nlohmann::json();
+  std::mt19937_64 rng(u.seed);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd V(u.refits, p);
+  int used = 0, left_out = 0;
+  for (int k = 0; k < u.refits; ++k) {
+    std::vector<CaptiveRecord> perturbed = records;
+    for (auto& r : perturbed) {
+      Vec6 f;
+      for (int c = 0; c < 6; ++c) f(c) = 1.0 + u.relative * normal(rng);
+      for (auto& s : r.samples) s.tau = s.tau.cwiseProduct(f);
+    }
+    const FitResult fk = fit_coefficients(perturbed, o);
+    bool same = fk.ok() && fk.estimates.size() == fit.estimates.size();
+    for (Eigen::Index i = 0; same && i < p; ++i) same = fk.estimates[i].term == fit.estimates[i].term;
+    if (!same) {
+      ++left_out;
+      continue;
+    }
+    for (Eigen::Index i = 0; i < p; ++i) V(used, i) = fk.estimates[i].value;
+    ++used;
+  }
+  if (used < 2) return {{"relative", u.relative}, {"refits", u.refits}, {"used", used}, {"left_out", left_out},
+                        {"note", "too few refits succeeded: the covariance is the statistical one"}};
+  const Eigen::MatrixXd Vu = V.topRows(used);
+  const Eigen::MatrixXd D = Vu.rowwise() - Vu.colwise().mean();
+  const Eigen::MatrixXd numerical = D.transpose() * D / static_cast<double>(used - 1);
+  if (fit.covariance.rows() != p) fit.covariance = Eigen::MatrixXd::Zero(p, p);
+  fit.covariance += numerical;
+  fit.correlation = Eigen::MatrixXd::Identity(p, p);
+  for (Eigen::Index i = 0; i < p; ++i) fit.estimates[i].std_error = std::sqrt(fit.covariance(i, i));
+  for (Eigen::Index i = 0; i < p; ++i)
+    for (Eigen::Index j = 0; j < p; ++j)
+      if (i != j && fit.covariance(i, i) > 0 && fit.covariance(j, j) > 0)
+        fit.correlation(i, j) = fit.covariance(i, j) / std::sqrt(fit.covariance(i, i) * fit.covariance(j, j));
+  return {{"relative", u.relative}, {"refits", u.refits}, {"used", used}, {"left_out", left_out}, {"seed", u.seed},
+          {"note", "standard errors include the scatter of refits with each record's force channels scaled by "
+                   "(1 + relative N(0, 1)), systematic within a record, independent between records and channels, "
+                   "added to the statistical covariance"}};
 }
 
 CoefficientSet fitted_coefficients(const FitResult& fit, const std::vector<CaptiveRecord>& records,

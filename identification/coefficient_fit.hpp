@@ -27,6 +27,7 @@
 // regressors are (nearly) linearly dependent in the given records, is reported by name
 // with the test that would fix it, and the fit returns status not_identifiable.
 #include <array>
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -129,6 +130,22 @@ struct FitResult {
 /// Fit the records jointly. Records must share vehicle and reference length (InputError
 /// otherwise). Failure to identify or converge is a status, not an exception.
 FitResult fit_coefficients(const std::vector<CaptiveRecord>& records, const FitOptions& o = {});
+
+/// The numerical uncertainty of the captive data (for example a CFD grid study's GCI) carried
+/// into the fit's covariance. Each record's six force channels are taken to be uncertain by
+/// `relative` of their value, systematically within the record (as a discretisation error
+/// is) and independently between records and channels: `refits` refits of the records with
+/// channel c of record r scaled by (1 + relative eps_rc), eps_rc ~ N(0, 1) (seeded), and the
+/// sample covariance of the refitted estimates is added to the fit's (statistical)
+/// covariance; standard errors and correlation follow. Refits that fail, or that fit
+/// another set of terms, are left out and counted. Returns what was done, for provenance.
+struct NumericalUncertainty {
+  double relative = 0.0;  ///< of each force channel of each record
+  int refits = 200;
+  std::uint64_t seed = 1;
+};
+nlohmann::json add_numerical_uncertainty(FitResult& fit, const std::vector<CaptiveRecord>& records, const FitOptions& o,
+                                         const NumericalUncertainty& u);
 
 /// The fitted set as a coefficient file's content: value, standard error, source and
 /// records of each fitted term; terms from the base set marked as such; the correlation

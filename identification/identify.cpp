@@ -50,6 +50,13 @@ IdentifyOutcome identify(const IdentifyRequest& o) {
   fo.planes = plane_set(v.planes);
   fo.base = base ? &*base : nullptr;
   out.fit = fit_coefficients(records, fo);
+  nlohmann::json numerical;
+  if (o.numerical_uncertainty > 0) {
+    NumericalUncertainty nu;
+    nu.relative = o.numerical_uncertainty;
+    nu.refits = o.numerical_refits;
+    numerical = add_numerical_uncertainty(out.fit, records, fo, nu);
+  }
 
   HarmonicRoute harmonic;
   if (out.fit.ok() && o.harmonic) {
@@ -81,6 +88,7 @@ IdentifyOutcome identify(const IdentifyRequest& o) {
     c.provenance["harmonic_route"] = h;
   }
   if (!o.report.empty()) c.provenance["report"] = o.report;
+  if (!numerical.is_null()) c.provenance["numerical_uncertainty"] = numerical;
   write_json_atomic(o.out, to_json(c));
   out.coefficients = c;
   return out;

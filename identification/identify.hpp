@@ -23,6 +23,10 @@ struct IdentifyRequest {
   Loss loss = Loss::none;
   double loss_scale = 0.0;
   bool harmonic = true;
+  /// The records' numerical uncertainty, relative, carried into the covariance
+  /// (add_numerical_uncertainty; 0: the statistical covariance only), and its refits.
+  double numerical_uncertainty = 0.0;
+  int numerical_refits = 200;
   std::string command;               ///< for the report
 };
 

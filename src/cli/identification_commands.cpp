@@ -73,6 +73,8 @@ struct IdentifyOptions {
   std::vector<std::string> add, drop;
   double loss_scale = 0.0;
   bool no_harmonic = false;
+  double numerical_uncertainty = 0.0;
+  int numerical_refits = 200;
 };
 
 std::string format_value(double v) {
@@ -82,6 +84,11 @@ std::string format_value(double v) {
 }
 
 void identify_action(const IdentifyOptions& o, const std::string& command) {
+  if (!(o.numerical_uncertainty >= 0 && o.numerical_uncertainty <= 0.5))
+    throw InputError("", "--numerical-uncertainty", "a relative uncertainty of the records' forces from 0 to 0.5",
+                     format_value(o.numerical_uncertainty));
+  if (o.numerical_refits < 2)
+    throw InputError("", "--numerical-refits", "at least 2 refits", std::to_string(o.numerical_refits));
   IdentifyRequest rq;
   rq.records = o.records;
   rq.vehicle = o.vehicle;
@@ -93,6 +100,8 @@ void identify_action(const IdentifyOptions& o, const std::string& command) {
   rq.loss = o.loss == "huber" ? Loss::huber : (o.loss == "cauchy" ? Loss::cauchy : Loss::none);
   rq.loss_scale = o.loss_scale;
   rq.harmonic = !o.no_harmonic;
+  rq.numerical_uncertainty = o.numerical_uncertainty;
+  rq.numerical_refits = o.numerical_refits;
   rq.command = command;
   const IdentifyOutcome res = identify(rq);
   const FitResult& fit = res.fit;
@@ -170,6 +179,11 @@ void add_identification_commands(CLI::App& app) {
                     "coefficient file giving the terms no record excites (marked as not identified)")
         ->check(CLI::ExistingFile);
     cmd->add_flag("--no-harmonic", o.no_harmonic, "skip the harmonic analysis of the PMM runs");
+    cmd->add_option("--numerical-uncertainty", o.numerical_uncertainty,
+                    "relative numerical uncertainty of each record's forces (e.g. a CFD grid study's GCI), carried "
+                    "into the standard errors by refits of perturbed records (0: statistical only)");
+    cmd->add_option("--numerical-refits", o.numerical_refits, "refits for --numerical-uncertainty")
+        ->capture_default_str();
     set_action(cmd, [] {
       std::string command = "freerun identify";
       for (const auto& r : o.records) command += " " + r;

@@ -92,6 +92,8 @@ struct PipelineLevel {
   CfdCaptiveLevel cfd_captive;
   std::string base;
   std::vector<std::string> add_terms, drop_terms;
+  double numerical_uncertainty = 0.0;  ///< relative, of the captive records (a grid study's)
+  int numerical_refits = 200;
   std::vector<std::string> manoeuvres;
   int mc_samples = 0;
   int mc_seed = 1;
@@ -218,6 +220,10 @@ PipelineCase load_pipeline(const std::string& path) {
       p.base = file_key(*id, path, "base", false, "a coefficient file").value_or("");
       p.add_terms = string_list(*id, "add_terms", "an array of term names");
       p.drop_terms = string_list(*id, "drop_terms", "an array of term names");
+      p.numerical_uncertainty = id->optional_number("numerical_uncertainty").value_or(0.0);
+      id->require(p.numerical_uncertainty >= 0 && p.numerical_uncertainty <= 0.5, "numerical_uncertainty",
+                  "a relative uncertainty of the records' forces between 0 and 0.5", format_number(p.numerical_uncertainty));
+      p.numerical_refits = positive_integer(*id, "numerical_refits", 200, 2, "refits for the numerical uncertainty");
       id->finish();
     }
     if (!l.has("manoeuvres")) l.error("manoeuvres", "an array of manoeuvre files", "it missing");
@@ -495,6 +501,8 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
     s.inputs = {captive_dir, pc.vehicle};
     if (!L->base.empty()) s.inputs.push_back(L->base);
     s.parameters = {{"add", L->add_terms}, {"drop", L->drop_terms}};
+    if (L->numerical_uncertainty > 0)
+      s.parameters["numerical_uncertainty"] = {{"relative", L->numerical_uncertainty}, {"refits", L->numerical_refits}};
     s.outputs = {coeff, id_report};
     s.run = [&] {
       identification::IdentifyRequest rq;
@@ -505,6 +513,8 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
       rq.base = L->base;
       rq.add = L->add_terms;
       rq.drop = L->drop_terms;
+      rq.numerical_uncertainty = L->numerical_uncertainty;
+      rq.numerical_refits = L->numerical_refits;
       rq.command = "freerun pipeline " + file + " --level " + L->name;
       fs::create_directories(work + "/identification");
       const auto res = identification::identify(rq);

@@ -79,6 +79,29 @@ TEST_F(CliIdentify, IdentifyWritesCoefficientsTheSimulatorReadsAndAReport) {
   EXPECT_EQ(s.status, 0) << s.output;
 }
 
+// --numerical-uncertainty: the records' relative numerical uncertainty (a grid study's) widens
+// the standard errors of the written set, which records how; the values stay the nominal fit's.
+TEST_F(CliIdentify, NumericalUncertaintyWidensTheWrittenStandardErrors) {
+  ASSERT_EQ(captive.status, 0) << captive.output;
+  const std::string common = "identify " + (dir / "records").string() + " --vehicle " + src("cases/bb2/vehicle.json") +
+                             " --base " + src("cases/bb2/coefficients-provisional.json") + " --no-harmonic -o ";
+  const auto plain = dir / "num" / "plain.json", wide = dir / "num" / "wide.json";
+  ASSERT_EQ(run(common + plain.string()).status, 0);
+  const auto r = run(common + wide.string() + " --numerical-uncertainty 0.05 --numerical-refits 40");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto a = freerun::load_coefficients(plain.string()), b = freerun::load_coefficients(wide.string());
+  for (const char* t : {"Yv", "Nv", "Nr", "Mw", "Ydr"}) {
+    const auto& ea = *a.entries[*freerun::term_index(t)];
+    const auto& eb = *b.entries[*freerun::term_index(t)];
+    EXPECT_EQ(ea.value, eb.value) << t;
+    EXPECT_GT(*eb.std_error, 2.0 * *ea.std_error) << t;  // 5 % of the force against 2 % noise over hundreds of samples
+  }
+  ASSERT_TRUE(b.provenance.contains("numerical_uncertainty"));
+  EXPECT_EQ(b.provenance["numerical_uncertainty"]["relative"].get<double>(), 0.05);
+  EXPECT_EQ(b.provenance["numerical_uncertainty"]["used"].get<int>(), 40);
+  EXPECT_EQ(run(common + (dir / "num" / "bad.json").string() + " --numerical-uncertainty 2").status, 2);
+}
+
 TEST_F(CliIdentify, ProgrammeWithoutArmOrYawExits3NamingTheTerms) {
   ASSERT_EQ(captive.status, 0) << captive.output;
   const auto part = dir / "no-yaw";

@@ -341,5 +341,46 @@ TEST(CoefficientFit, HuberLossResistsOutliers) {
   std::cout << "[outliers] largest |error| / SE on Y and N: least squares " << za << ", Huber " << zb << "\n";
 }
 
+// The records' numerical uncertainty carried into the covariance. Four noise-free straight
+// tows at 0.73 to 1.4 m/s give X'u|u| alone, each record the same prime force with the same
+// weight, so a relative error u, systematic within a record and independent between records,
+// moves the fit by the mean of four such errors: standard error u |X'u|u|| / sqrt(4) to first
+// order in u. It grows linearly with u (the same draws twice the size: twice the standard
+// error, to second order, since the fit weights each record by its own force level), and
+// u = 0 leaves the statistical covariance as it was.
+TEST(CoefficientFit, NumericalUncertaintyOfTheRecordsEntersTheStandardErrors) {
+  const auto records = virtual_records(bb2_programme(10.0, {"drift", "incidence", "arm", "arm-vertical", "arm-rudder",
+                                                            "rudder", "sternplane", "sailplane", "drift-rudder",
+                                                            "incidence-sternplane", "incidence-sailplane", "sway", "yaw",
+                                                            "heave", "pitch", "roll", "surge"}));
+  ASSERT_EQ(records.size(), 4u);
+  FitOptions o;
+  o.base = &bb2_truth();  // the terms a tow does not excite; those the set lacks dropped
+  o.drop_terms = {"Yrdot", "Krdot", "Ypdot", "Npdot", "Zqdot", "Zdb", "Mdb", "Kvdot", "Nvdot", "Mwdot",
+                  // the offsets, which no tow separates from one another
+                  "Ystar", "Zstar", "Kstar", "Mstar", "Nstar"};
+  // no second pass: the re-weighting by each record's residual would add its own
+  // nonlinearity (the refits use whatever estimator the fit uses)
+  o.reweight_passes = 0;
+  FitResult fit = fit_coefficients(records, o);
+  ASSERT_TRUE(fit.ok()) << fit.message;
+  ASSERT_EQ(fit.estimates.size(), 1u);
+  ASSERT_EQ(hydrodynamic_terms()[fit.estimates[0].term].name, "Xuabsu");
+  const double value = fit.estimates[0].value, se0 = fit.estimates[0].std_error;
+  EXPECT_LT(se0, 1e-9 * std::abs(value));  // noise-free: the statistical part vanishes
+  FitResult unchanged = fit;
+  EXPECT_TRUE(add_numerical_uncertainty(unchanged, records, o, {0.0, 100, 1}).is_null());
+  EXPECT_EQ(unchanged.estimates[0].std_error, se0);
+  FitResult a = fit, b = fit;
+  const auto note = add_numerical_uncertainty(a, records, o, {0.01, 4000, 7});
+  EXPECT_EQ(note["used"].get<int>(), 4000);
+  const double expected = 0.01 * std::abs(value) / 2.0;
+  // the sample standard deviation of 4000 draws is within 3 % of the true one (2.5 sigma)
+  EXPECT_NEAR(a.estimates[0].std_error / expected, 1.0, 0.03) << a.estimates[0].std_error << " against " << expected;
+  EXPECT_NEAR(a.estimates[0].value, value, 0.0);  // the estimate itself is the nominal fit's
+  add_numerical_uncertainty(b, records, o, {0.02, 4000, 7});
+  EXPECT_NEAR(b.estimates[0].std_error / a.estimates[0].std_error, 2.0, 0.03);
+}
+
 }  // namespace
 }  // namespace freerun::identification
