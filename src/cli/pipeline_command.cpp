@@ -615,17 +615,18 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
   const std::string refine_dir = work + "/refine", refined_coeff = refine_dir + "/coefficients.json";
   std::optional<std::string> refine_failure;
   std::string fitted_names;
+  std::vector<std::size_t> fitted;  ///< the manoeuvres of "fit_to", in its order
   if (L->refine) {
     for (const auto& f : L->refine->fit_to)
       for (std::size_t i = 0; i < ms.size(); ++i)
-        if (L->manoeuvres[i] == f) fitted_names += (fitted_names.empty() ? "" : ", ") + ms[i].name;
+        if (L->manoeuvres[i] == f) fitted.push_back(i);
+    for (auto i : fitted) fitted_names += (fitted_names.empty() ? "" : ", ") + ms[i].name;
     StageSpec s;
     s.name = "refine";
     s.inputs = {pc.vehicle, coeff};
-    for (const auto& f : L->refine->fit_to) {
-      s.inputs.push_back(f);
-      for (std::size_t i = 0; i < ms.size(); ++i)
-        if (L->manoeuvres[i] == f) s.inputs.push_back(cfd_dir_of(ms[i]));
+    for (auto i : fitted) {
+      s.inputs.push_back(L->manoeuvres[i]);
+      s.inputs.push_back(cfd_dir_of(ms[i]));
     }
     s.parameters = {{"terms", L->refine->terms}, {"sample_interval_s", L->refine->sample_interval}};
     s.outputs = {refine_dir};
@@ -634,12 +635,10 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
       prior.provenance["file"] = coeff;
       std::vector<rom::RefinementTarget> targets;
       std::vector<std::string> runs;
-      for (const auto& f : L->refine->fit_to)
-        for (std::size_t i = 0; i < ms.size(); ++i)
-          if (L->manoeuvres[i] == f) {
-            targets.push_back({ms[i], read_trajectory_csv(cfd_dir_of(ms[i]) + "/trajectory.csv")});
-            runs.push_back(cfd_dir_of(ms[i]));
-          }
+      for (auto i : fitted) {
+        targets.push_back({ms[i], read_trajectory_csv(cfd_dir_of(ms[i]) + "/trajectory.csv")});
+        runs.push_back(cfd_dir_of(ms[i]));
+      }
       rom::RefinementOptions o;
       o.terms = L->refine->terms;
       o.sample_interval = L->refine->sample_interval;
@@ -679,13 +678,12 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
   if (refine_failure) failures.push_back(*refine_failure);
   for (std::size_t i = 0; i < ms.size(); ++i) {
     const Manoeuvre& m = ms[i];
-    const std::string fast = fast_dir(m), mc = mc_dir(m), cfd_dir = cfd_dir_of(m);
+    const std::string cfd_dir = cfd_dir_of(m);
     const std::vector<std::string> runs = fast_runs(m);
     const bool cfd_run = has_cfd_free_run(i);
-    const bool fitted = L->refine && std::find(L->refine->fit_to.begin(), L->refine->fit_to.end(), L->manoeuvres[i]) !=
-                                         L->refine->fit_to.end();
-    const std::string refined_label =
-        std::string("fast model, refined") + (fitted ? " (fitted to this CFD run)" : " (held out: fitted to " + fitted_names + ")");
+    const bool is_fitted = std::find(fitted.begin(), fitted.end(), i) != fitted.end();
+    const std::string refined_label = std::string("fast model, refined") +
+                                      (is_fitted ? " (fitted to this CFD run)" : " (held out: fitted to " + fitted_names + ")");
     if (have_refined) {
       StageSpec s;
       s.name = "refined-" + m.name;
@@ -733,14 +731,14 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
       report(s.name, runner.run(s, forced(s.name)));
     }
     names_done.push_back(m.name);
-    if (const auto f = failure_of(L->mc_samples > 0 ? mc : fast)) {
+    if (const auto f = failure_of(runs.front())) {
       failures.push_back(*f);
       metrics.push_back(nlohmann::json::object());
     } else {
-      metrics.push_back(load_json_file((L->mc_samples > 0 ? mc : fast) + "/metrics.json"));
+      metrics.push_back(load_json_file(runs.front() + "/metrics.json"));
     }
     if (have_refined) {
-      names_done.push_back(m.name + (fitted ? " (refined, fitted)" : " (refined, held out)"));
+      names_done.push_back(m.name + (is_fitted ? " (refined, fitted)" : " (refined, held out)"));
       if (const auto f = failure_of(refined_dir(m))) {
         failures.push_back(*f);
         metrics.push_back(nlohmann::json::object());
