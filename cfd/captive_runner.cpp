@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -770,8 +771,13 @@ CaptiveCampaignSummary run_captive_programme(const CaptiveProgramme& prog, const
   CaptiveCampaignSummary sum;
   sum.runs.resize(runs.size());
   std::atomic<std::size_t> next{0};
+  // time left: each kind (steady, PMM) at the mean time of its own computed runs (a PMM
+  // costs ten or more steady runs), a kind with none computed yet at the mean of all
   int finished = 0, computed = 0;
   double computed_time = 0;
+  std::array<int, 2> computed_of{0, 0}, left_of{0, 0};
+  std::array<double, 2> time_of{0.0, 0.0};
+  for (const CaptiveRun* r : runs) ++left_of[identification::is_pmm(r->type) ? 1 : 0];
   if (!o.quiet)
     std::printf("captive campaign %s: %zu runs on %d cells, %d side by side x %d threads -> %s\n", prog.name.c_str(), runs.size(),
                 mesh.n_cells, o.parallel_runs, o.threads_per_run, o.output_dir.c_str());
@@ -791,13 +797,19 @@ CaptiveCampaignSummary run_captive_programme(const CaptiveProgramme& prog, const
       std::lock_guard<std::mutex> lock(io);
       sum.runs[i] = rep;
       ++finished;
-      if (rep.status == CaptiveRunStatus::done || rep.status == CaptiveRunStatus::failed) ++computed, computed_time += rep.wall_time_s;
+      const int kind = identification::is_pmm(runs[i]->type) ? 1 : 0;
+      --left_of[kind];
+      if (rep.status == CaptiveRunStatus::done || rep.status == CaptiveRunStatus::failed) {
+        ++computed, computed_time += rep.wall_time_s;
+        ++computed_of[kind], time_of[kind] += rep.wall_time_s;
+      }
       if (!o.quiet) {
-        const std::size_t left = runs.size() - finished;
         const double per = computed > 0 ? computed_time / computed : 0.0;
+        double left_s = 0;
+        for (int k = 0; k < 2; ++k) left_s += left_of[k] * (computed_of[k] > 0 ? time_of[k] / computed_of[k] : per);
         std::printf("[%d/%zu] %s: %s (%s) in %.1f s; %.1f s per computed run, about %.0f s left\n", finished, runs.size(),
                     rep.name.c_str(), to_string(rep.status).c_str(), rep.message.c_str(), rep.wall_time_s, per,
-                    per * static_cast<double>(left) / o.parallel_runs);
+                    left_s / o.parallel_runs);
         std::fflush(stdout);
       }
     }

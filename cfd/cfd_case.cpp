@@ -83,10 +83,12 @@ CfdCase read_cfd_case(const std::string& file) {
     for (const auto& key : b.keys()) {
       auto p = b.object(key);
       const std::string ty =
-          p.choice("type", {"velocity_inlet", "pressure_outlet", "far_field", "no_slip_wall", "slip", "symmetry", "wedge"});
+          p.choice("type", {"velocity_inlet", "pressure_outlet", "far_field", "freestream", "no_slip_wall", "slip", "symmetry",
+                            "wedge"});
       const PhysicalBc bc = ty == "velocity_inlet"    ? PhysicalBc::velocity_inlet
                             : ty == "pressure_outlet" ? PhysicalBc::pressure_outlet
                             : ty == "far_field"       ? PhysicalBc::far_field
+                            : ty == "freestream"      ? PhysicalBc::freestream
                             : ty == "no_slip_wall"    ? PhysicalBc::no_slip_wall
                             : ty == "slip"            ? PhysicalBc::slip
                             : ty == "symmetry"        ? PhysicalBc::symmetry

@@ -8,6 +8,11 @@
 //   velocity_inlet   U = U_inf, k, omega from intensity and viscosity ratio; p zero gradient
 //   pressure_outlet  p = 0; U, k, omega inlet-outlet (zero gradient on outflow)
 //   far_field        as pressure_outlet with U_inf on inflow faces
+//   freestream       OpenFOAM's freestreamVelocity / freestreamPressure: where the free
+//                    stream (relative to the mesh) enters, U = U_inf and p zero gradient;
+//                    elsewhere, tangent faces included, U zero gradient and p = 0; k and
+//                    omega inlet-outlet. The switch follows the free stream, not the face
+//                    flux, so it does not flip on a far-field cylinder (field.hpp)
 //   no_slip_wall     U = 0; p, k zero gradient; omega by the automatic wall treatment
 //   slip / symmetry / wedge   symmetry condition for every field
 #include <optional>
@@ -21,7 +26,7 @@
 
 namespace freerun::cfd {
 
-enum class PhysicalBc { velocity_inlet, pressure_outlet, far_field, no_slip_wall, slip, symmetry, wedge };
+enum class PhysicalBc { velocity_inlet, pressure_outlet, far_field, freestream, no_slip_wall, slip, symmetry, wedge };
 
 struct CfdCase {
   std::string file;

@@ -52,6 +52,9 @@ CaseFields make_case_fields(const CfdCase& c, const FvMesh& fm, bool earth_frame
       case PhysicalBc::velocity_inlet: u = BcKind::fixed_value, pp = BcKind::zero_gradient, t = BcKind::fixed_value; break;
       case PhysicalBc::pressure_outlet: u = BcKind::inlet_outlet, pp = BcKind::fixed_value, t = BcKind::inlet_outlet; break;
       case PhysicalBc::far_field: u = BcKind::inlet_outlet, pp = BcKind::fixed_value, t = BcKind::inlet_outlet; break;
+      case PhysicalBc::freestream:
+        u = BcKind::freestream_velocity, pp = BcKind::freestream_pressure, t = BcKind::inlet_outlet;
+        break;
       case PhysicalBc::no_slip_wall: u = BcKind::fixed_value, pp = BcKind::zero_gradient, t = BcKind::zero_gradient; break;
       default: break;
     }

@@ -9,7 +9,16 @@
 //                  (slip walls, symmetry planes and wedge planes, where it reproduces
 //                  the axisymmetric hoop terms)
 //   inlet_outlet   fixed value where the face flux enters, zero gradient where it leaves
+//   freestream_velocity  fixed value where the free stream enters (`enters`), zero
+//                  gradient elsewhere (OpenFOAM freestreamVelocity)
+//   freestream_pressure  zero gradient where the free stream enters, fixed value
+//                  elsewhere (OpenFOAM freestreamPressure)
 //   empty          no contribution (kept for imported 2-D meshes)
+// The freestream kinds switch on the direction of the free stream relative to the mesh,
+// which the flow solver sets per face in `enters` (IncompressibleFlow::update_freestream),
+// not on the current face flux: a face to which the free stream is tangent (a far-field
+// cylinder round a body) does not flip between inflow and outflow from one iteration to
+// the next, as inlet_outlet faces there do.
 #include <string>
 #include <vector>
 
@@ -17,7 +26,7 @@
 
 namespace freerun::cfd {
 
-enum class BcKind { fixed_value, zero_gradient, symmetry, inlet_outlet, empty };
+enum class BcKind { fixed_value, zero_gradient, symmetry, inlet_outlet, freestream_velocity, freestream_pressure, empty };
 
 template <class T>
 struct Field {
@@ -25,7 +34,8 @@ struct Field {
   std::vector<T> c;               ///< cell values
   std::vector<T> b;               ///< boundary-face values, index f - n_internal_faces
   std::vector<BcKind> patch_bc;   ///< per patch
-  std::vector<T> fixed;           ///< prescribed boundary values (fixed_value, inlet_outlet)
+  std::vector<T> fixed;           ///< prescribed boundary values (fixed_value, inlet_outlet, freestream)
+  std::vector<char> enters;       ///< freestream kinds: 1 where the free stream enters (empty: nowhere)
 
   Field() = default;
   Field(std::string n, const Mesh& m, const T& init) : name(std::move(n)) {
@@ -37,6 +47,13 @@ struct Field {
   }
   BcKind bc_of_face(const Mesh& m, int f, const std::vector<int>& face_patch) const {
     return patch_bc[face_patch[f - m.n_internal_faces()]];
+  }
+  /// Does the free stream enter through boundary face k (index f - n_internal_faces)?
+  bool free_stream_enters(int k) const { return !enters.empty() && enters[k] != 0; }
+  /// Is boundary face k of patch kind `bc` held at its fixed value (a Dirichlet face for
+  /// diffusion and the pressure equation)?
+  bool dirichlet(BcKind bc, int k) const {
+    return bc == BcKind::fixed_value || (bc == BcKind::freestream_pressure && !free_stream_enters(k));
   }
 };
 
@@ -90,6 +107,8 @@ void update_boundary(const Mesh& m, const std::vector<int>& face_patch, Field<T>
       case BcKind::inlet_outlet:
         fld.b[k] = (!phi.empty() && phi[f] < 0) ? fld.fixed[k] : cp;
         break;
+      case BcKind::freestream_velocity: fld.b[k] = fld.free_stream_enters(k) ? fld.fixed[k] : cp; break;
+      case BcKind::freestream_pressure: fld.b[k] = fld.free_stream_enters(k) ? cp : fld.fixed[k]; break;
     }
   }
 }

@@ -333,6 +333,14 @@ FvMatrix<T> div(const FvMesh& fm, const std::vector<double>& phi, const Field<T>
         if (F < 0) M.source[P] -= F * fld.fixed[k];
         else M.diag[P] += F;
         break;
+      case BcKind::freestream_velocity:  // backflow where the free stream leaves takes its value
+        if (F < 0 || fld.free_stream_enters(k)) M.source[P] -= F * fld.fixed[k];
+        else M.diag[P] += F;
+        break;
+      case BcKind::freestream_pressure:
+        if (fld.free_stream_enters(k)) M.diag[P] += F;
+        else M.source[P] -= F * fld.fixed[k];
+        break;
       case BcKind::zero_gradient: M.diag[P] += F; break;
       case BcKind::symmetry:
       case BcKind::empty: break;
@@ -374,7 +382,7 @@ FvMatrix<T> laplacian(const FvMesh& fm, const std::vector<double>& gamma, const 
     const int k = f - ni, P = m.owner[f];
     const double D = gamma[f] * m.magSf[f] / fm.boundary_distance()[k];
     const BcKind bc = fld.patch_bc[fm.face_patch()[k]];
-    if (bc == BcKind::fixed_value) {  // inlet_outlet: zero diffusive flux either way
+    if (fld.dirichlet(bc, k)) {  // inlet_outlet, freestream_velocity: zero diffusive flux either way
       M.diag[P] -= D;
       M.source[P] -= D * fld.fixed[k];
     } else if (bc == BcKind::symmetry) {

@@ -26,7 +26,7 @@ std::vector<double> laplacian_flux(const FvMesh& fm, const std::vector<double>& 
   }
   for (int i = ni; i < m.n_faces(); ++i) {
     const int k = i - ni;
-    if (f.patch_bc[fm.face_patch()[k]] == BcKind::fixed_value)
+    if (f.dirichlet(f.patch_bc[fm.face_patch()[k]], k))
       flux[i] = gamma[i] * m.magSf[i] / fm.boundary_distance()[k] * (f.fixed[k] - f.c[m.owner[i]]);
   }
   return flux;
@@ -68,12 +68,31 @@ void IncompressibleFlow::move_frame(FlowState& s) {
       s.U.fixed[f - ni] = frame_now_.velocity_at(m.Cf[f]);
 }
 
+void IncompressibleFlow::update_freestream(FlowState& s) const {
+  const Mesh& m = fm_.mesh();
+  const int ni = m.n_internal_faces(), nb = m.n_faces() - ni;
+  bool any = false;
+  for (std::size_t p = 0; p < m.patches.size(); ++p)
+    any = any || s.U.patch_bc[p] == BcKind::freestream_velocity || s.p.patch_bc[p] == BcKind::freestream_pressure;
+  if (!any) return;
+  s.U.enters.assign(nb, 0);
+  for (int k = 0; k < nb; ++k) {
+    const int f = ni + k;
+    const double frame = frame_ ? phi_frame_[f] : 0.0;
+    const double flux = s.U.fixed[k].dot(m.Sf[f]) - frame;
+    // a tangent free stream (round-off either way) leaves: zero gradient U, fixed p
+    s.U.enters[k] = flux < -1e-9 * (s.U.fixed[k].norm() * m.magSf[f] + std::abs(frame)) ? 1 : 0;
+  }
+  s.p.enters = s.U.enters;
+}
+
 void IncompressibleFlow::initialise(FlowState& s) {
   const Mesh& m = fm_.mesh();
   bool fixed_p = false;
-  for (auto bc : s.p.patch_bc) fixed_p = fixed_p || bc == BcKind::fixed_value;
+  for (auto bc : s.p.patch_bc) fixed_p = fixed_p || bc == BcKind::fixed_value || bc == BcKind::freestream_pressure;
   p_ref_cell_ = fixed_p ? -1 : 0;
   move_frame(s);
+  update_freestream(s);
   if (s.phi.size() != static_cast<std::size_t>(m.n_faces())) {
     s.phi.assign(m.n_faces(), 0.0);
     update_velocity_boundaries(s);
@@ -86,6 +105,7 @@ void IncompressibleFlow::initialise(FlowState& s) {
 
 FvMatrix<Vec3> IncompressibleFlow::momentum_predictor(FlowState& s, double alpha_U, IterationResiduals& r) {
   const Mesh& m = fm_.mesh();
+  update_freestream(s);
   update_velocity_boundaries(s);
   const auto gradU = fvc::grad(fm_, s.U, s_.grad_U);
   const auto nuEff = turb_.nu_eff_faces();
@@ -188,7 +208,8 @@ void IncompressibleFlow::pressure_corrector(FlowState& s, const FvMatrix<Vec3>& 
     const int k = f - ni;
     rAUf[f] = rAU[m.owner[f]];
     const BcKind bc = s.U.patch_bc[fm_.face_patch()[k]];
-    const bool prescribed = bc == BcKind::fixed_value || (bc == BcKind::inlet_outlet && s.phi[f] < 0);
+    const bool prescribed = bc == BcKind::fixed_value || (bc == BcKind::inlet_outlet && s.phi[f] < 0) ||
+                            (bc == BcKind::freestream_velocity && s.U.free_stream_enters(k));
     phiHbyA[f] = prescribed ? s.U.b[k].dot(m.Sf[f]) : HbyA.b[k].dot(m.Sf[f]);
   }
   // fluxes relative to the moving mesh (OpenFOAM MRF makeRelative); a moving wall is

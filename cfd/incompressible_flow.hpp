@@ -148,6 +148,9 @@ class IncompressibleFlow {
   void pressure_corrector(FlowState& s, const FvMatrix<Vec3>& UEqn, double alpha_p, IterationResiduals& r,
                           bool first);
   void update_velocity_boundaries(FlowState& s) const;
+  /// Where the free stream enters (U.enters, p.enters) for the freestream kinds: the sign of
+  /// (U_fixed - u_frame) . S_f on each face, the free stream relative to the mesh.
+  void update_freestream(FlowState& s) const;
   /// moveMesh() of the algorithm: the frame at the state's time, its grid fluxes at the
   /// current and old time levels, and the moving-wall velocities.
   void move_frame(FlowState& s);

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""Summarise the wall time of a native captive CFD campaign from its log.
+"""Summarise the wall time of a native captive CFD campaign from its campaign.json or log.
 
-The campaign log (the output of `freerun cfd captive --engine native`, or of the captive
+campaign.json (written by the runner at the end of a campaign: wall_time_s, and per run
+name, status, wall_time_s) is read when LOG ends in .json; otherwise the campaign log (the output of `freerun cfd captive --engine native`, or of the captive
 stage of `freerun pipeline`) has one line per finished run:
     [k/N] NAME: done (...) in T s; ...
     [k/N] NAME: failed (...) in T s; ...
@@ -12,6 +13,7 @@ Usage: captive_campaign_timing.py LOG --programme P [--wall-s W] [--level L]
 """
 import argparse
 import json
+import os
 import re
 import statistics
 import sys
@@ -27,24 +29,45 @@ def main():
     ap.add_argument("--level", default="")
     ap.add_argument("--parallel-runs", type=int, default=1)
     ap.add_argument("--version", default="")
+    ap.add_argument("--machine", default="", help="what else ran on the machine meanwhile")
     ap.add_argument("-o", "--output", required=True)
     a = ap.parse_args()
 
     prog = json.load(open(a.programme))
     kind = {t["name"]: t["type"] for t in prog["tests"]}
     runs, planned = [], None
-    with open(a.log) as f:
+
+    def test_of(name):
+        test = name
+        while test not in kind and "_" in test:
+            test = test.rsplit("_", 1)[0]
+        if test not in kind:
+            sys.exit(f"{a.log}: run '{name}' belongs to no test of {a.programme}")
+        return test
+
+    if a.log.endswith(".json"):
+        camp = json.load(open(a.log))
+        if camp.get("freerun") != "cfd_captive_campaign":
+            sys.exit(f"{a.log}: 'freerun' is {camp.get('freerun')!r}, expected 'cfd_captive_campaign'")
+        for r in camp["runs"]:
+            t = test_of(r["name"])
+            runs.append({"run": r["name"], "test": t, "type": kind[t], "outcome": r["status"],
+                         "wall_s": float(r["wall_time_s"])})
+        planned = len(camp["runs"])
+        if a.wall_s is None:
+            a.wall_s = camp["wall_time_s"]
+        if not a.version:
+            a.version = camp.get("version", "")
+        if a.parallel_runs == 1:
+            a.parallel_runs = camp.get("parallel_runs", 1)
+    with open(a.log if not a.log.endswith(".json") else os.devnull) as f:
         for line in f:
             m = RUN.match(line)
             if not m:
                 continue
             planned = int(m.group(2))
             name = m.group(3)
-            test = name.rsplit("_", 1)[0]
-            while test not in kind and "_" in test:
-                test = test.rsplit("_", 1)[0]
-            if test not in kind:
-                sys.exit(f"{a.log}: run '{name}' belongs to no test of {a.programme}")
+            test = test_of(name)
             runs.append({"run": name, "test": test, "type": kind[test],
                          "outcome": m.group(4), "wall_s": float(m.group(5))})
     if not runs:
@@ -79,6 +102,7 @@ def main():
         "runs_finished": len(runs),
         "runs_failed": sum(r["outcome"] == "failed" for r in runs),
         "campaign_wall_s": a.wall_s,
+        "machine": a.machine,
         "run_wall_s_sum": sum(r["wall_s"] for r in runs),
         "steady": group(lambda r: not r["type"].startswith("pmm")),
         "pmm": group(lambda r: r["type"].startswith("pmm")),

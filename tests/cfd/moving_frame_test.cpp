@@ -52,13 +52,14 @@ Mesh warped_box(int n) {
 }
 
 /// Fields for a far field at rest in the earth frame on every patch: U = 0 on inflow,
-/// zero gradient on outflow; p = 0.
-void far_field_at_rest(const Mesh& m, FlowState& st) {
+/// zero gradient on outflow; p = 0 (inlet_outlet), or the freestream kinds, which switch on
+/// the free stream relative to the moving mesh instead of the face flux.
+void far_field_at_rest(const Mesh& m, FlowState& st, bool freestream = false) {
   st.U = VectorField("U", m, Vec3::Zero());
   st.p = ScalarField("p", m, 0.0);
   for (std::size_t p = 0; p < m.patches.size(); ++p) {
-    st.U.patch_bc[p] = BcKind::inlet_outlet;
-    st.p.patch_bc[p] = BcKind::fixed_value;
+    st.U.patch_bc[p] = freestream ? BcKind::freestream_velocity : BcKind::inlet_outlet;
+    st.p.patch_bc[p] = freestream ? BcKind::freestream_pressure : BcKind::fixed_value;
   }
 }
 
@@ -98,22 +99,30 @@ TEST(MovingFrame, EmptyDomainInUniformRotatingAndPmmMotionStaysAtRest) {
   const Mesh m = warped_box(6);
   FvMesh fm(m);
   LaminarModel lam(m, 0.01);
-  // (1) steady translation and rotation about an offset point, SIMPLE
-  {
+  // (1) steady translation and rotation about an offset point, SIMPLE, with either far field
+  for (const bool freestream : {false, true}) {
     FlowState st;
-    far_field_at_rest(m, st);
+    far_field_at_rest(m, st, freestream);
     SteadyFrameMotion frame({Vec3(2.0, -0.5, 0.3), Vec3(0.4, 0.2, -0.8), Vec3(0.5, -3.0, 0.0)});
     IncompressibleFlow flow(fm, settings(DdtScheme::steady, 0), lam);
     flow.set_frame(&frame, {});
     flow.initialise(st);
     for (int it = 0; it < 20; ++it) flow.simple_iteration(st);
-    std::printf("empty domain, steady translation + rotation: max |U|, |p| = %.2e\n", max_abs(st));
+    std::printf("empty domain, steady translation + rotation (%s): max |U|, |p| = %.2e\n",
+                freestream ? "freestream" : "inlet_outlet", max_abs(st));
     EXPECT_LT(max_abs(st), 1e-12);
+    if (freestream) {  // the free stream enters through some faces and leaves through others
+      int in = 0;
+      for (char e : st.U.enters) in += e;
+      EXPECT_GT(in, 0);
+      EXPECT_LT(in, static_cast<int>(st.U.enters.size()));
+      EXPECT_EQ(st.p.enters, st.U.enters);
+    }
   }
   // (2) PMM combined sway, yaw and surge (time-dependent v and w), PIMPLE with BDF2
-  {
+  for (const bool freestream : {false, true}) {
     FlowState st;
-    far_field_at_rest(m, st);
+    far_field_at_rest(m, st, freestream);
     const double om = 2 * pi * 0.5;
     FunctionFrameMotion frame([om](double t) {
       FrameState s;
@@ -126,7 +135,8 @@ TEST(MovingFrame, EmptyDomainInUniformRotatingAndPmmMotionStaysAtRest) {
     flow.set_frame(&frame, {});
     flow.initialise(st);
     for (int n = 0; n < 10; ++n) flow.pimple_step(st);
-    std::printf("empty domain, PMM sway + yaw + surge, 10 BDF2 steps: max |U|, |p| = %.2e\n", max_abs(st));
+    std::printf("empty domain, PMM sway + yaw + surge, 10 BDF2 steps (%s): max |U|, |p| = %.2e\n",
+                freestream ? "freestream" : "inlet_outlet", max_abs(st));
     EXPECT_LT(max_abs(st), 1e-12);
   }
 }
@@ -141,7 +151,7 @@ struct DriftResult {
 /// Laminar flow round a 6:1 spheroid (full revolution, coarse) in steady drift beta at
 /// speed U: as a moving body (frame velocity v, far field at rest) or as an inclined
 /// inflow U_inf = -v past a fixed body.
-DriftResult spheroid_drift(const Mesh& m, bool moving, const Vec3& v, double nu) {
+DriftResult spheroid_drift(const Mesh& m, bool moving, const Vec3& v, double nu, bool freestream = false) {
   FvMesh fm(m);
   FlowState st;
   const Vec3 Uinf = moving ? Vec3::Zero() : Vec3(-v);
@@ -159,8 +169,8 @@ DriftResult spheroid_drift(const Mesh& m, bool moving, const Vec3& v, double nu)
       st.U.patch_bc[p] = BcKind::fixed_value;
       st.p.patch_bc[p] = BcKind::zero_gradient;
     } else {
-      st.U.patch_bc[p] = BcKind::inlet_outlet;
-      st.p.patch_bc[p] = BcKind::fixed_value;
+      st.U.patch_bc[p] = freestream ? BcKind::freestream_velocity : BcKind::inlet_outlet;
+      st.p.patch_bc[p] = freestream ? BcKind::freestream_pressure : BcKind::fixed_value;
     }
     for (int f = m.patches[p].start; f < m.patches[p].start + m.patches[p].size; ++f)
       st.U.fixed[f - ni] = n == "hull" ? Vec3::Zero() : Uinf;
@@ -220,6 +230,19 @@ TEST(MovingFrame, SteadyDriftAsMovingBodyEqualsInclinedInflow) {
   EXPECT_LT((Fa - Fb).norm(), 1e-6 * Fb.norm());
   EXPECT_LT((Ma - Mb).norm(), 1e-6 * Mb.norm());
   EXPECT_LT((a.hull.viscous_N - b.hull.viscous_N).norm(), 1e-6 * b.hull.viscous_N.norm());
+  // the freestream far field: in the moving frame it switches on the free stream relative
+  // to the mesh, so the moving body again equals the inclined inflow; the far field
+  // 1.5 body lengths out changes the forces little against inlet_outlet
+  const auto c = spheroid_drift(m, true, v, U * L / Re, true);
+  const auto d = spheroid_drift(m, false, v, U * L / Re, true);
+  const Vec3 Fc = c.hull.total_N(), Fd = d.hull.total_N();
+  std::printf("freestream far field: moving body F = (%.8g, %.8g, %.8g) N (%d its), inclined inflow (%d its)\n",
+              Fc.x(), Fc.y(), Fc.z(), c.iterations, d.iterations);
+  ASSERT_LT(c.iterations, 3000);
+  ASSERT_LT(d.iterations, 3000);
+  EXPECT_LT((Fc - Fd).norm(), 1e-6 * Fd.norm());
+  EXPECT_LT((c.hull.total_moment_Nm() - d.hull.total_moment_Nm()).norm(), 1e-6 * d.hull.total_moment_Nm().norm());
+  EXPECT_LT((Fc - Fa).norm(), 0.05 * Fa.norm());
 }
 
 namespace {
