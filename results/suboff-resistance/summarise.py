@@ -81,16 +81,35 @@ def gci(cells, f):
 
 
 def main():
-    levels = {}
+    levels, wallres = {}, []
+    # the full histories (forces.csv) are not committed: a run without one keeps its row
+    # of the committed summary.json
+    old_path = os.path.join(HERE, "summary.json")
+    old = json.load(open(old_path)) if os.path.exists(old_path) else {}
+    old_rows = {}
+    for lev, rows in old.get("levels", {}).items():
+        for r in rows:
+            old_rows[(None, lev, r["speed_kn"])] = r
+    for r in old.get("wall_resolved_at_top_speed", {}).get("rows", []):
+        old_rows[("wallres-", r["level"], r["speed_kn"])] = {k: v for k, v in r.items() if k != "level"}
     for name in sorted(os.listdir(RUNS)):
-        m = re.fullmatch(r"(coarse|medium|fine)-([0-9.]+)kn", name)
+        m = re.fullmatch(r"(wallres-)?(coarse|medium|fine)-([0-9.]+)kn", name)
         d = os.path.join(RUNS, name)
-        if not m or not os.path.exists(os.path.join(d, "forces.csv")):
+        if not m:
+            continue
+        if not os.path.exists(os.path.join(d, "forces.csv")):
+            kept = old_rows.get((m.group(1), m.group(2), float(m.group(3))))
+            if kept is None:
+                continue
+            if m.group(1):
+                wallres.append({"level": m.group(2), **kept})
+            else:
+                levels.setdefault(m.group(2), []).append(kept)
             continue
         r = read_run(d)
         if r is None:
             continue
-        kn = float(m.group(2))
+        kn = float(m.group(3))
         r = {"speed_kn": kn, **r, "measured_N": MEASURED.get(kn)}
         if r["measured_N"] and r["resistance_N"] is not None:
             r["error_pct"] = round(100 * (r["resistance_N"] / r["measured_N"] - 1), 2)
@@ -100,7 +119,11 @@ def main():
             cf57 = 0.075 / (math.log10(U * 4.356 / 1.004e-6) - 2) ** 2
             r["ittc57_friction_N"] = round(0.5 * 998.0 * U * U * 5.9883 * cf57, 3)
             r["viscous_vs_ittc57_pct"] = round(100 * (r["viscous_N"] / r["ittc57_friction_N"] - 1), 2)
-        levels.setdefault(m.group(1), []).append(r)
+        if m.group(1):
+            wallres.append({"level": m.group(2), **r})
+        else:
+            levels.setdefault(m.group(2), []).append(r)
+    wallres.sort(key=lambda r: r["speed_kn"])
     for rows in levels.values():
         rows.sort(key=lambda r: r["speed_kn"])
     gcis = []
@@ -109,7 +132,7 @@ def main():
         if all(by.values()) and all(by[l]["resistance_N"] is not None for l in by):
             g = gci([by[l]["cells"] for l in ("fine", "medium", "coarse")], [by[l]["resistance_N"] for l in ("fine", "medium", "coarse")])
             gcis.append({"speed_kn": kn, "resistance_N": [by[l]["resistance_N"] for l in ("fine", "medium", "coarse")], **g})
-    versions = sorted({r["version"] for rows in levels.values() for r in rows})
+    versions = sorted({r["version"] for rows in list(levels.values()) + [wallres] for r in rows})
     summary = {
         "freerun": "suboff_resistance_summary",
         "produced_by": "results/suboff-resistance/summarise.py; runs by results/run_cases.sh",
@@ -120,6 +143,12 @@ def main():
         "levels": {lev: levels[lev] for lev in ("coarse", "medium", "fine") if lev in levels},
         "gci": gcis,
     }
+    if wallres:
+        summary["wall_resolved_at_top_speed"] = {
+            "mesh_spec": json.load(open(os.path.join(HERE, "..", "..", "cases", "suboff", "cfd-mesh-wall-top-speed.json"))),
+            "note": "the medium level with the first cell for y+ 0.25 at 17.78 kn (cases/suboff/cfd-mesh-wall-top-speed.json), every tank speed on the same mesh",
+            "rows": wallres,
+        }
     json.dump(summary, open(os.path.join(HERE, "summary.json"), "w"), indent=1)
     print(json.dumps({lev: [(r["speed_kn"], r["resistance_N"], r.get("error_pct"), r["status"]) for r in rows] for lev, rows in summary["levels"].items()}, indent=0))
     print(json.dumps(gcis, indent=0))
@@ -150,6 +179,8 @@ def validation():
         if ref and r["resistance_N"] is not None:
             row["difference_pct"] = round(100 * (r["resistance_N"] / ref - 1), 2)
         out["scaled_suboff" if m.group(1) == "suboff-scaled" else "spheroid"].append(row)
+    if not out["scaled_suboff"] and not out["spheroid"]:
+        return  # no full histories in this checkout: keep the committed summary
     out["versions"] = sorted({r["version"] for k in ("scaled_suboff", "spheroid") for r in out[k]})
     json.dump(out, open(os.path.join(vdir, "summary.json"), "w"), indent=1)
     for k in ("scaled_suboff", "spheroid"):
