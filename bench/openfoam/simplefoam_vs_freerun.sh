@@ -9,6 +9,8 @@
 #       LEVEL   coarse | medium (default) | fine
 #       OUT     scratch directory (default /tmp/freerun-bench-openfoam)
 #       REPORT  markdown written at the end (default OUT/benchmark-simplefoam.md)
+#   environment (optional): MESH_SPEC (default cases/suboff/cfd-mesh.json), SPEED_MPS
+#       (default 3.046, 5.92 kn), for the same comparison on another mesh or at another speed
 #
 # Needs: build/freerun (cmake --build build), OpenFOAM v1912 (setup.sh installs it),
 # /usr/bin/time (Debian package time). Both solvers run on one core (OMP_NUM_THREADS=1,
@@ -30,14 +32,17 @@ export OMP_NUM_THREADS=1
 command -v simpleFoam >/dev/null || { echo "simpleFoam not found: install the Debian package openfoam" >&2; exit 2; }
 [ -x /usr/bin/time ] || { echo "/usr/bin/time not found: install the Debian package time" >&2; exit 2; }
 rm -rf "$out"; mkdir -p "$out"
+mesh_spec="$(realpath "${MESH_SPEC:-$root/cases/suboff/cfd-mesh.json}")"
+speed="${SPEED_MPS:-3.046}"
+sed "s#\"speed_mps\": 3.046#\"speed_mps\": $speed#" "$here/tow-programme.json" > "$out/tow-programme.json"
 
 # 1. the OpenFOAM case (polyMesh from freerun's mesher) and the same mesh for freerun
-"$freerun" cfd captive "$here/tow-programme.json" --engine openfoam --vehicle "$root/cases/suboff/vehicle.json" \
-  --mesh "$root/cases/suboff/cfd-mesh.json" --level "$level" --settings "$here/openfoam-settings.json" \
+"$freerun" cfd captive "$out/tow-programme.json" --engine openfoam --vehicle "$root/cases/suboff/vehicle.json" \
+  --mesh "$mesh_spec" --level "$level" --settings "$here/openfoam-settings.json" \
   --write-only -o "$out/openfoam" > "$out/write.log" || { cat "$out/write.log"; exit 2; }
 case_dir="$out/openfoam/cases/tow"
 cells=$(grep -m1 -o '"cells": [0-9]*' "$case_dir/case.json" | grep -o '[0-9]*$')
-sed "s#@MESH_SPEC@#$root/cases/suboff/cfd-mesh.json#; s#@LEVEL@#$level#; s#@OUT@#$out/native#" \
+sed "s#@MESH_SPEC@#$mesh_spec#; s#@LEVEL@#$level#; s#@OUT@#$out/native#; s#\"speed_mps\": 3.046#\"speed_mps\": $speed#" \
   "$here/native-tow.json" > "$out/native-tow.json"
 
 # 2. simpleFoam
@@ -87,7 +92,7 @@ of_kb=$(peak_kb "$out/openfoam.time"); nat_kb=$(peak_kb "$out/native.time")
   echo "Written by bench/openfoam/simplefoam_vs_freerun.sh on $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc --all) cores"
   echo "(load average $(cut -d' ' -f1-3 /proc/loadavg) at the end: other jobs share the machine, so CPU times are the measure),"
   echo "freerun $("$freerun" --version), one core each (serial simpleFoam, OMP_NUM_THREADS=1)."
-  echo "Same polyMesh ($cells cells, wedge of $wedge deg, from freerun's mesher), 3.046 m/s, k-omega SST."
+  echo "Same polyMesh ($cells cells, wedge of $wedge deg, from freerun's mesher, $(basename "$mesh_spec")), $speed m/s, k-omega SST."
   echo
   echo "| | simpleFoam | freerun |"
   echo "|---|---|---|"
