@@ -773,8 +773,7 @@ CaptiveCampaignSummary run_captive_programme(const CaptiveProgramme& prog, const
   std::atomic<std::size_t> next{0};
   // time left: each kind (steady, PMM) at the mean time of its own computed runs (a PMM
   // costs ten or more steady runs), a kind with none computed yet at the mean of all
-  int finished = 0, computed = 0;
-  double computed_time = 0;
+  int finished = 0;
   std::array<int, 2> computed_of{0, 0}, left_of{0, 0};
   std::array<double, 2> time_of{0.0, 0.0};
   for (const CaptiveRun* r : runs) ++left_of[identification::is_pmm(r->type) ? 1 : 0];
@@ -800,11 +799,11 @@ CaptiveCampaignSummary run_captive_programme(const CaptiveProgramme& prog, const
       const int kind = identification::is_pmm(runs[i]->type) ? 1 : 0;
       --left_of[kind];
       if (rep.status == CaptiveRunStatus::done || rep.status == CaptiveRunStatus::failed) {
-        ++computed, computed_time += rep.wall_time_s;
         ++computed_of[kind], time_of[kind] += rep.wall_time_s;
       }
       if (!o.quiet) {
-        const double per = computed > 0 ? computed_time / computed : 0.0;
+        const int computed = computed_of[0] + computed_of[1];
+        const double per = computed > 0 ? (time_of[0] + time_of[1]) / computed : 0.0;
         double left_s = 0;
         for (int k = 0; k < 2; ++k) left_s += left_of[k] * (computed_of[k] > 0 ? time_of[k] / computed_of[k] : per);
         std::printf("[%d/%zu] %s: %s (%s) in %.1f s; %.1f s per computed run, about %.0f s left\n", finished, runs.size(),

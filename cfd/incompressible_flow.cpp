@@ -54,18 +54,20 @@ std::vector<double> IncompressibleFlow::frame_flux(double t) const {
 }
 
 void IncompressibleFlow::move_frame(FlowState& s) {
-  if (!frame_) return;
-  const Mesh& m = fm_.mesh();
-  frame_now_ = frame_->at(s.time);
-  phi_frame_ = frame_geometry_->face_flux(m, frame_now_);
-  if (s_.ddt != DdtScheme::steady) {
-    phi_frame_old_ = frame_flux(s.time - s_.dt);
-    phi_frame_old_old_ = frame_flux(s.time - 2 * s_.dt);
+  if (frame_) {
+    const Mesh& m = fm_.mesh();
+    frame_now_ = frame_->at(s.time);
+    phi_frame_ = frame_geometry_->face_flux(m, frame_now_);
+    if (s_.ddt != DdtScheme::steady) {
+      phi_frame_old_ = frame_flux(s.time - s_.dt);
+      phi_frame_old_old_ = frame_flux(s.time - 2 * s_.dt);
+    }
+    const int ni = m.n_internal_faces();
+    for (int p : moving_walls_)
+      for (int f = m.patches[p].start; f < m.patches[p].start + m.patches[p].size; ++f)
+        s.U.fixed[f - ni] = frame_now_.velocity_at(m.Cf[f]);
   }
-  const int ni = m.n_internal_faces();
-  for (int p : moving_walls_)
-    for (int f = m.patches[p].start; f < m.patches[p].start + m.patches[p].size; ++f)
-      s.U.fixed[f - ni] = frame_now_.velocity_at(m.Cf[f]);
+  update_freestream(s);  // the free stream relative to the mesh has moved with it
 }
 
 void IncompressibleFlow::update_freestream(FlowState& s) const {
@@ -92,7 +94,6 @@ void IncompressibleFlow::initialise(FlowState& s) {
   for (auto bc : s.p.patch_bc) fixed_p = fixed_p || bc == BcKind::fixed_value || bc == BcKind::freestream_pressure;
   p_ref_cell_ = fixed_p ? -1 : 0;
   move_frame(s);
-  update_freestream(s);
   if (s.phi.size() != static_cast<std::size_t>(m.n_faces())) {
     s.phi.assign(m.n_faces(), 0.0);
     update_velocity_boundaries(s);
@@ -105,7 +106,6 @@ void IncompressibleFlow::initialise(FlowState& s) {
 
 FvMatrix<Vec3> IncompressibleFlow::momentum_predictor(FlowState& s, double alpha_U, IterationResiduals& r) {
   const Mesh& m = fm_.mesh();
-  update_freestream(s);
   update_velocity_boundaries(s);
   const auto gradU = fvc::grad(fm_, s.U, s_.grad_U);
   const auto nuEff = turb_.nu_eff_faces();

@@ -152,7 +152,8 @@ class IncompressibleFlow {
   /// (U_fixed - u_frame) . S_f on each face, the free stream relative to the mesh.
   void update_freestream(FlowState& s) const;
   /// moveMesh() of the algorithm: the frame at the state's time, its grid fluxes at the
-  /// current and old time levels, and the moving-wall velocities.
+  /// current and old time levels, the moving-wall velocities, and where the free stream
+  /// enters (update_freestream); at the start of every iteration or time step.
   void move_frame(FlowState& s);
 
   const FvMesh& fm_;

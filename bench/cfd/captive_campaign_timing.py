@@ -13,7 +13,6 @@ Usage: captive_campaign_timing.py LOG --programme P [--wall-s W] [--level L]
 """
 import argparse
 import json
-import os
 import re
 import statistics
 import sys
@@ -60,16 +59,17 @@ def main():
             a.version = camp.get("version", "")
         if a.parallel_runs == 1:
             a.parallel_runs = camp.get("parallel_runs", 1)
-    with open(a.log if not a.log.endswith(".json") else os.devnull) as f:
-        for line in f:
-            m = RUN.match(line)
-            if not m:
-                continue
-            planned = int(m.group(2))
-            name = m.group(3)
-            test = test_of(name)
-            runs.append({"run": name, "test": test, "type": kind[test],
-                         "outcome": m.group(4), "wall_s": float(m.group(5))})
+    else:
+        with open(a.log) as f:
+            for line in f:
+                m = RUN.match(line)
+                if not m:
+                    continue
+                planned = int(m.group(2))
+                name = m.group(3)
+                test = test_of(name)
+                runs.append({"run": name, "test": test, "type": kind[test],
+                             "outcome": m.group(4), "wall_s": float(m.group(5))})
     if not runs:
         sys.exit(f"{a.log}: no finished run ('[k/N] NAME: done ... in T s') found")
 
