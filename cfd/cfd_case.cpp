@@ -108,6 +108,19 @@ CfdCase read_cfd_case(const std::string& file) {
       c.div_turbulence = read_conv(s, "div_turbulence");
       c.grad_turbulence = read_grad(s, "grad_turbulence", "grad_turbulence_limited");
     }
+    // optional, "all" when absent (the scope of every case made before the key existed, so
+    // their resolved configurations and results stay as they were): where the limited
+    // gradients of U and of the turbulence fields are used
+    const bool any_limited = c.flow.grad_U.limited || c.grad_turbulence.limited;
+    if (s.has("gradient_limiter_scope")) {
+      const std::string scope = s.choice("gradient_limiter_scope", {"all", "convection"});
+      const bool conv = scope == "convection";
+      c.flow.grad_U.limit_convection_only = conv;
+      c.grad_turbulence.limit_convection_only = conv;
+      if (conv && !any_limited)
+        s.error("gradient_limiter_scope", "no scope without a limited gradient (grad_U_limited or grad_turbulence_limited true)",
+                "\"convection\"");
+    }
     c.flow.nonorthogonal_correction = s.boolean("nonorthogonal_correction");
     c.flow.nonorthogonal_correctors = s.integer("nonorthogonal_correctors");
     const std::string ddt = s.choice("ddt", {"steady", "euler", "bdf2"});

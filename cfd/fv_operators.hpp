@@ -79,6 +79,23 @@ inline Vec3 extrapolate(const Mat3& g, const Vec3& d) { return g * d; }
 struct GradientSettings {
   GradScheme scheme = GradScheme::least_squares;
   bool limited = false;
+  /// Where the limited gradient is used (case key schemes/gradient_limiter_scope): false
+  /// ("all"), in every use of the field's gradient; true ("convection"), only in the
+  /// convection reconstruction, while the diffusion's non-orthogonal and transpose terms
+  /// and the turbulence model's strain, production and cross-diffusion take the
+  /// unlimited gradient (OpenFOAM: linearUpwind with a named cellLimited gradient beside
+  /// an unlimited grad(U)). The cell limiter clips the wall-normal gradient of the
+  /// wall-adjacent cells wherever a face centre lies off the cell's wall-parallel plane,
+  /// which starves the production of turbulence (cfd/README.md, "Gradient limiter").
+  bool limit_convection_only = false;
+  /// The settings for the non-convective uses of the gradient.
+  GradientSettings for_diffusion() const {
+    GradientSettings g = *this;
+    if (limit_convection_only) g.limited = false;
+    return g;
+  }
+  /// Whether the non-convective uses need a gradient of their own.
+  bool separate_diffusion_gradient() const { return limited && limit_convection_only; }
 };
 
 namespace fvc {

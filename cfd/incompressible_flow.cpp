@@ -107,10 +107,11 @@ void IncompressibleFlow::initialise(FlowState& s) {
 FvMatrix<Vec3> IncompressibleFlow::momentum_predictor(FlowState& s, double alpha_U, IterationResiduals& r) {
   const Mesh& m = fm_.mesh();
   update_velocity_boundaries(s);
-  const auto gradU = fvc::grad(fm_, s.U, s_.grad_U);
+  const auto gradU_conv = fvc::grad(fm_, s.U, s_.grad_U);
+  const auto gradU = s_.grad_U.separate_diffusion_gradient() ? fvc::grad(fm_, s.U, s_.grad_U.for_diffusion()) : gradU_conv;
   const auto nuEff = turb_.nu_eff_faces();
   FvMatrix<Vec3> UEqn = fvm::ddt(m, s_.ddt, s_.dt, s.U_old, s.U_old_old) +
-                        fvm::div(fm_, s.phi, s.U, s_.div_U, gradU) -
+                        fvm::div(fm_, s.phi, s.U, s_.div_U, gradU_conv) -
                         fvm::laplacian(fm_, nuEff, s.U, gradU, s_.nonorthogonal_correction);
   if (s_.bounded_convection && s_.ddt == DdtScheme::steady) {
     const auto divphi = fvc::div(m, s.phi);  // integrated: the diagonal coefficient itself
@@ -342,7 +343,7 @@ IterationResiduals IncompressibleFlow::simple_iteration(FlowState& s) {
   move_frame(s);
   const FvMatrix<Vec3> UEqn = momentum_predictor(s, s_.alpha_U, r);
   pressure_corrector(s, UEqn, s_.alpha_p, r, true);
-  const auto gradU = fvc::grad(fm_, s.U, s_.grad_U);
+  const auto gradU = fvc::grad(fm_, s.U, s_.grad_U.for_diffusion());
   turb_.correct(s, gradU);
   r.turbulence = turb_.residuals();
   ++s.iteration;
@@ -363,7 +364,7 @@ IterationResiduals IncompressibleFlow::pimple_step(FlowState& s) {
     const FvMatrix<Vec3> UEqn = momentum_predictor(s, final ? 1.0 : s_.alpha_U, ro);
     for (int corr = 0; corr < s_.pressure_correctors; ++corr)
       pressure_corrector(s, UEqn, final ? 1.0 : s_.alpha_p, ro, corr == 0);
-    const auto gradU = fvc::grad(fm_, s.U, s_.grad_U);
+    const auto gradU = fvc::grad(fm_, s.U, s_.grad_U.for_diffusion());
     turb_.correct(s, gradU);
     if (outer == 0) {
       r = ro;

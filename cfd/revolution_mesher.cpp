@@ -158,6 +158,14 @@ std::vector<double> vinokur_distribution(int n, double ds0, double ds1) {
   return t;
 }
 
+double CasingSpec::height_at(double x, double y) const {
+  if (!present()) return 0;
+  auto blend = [](double t) { return t <= 0 ? 1.0 : t >= 1 ? 0.0 : 0.5 * (1 + std::cos(3.14159265358979 * t)); };
+  const double ax = x < full_from ? blend((full_from - x) / taper_fore) : x > full_to ? blend((x - full_to) / taper_aft) : 1.0;
+  const double ay = blend((std::abs(y) - deck_half_width) / (foot_half_width - deck_half_width));
+  return height * ax * ay;
+}
+
 void RevolutionMeshSpec::validate(Diagnostics& d, const std::string& f) const {
   auto pos = [&](double v, const char* k) {
     if (!(v > 0)) d.add(f, std::string("/") + k, "a positive value", format_number(v));
@@ -182,6 +190,21 @@ void RevolutionMeshSpec::validate(Diagnostics& d, const std::string& f) const {
   if (!(wall_layer_fraction >= 0))
     d.add(f, "/wall_layer_fraction", "a fraction >= 0 of the wall spacing (0: none)", format_number(wall_layer_fraction));
   if (!(refinement_ratio > 1)) d.add(f, "/refinement_ratio", "a ratio > 1", format_number(refinement_ratio));
+  if (casing.present()) {
+    const CasingSpec& c = casing;
+    if (topology != "full") d.add(f, "/casing", "a full topology (a casing breaks the axial symmetry)", topology);
+    if (!(c.deck_half_width > 0)) d.add(f, "/casing/deck_half_width_m", "a positive value", format_number(c.deck_half_width));
+    if (!(c.foot_half_width > c.deck_half_width))
+      d.add(f, "/casing/foot_half_width_m", "a value above deck_half_width_m (" + format_number(c.deck_half_width) + ")",
+            format_number(c.foot_half_width));
+    if (!(c.full_to > c.full_from))
+      d.add(f, "/casing/full_height_to_m", "a position aft of full_height_from_m (" + format_number(c.full_from) + ")",
+            format_number(c.full_to));
+    if (!(c.taper_fore > 0)) d.add(f, "/casing/taper_fore_m", "a positive length", format_number(c.taper_fore));
+    if (!(c.taper_aft > 0)) d.add(f, "/casing/taper_aft_m", "a positive length", format_number(c.taper_aft));
+    if (!(c.fade_length > c.height)) d.add(f, "/casing/fade_length_m", "a length above height_m (" + format_number(c.height) + ")",
+                                             format_number(c.fade_length));
+  }
 }
 
 MeshLevel mesh_level_from_string(const std::string& s, const std::string& file) {
@@ -258,6 +281,20 @@ RevolutionMeshSpec read_revolution_mesh_spec(const std::string& file) {
   s.cells_normal = med.integer("cells_normal");
   if (s.topology == "full") s.cells_theta = med.integer("cells_theta");
   med.finish();
+  if (r.has("casing")) {
+    auto c = r.object("casing");
+    s.casing.height = c.quantity("height", Dimension::length);
+    s.casing.deck_half_width = c.quantity("deck_half_width", Dimension::length);
+    s.casing.foot_half_width = c.quantity("foot_half_width", Dimension::length);
+    s.casing.full_from = c.quantity("full_height_from", Dimension::length);
+    s.casing.full_to = c.quantity("full_height_to", Dimension::length);
+    s.casing.taper_fore = c.quantity("taper_fore", Dimension::length);
+    s.casing.taper_aft = c.quantity("taper_aft", Dimension::length);
+    s.casing.fade_length = c.quantity("fade_length", Dimension::length);
+    if (c.has("note")) c.string("note");
+    c.finish();
+    if (!(s.casing.height > 0)) d.add(file, "/casing/height_m", "a positive height", format_number(s.casing.height));
+  }
   r.finish();
   d.throw_if_any();
   s.validate(d, file);
@@ -507,7 +544,9 @@ Mesh make_revolution_mesh(const RevolutionMeshSpec& s) {
   const bool wedge = s.topology == "wedge";
   const int p_wn = wedge ? b.add_patch("wedge_neg", PatchKind::wedge) : -1;
   const int p_wp = wedge ? b.add_patch("wedge_pos", PatchKind::wedge) : -1;
-  const int p_axis = b.add_patch("axis", PatchKind::patch);  // collapses: stays empty
+  const bool casing = !wedge && s.casing.present();
+  const int p_casing = casing ? b.add_patch("casing", PatchKind::wall) : -1;
+  const int p_axis = b.add_patch("axis", PatchKind::patch);  // collapses: stays empty (last, dropped below)
   const int NK = wedge ? 1 : s.cells_theta;
   const int nplanes = wedge ? 2 : NK;
   std::vector<int> pid((NI + 1) * (NJ + 1) * nplanes, -1);
@@ -522,11 +561,28 @@ Mesh make_revolution_mesh(const RevolutionMeshSpec& s) {
           if (shared < 0) shared = b.add_point(Vec3(x, 0, 0));
           pid[g(i, j) + (NI + 1) * (NJ + 1) * k] = shared;
         } else {
-          pid[g(i, j) + (NI + 1) * (NJ + 1) * k] = b.add_point(Vec3(x, r * std::cos(th), r * std::sin(th)));
+          // the casing: radial displacement by its height at this line's wall point, faded
+          // out (smoothstep) over fade_length from the wall, so the wall layer keeps its spacing
+          double rc = r;
+          if (casing && i >= i_nose && i <= i_tail && std::sin(th) > 0) {
+            const double h = s.casing.height_at(px[i], pr[i] * std::cos(th));
+            const double t = std::min(1.0, wall_dist[g(i, j)] / s.casing.fade_length);
+            rc += h * (1 - t * t * (3 - 2 * t));
+          }
+          pid[g(i, j) + (NI + 1) * (NJ + 1) * k] = b.add_point(Vec3(x, rc * std::cos(th), rc * std::sin(th)));
         }
       }
     }
   auto P = [&](int i, int j, int k) { return pid[g(i, j) + (NI + 1) * (NJ + 1) * (k % nplanes)]; };
+  // a wall face is the casing's where the casing height at its centre is above 0.1 % of
+  // the deck height
+  auto on_casing = [&](int i, int k) {
+    if (!casing) return false;
+    const double th = 2 * 3.14159265358979323846 * (k + 0.5) / NK;
+    if (std::sin(th) <= 0) return false;
+    const double xc = 0.5 * (px[i] + px[i + 1]), rc = 0.5 * (pr[i] + pr[i + 1]);
+    return s.casing.height_at(xc, rc * std::cos(th)) > 1e-3 * s.casing.height;
+  };
   for (int k = 0; k < NK; ++k)
     for (int j = 0; j < NJ; ++j)
       for (int i = 0; i < NI; ++i) {
@@ -538,7 +594,7 @@ Mesh make_revolution_mesh(const RevolutionMeshSpec& s) {
         const int p_outer = !o_grid ? p_far : xo < 0 ? p_in : xo > L ? p_out : p_far;
         const int tags[6] = {i == 0 ? (o_grid ? p_axis : p_in) : -1,
                              i == NI - 1 ? (o_grid ? p_axis : p_out) : -1,
-                             j == 0 ? (body_face ? p_hull : p_axis) : -1,
+                             j == 0 ? (body_face ? (on_casing(i, k) ? p_casing : p_hull) : p_axis) : -1,
                              j == NJ - 1 ? p_outer : -1,
                              wedge ? p_wn : -1,
                              wedge ? p_wp : -1};

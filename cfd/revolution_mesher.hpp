@@ -15,6 +15,14 @@
 // wedge_neg and wedge_pos of kind wedge, for axisymmetric straight-ahead flow) and "full"
 // (cells_theta sectors round the axis). Patches: inlet, outlet, farfield, hull (wall).
 //
+// Casing (full topology only): a deck casing on top of the hull (the +z side of the mesh,
+// which is up in body axes for mesh_axes x_aft), meshed by moving the grid points radially
+// outward by the casing height h(x, y) at the wall, faded out with the distance from the
+// wall; its wall faces form the patch "casing" (wall), so its forces are reported apart
+// from the hull's. The cross-section: full height where |y| <= deck_half_width on the hull,
+// a cosine blend to zero at foot_half_width; along x: full height between full_from and
+// full_to (from the nose), cosine tapers of taper_fore and taper_aft outside.
+//
 // Levels: level "medium" uses the given counts; "coarse" and "fine" divide and multiply
 // every count (and the nose/tail spacings and first cell height) by the refinement ratio
 // r, rounded, so a coarse/medium/fine series has a constant ratio for the GCI.
@@ -25,6 +33,20 @@
 #include "freerun/json_input.hpp"
 
 namespace freerun::cfd {
+
+/// A deck casing on top of a full-revolution hull (see the header comment).
+struct CasingSpec {
+  double height = 0;           ///< m, deck above the hull's top (0: no casing)
+  double deck_half_width = 0;  ///< m, lateral half width of the full-height deck, measured on the hull
+  double foot_half_width = 0;  ///< m, lateral half width where the casing meets the hull
+  double full_from = 0, full_to = 0;   ///< m from the nose: full height between these
+  double taper_fore = 0, taper_aft = 0;  ///< m, cosine tapers to zero height outside them
+  double fade_length = 0;  ///< m, distance from the wall over which the displacement fades to 0
+  bool present() const { return height > 0; }
+  /// Height at axial position x (from the nose) and lateral position y = R sin(phi) on
+  /// the hull, phi the angle from the top.
+  double height_at(double x, double y) const;
+};
 
 struct RevolutionMeshSpec {
   std::string hull = "suboff";     ///< make_hull() name
@@ -49,6 +71,7 @@ struct RevolutionMeshSpec {
   int normal_smoothing_passes = 0;  ///< "o": averaging passes of the wall normals (kinks of the profile)
   int smoothing_iterations = 0;  ///< elliptic smoothing sweeps of the meridian grid (0: algebraic grid)
   double wall_layer_fraction = 0;  ///< wall-normal layer kept from the wall: this fraction of the local wall spacing
+  CasingSpec casing;  ///< optional key "casing"; full topology only
   /// Check; one Diagnostic per bad field.
   void validate(Diagnostics& d, const std::string& file) const;
 };

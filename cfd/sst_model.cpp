@@ -113,8 +113,13 @@ void SstModel::correct(const FlowState& st, const std::vector<Mat3>& gradU) {
   const int n = m.n_cells;
   update_boundary(m, fm_.face_patch(), k_, st.phi);
   update_boundary(m, fm_.face_patch(), omega_, st.phi);
-  const auto gk = fvc::grad(fm_, k_, s_.grad);
-  const auto gw = fvc::grad(fm_, omega_, s_.grad);
+  // the limited gradients only for the convection reconstruction when the limiter's
+  // scope is "convection"; cross-diffusion and non-orthogonal correction take gk, gw
+  const GradientSettings gd = s_.grad.for_diffusion();
+  const auto gk = fvc::grad(fm_, k_, gd);
+  const auto gw = fvc::grad(fm_, omega_, gd);
+  const auto gk_conv = s_.grad.separate_diffusion_gradient() ? fvc::grad(fm_, k_, s_.grad) : gk;
+  const auto gw_conv = s_.grad.separate_diffusion_gradient() ? fvc::grad(fm_, omega_, s_.grad) : gw;
   std::vector<double> S2(n), CD(n), Pk(n), divphi = fvc::div(m, st.phi);
 #pragma omp parallel for schedule(static)
   for (int c = 0; c < n; ++c) {
@@ -152,7 +157,7 @@ void SstModel::correct(const FlowState& st, const std::vector<Mat3>& gradU) {
       const double w = std::max(omega_.c[c], 1e-300);
       sp[c] = blend(F1_[c], b1, b2) * w - divphi[c] + (CD[c] < 0 ? -(1 - F1_[c]) * CD[c] / w : 0.0);
     }
-    FvMatrix<double> wEqn = fvm::div(fm_, st.phi, omega_, s_.div_scheme, gw) -
+    FvMatrix<double> wEqn = fvm::div(fm_, st.phi, omega_, s_.div_scheme, gw_conv) -
                             fvm::laplacian(fm_, face_diffusivity(sw1, sw2), omega_, gw, s_.nonorthogonal_correction) +
                             fvm::Sp<double>(m, sp);
     for (int c = 0; c < n; ++c) {
@@ -194,7 +199,7 @@ void SstModel::correct(const FlowState& st, const std::vector<Mat3>& gradU) {
   {
     std::vector<double> sp(n);
     for (int c = 0; c < n; ++c) sp[c] = betaStar * std::max(omega_.c[c], 1e-300) - divphi[c];
-    FvMatrix<double> kEqn = fvm::div(fm_, st.phi, k_, s_.div_scheme, gk) -
+    FvMatrix<double> kEqn = fvm::div(fm_, st.phi, k_, s_.div_scheme, gk_conv) -
                             fvm::laplacian(fm_, face_diffusivity(sk1, sk2), k_, gk, s_.nonorthogonal_correction) +
                             fvm::Sp<double>(m, sp);
     for (int c = 0; c < n; ++c) kEqn.source[c] += Pk[c] * m.V[c];
