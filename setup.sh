@@ -59,7 +59,7 @@ case "$mode" in
          # identification -> fast-model turns and zig-zag with bands -> CFD free runs of
          # the 20 and 30 deg turns -> reports against MARIN), about half an hour on 2 cores;
          # a rerun skips what is up to date. FREERUN_MAIN=fast runs only the fast model's
-         # BB2 turns and zig-zag with the provisional coefficients (seconds).
+         # BB2 turns and zig-zag with the vehicle's coefficient set, the CFD-identified one (seconds).
          if [ "${FREERUN_MAIN:-pipeline}" = fast ]; then
            "$build_dir/freerun" simulate cases/bb2/vehicle.json \
              cases/bb2/manoeuvres/turn-port-20.json cases/bb2/manoeuvres/turn-port-30.json \

@@ -10,6 +10,8 @@
 #        cases/bb2/vehicle.json cases/bb2/cfd-captive-sailplanes.json coarse /tmp/bb2-std-coarse 2
 # RUNS (optional): a comma-separated list of test names of the programme to keep (a subset
 # for a per-test estimate at a finer level), e.g. "drift,sway".
+# MESH (environment, optional): the mesh spec (--mesh; default the runner's, cfd-mesh.json
+# beside the vehicle), e.g. MESH=cases/bb2/cfd-mesh-casing.json for cfd-captive-casing.json.
 # Writes OUTDIR/campaign.log and OUTDIR/timing.json.
 set -euo pipefail
 FR=$(realpath "$1"); PROG=$(realpath "$2"); VEH=$(realpath "$3"); SET=$(realpath "$4")
@@ -30,7 +32,9 @@ EOF
   PROG=$OUT/programme.json
 fi
 start=$(date +%s.%N)
-OMP_NUM_THREADS=1 "$FR" cfd captive "$PROG" --engine native --vehicle "$VEH" --settings "$SET" \
+mesh_arg=()
+if [ -n "${MESH:-}" ]; then mesh_arg=(--mesh "$(realpath "$MESH")"); fi
+OMP_NUM_THREADS=1 "$FR" cfd captive "$PROG" --engine native --vehicle "$VEH" --settings "$SET" "${mesh_arg[@]}" \
   --level "$LEVEL" --np 1 --parallel-runs "$PAR" -o "$OUT/campaign" 2>&1 | tee "$OUT/campaign.log" | grep '^\['
 end=$(date +%s.%N)
 python3 "$HERE/captive_campaign_timing.py" "$OUT/campaign.log" --programme "$PROG" \

@@ -6,9 +6,11 @@ Usage (from the repository root, after
     python3 results/bb2-captive-standard/summarise.py WORK
 
 Writes, beside this script:
-  summary.json            the fitted derivatives beside the provisional set and the quick
-                          level's fit, the fast model's metrics with the fitted set beside
-                          MARIN and the CFD free run, and the campaign's size
+  summary.json            the fitted derivatives beside the provisional set, the quick
+                          level's fit and the previous standard fit (summary-bare-hull.json:
+                          the bare hull, far_field, the limiter everywhere), the fast model's
+                          metrics with the fitted set beside MARIN and the CFD free run, and
+                          the campaign's size
   identification-report.md, report-<manoeuvre>.md   copies of the pipeline's reports
   pipeline-output.txt     the pipeline's stage list and closing table (no progress lines)
 and copies the fitted coefficient file to cases/bb2/coefficients-cfd-coarse.json.
@@ -50,6 +52,7 @@ def main():
     fit, fit_doc = terms(os.path.join(work, "coefficients.json"))
     prov, _ = terms(os.path.join(ROOT, "cases", "bb2", "coefficients-provisional.json"))
     quick, _ = terms(os.path.join(ROOT, "results", "bb2-pipeline-quick", "coefficients.json"))
+    previous = json.load(open(os.path.join(HERE, "summary-bare-hull.json")))
     marin = json.load(open(os.path.join(ROOT, "cases", "bb2", "marin-turning.json")))
     ref = marin["manoeuvres"]
     camp = json.load(open(os.path.join(work, "captive", "campaign.json")))
@@ -60,11 +63,15 @@ def main():
         if f is None:
             continue
         rows[k] = {"standard_cfd": f, "std_error": fit[k].get("std_error"), "records": len(fit[k].get("records", [])),
-                   "quick_cfd": value(quick, k), "provisional": value(prov, k)}
+                   "quick_cfd": value(quick, k), "provisional": value(prov, k),
+                   "standard_cfd_bare_hull": previous["derivatives_prime"].get(k, {}).get("standard_cfd")}
     manoeuvres = {}
     for name in sorted(os.listdir(os.path.join(work, "fast"))):
         mm = {"fast_model_standard_fit": metrics(os.path.join(work, "fast", name, "metrics.json")),
               "cfd_free_run": metrics(os.path.join(work, "cfd", name, "metrics.json"))}
+        prev = previous["manoeuvres"].get(name, {})
+        if prev:
+            mm["bare_hull"] = {k: prev[k] for k in ("fast_model_standard_fit", "cfd_free_run") if k in prev}
         base = marin.get("aliases", {}).get(name, name)
         if base in ref:
             mm["marin"] = ref[base]
@@ -79,7 +86,7 @@ def main():
         "produced_by": "results/bb2-captive-standard/summarise.py from `freerun pipeline cases/bb2/pipeline.json --level standard`",
         "freerun_version": camp["version"],
         "programme": "cases/bb2/programme-standard.json",
-        "settings": "cases/bb2/cfd-captive-sailplanes.json",
+        "settings": "cases/bb2/cfd-captive-casing.json",
         "mesh": camp["mesh"],
         "runs": len(camp["runs"]),
         "runs_done": sum(r["status"] == "done" for r in camp["runs"]),

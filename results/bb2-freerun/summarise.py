@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Summarise BB2 CFD free runs (issue 6) beside the fast model and MARIN's free-running turns.
 
-    python3 results/bb2-freerun/summarise.py LABEL=OUT_DIR [LABEL=OUT_DIR ...]
+    python3 results/bb2-freerun/summarise.py [--update] LABEL=OUT_DIR [LABEL=OUT_DIR ...]
 
 Each OUT_DIR is a finished `freerun cfd simulate` run (metrics.json, trajectory.json,
 trajectory.csv, forces.csv). The manoeuvre name is read from the run (turn-port-20-cfd is
@@ -9,6 +9,9 @@ reported under turn-port-20, the MARIN key). The fast model runs here with build
 both the original manoeuvre file and the CFD's fixed-rpm variant. Writes summary.json and a
 coarse copy (every 1 s) of each CFD trajectory as MANOEUVRE-LABEL-trajectory-1s.csv, its sidecar
 (MANOEUVRE-LABEL-trajectory.json: resolved vehicle, manoeuvre, settings, version, wall time) and metrics. Nothing is fitted or scaled.
+--update adds the runs to the existing summary.json (keeping its other runs and sections) instead of starting afresh.
+The fast model flies the provisional coefficient set (cases/bb2/coefficients-provisional.json), named explicitly since
+the vehicle file names the CFD-identified set.
 """
 import csv, json, os, subprocess, sys, tempfile
 
@@ -32,7 +35,8 @@ def pick(m):
 def fast_model(manoeuvre_file):
     d = tempfile.mkdtemp(prefix="bb2-fast-")
     subprocess.run([os.path.join(root, "build/freerun"), "simulate", os.path.join(root, "cases/bb2/vehicle.json"),
-                    os.path.join(root, manoeuvre_file), "-o", d], check=True, stdout=subprocess.DEVNULL)
+                    os.path.join(root, manoeuvre_file), "--coefficients",
+                    os.path.join(root, "cases/bb2/coefficients-provisional.json"), "-o", d], check=True, stdout=subprocess.DEVNULL)
     return json.load(open(os.path.join(d, "metrics.json")))
 
 
@@ -41,7 +45,11 @@ summary = {"description": "BB2 free-running turns in freerun's native CFD (coars
                           "fast model with the provisional coefficients and MARIN's free-running experiment (seed Table 5-7). "
                           "Differences in percent: (value - reference) / reference.",
            "manoeuvres": {}}
-for arg in sys.argv[1:]:
+args = sys.argv[1:]
+if args and args[0] == "--update":
+    args = args[1:]
+    summary = json.load(open(os.path.join(here, "summary.json")))
+for arg in args:
     label, run = arg.split("=", 1)
     met = json.load(open(os.path.join(run, "metrics.json")))
     side = json.load(open(os.path.join(run, "trajectory.json")))

@@ -177,7 +177,8 @@ TEST(Cli, CompareReportRendersInHeadlessChromium) {
 TEST(Cli, PipelineRedoesOnlyWhatAChangeTouches) {
   const auto dir = fresh_dir("pipeline");
   fs::create_directories(dir / "manoeuvres");
-  for (const char* f : {"vehicle.json", "coefficients-provisional.json", "programme-standard.json", "marin-turning.json"})
+  for (const char* f : {"vehicle.json", "coefficients-cfd-coarse.json", "coefficients-provisional.json", "programme-standard.json",
+                        "marin-turning.json"})
     fs::copy_file(src(std::string("cases/bb2/") + f), dir / f);
   auto man = freerun::load_json_file(src("cases/bb2/manoeuvres/turn-port-20.json"));
   man["duration_s"] = 60.0;
