@@ -211,6 +211,46 @@ REPRESENTATION = ("The appendages are fixed actuator surfaces (cfd/actuator_surf
                   "(no resolved-appendage run on this machine: results/openfoam-appended).")
 
 
+def appended_grid(cfg, bare_coarse, bare_medium, bare_fine):
+    """Three-level grid study of an appended configuration (records/<cfg>/{coarse,medium,fine},
+    beta 6 and 12 deg): the GCI of X', Y', N' and of the appendages' increments over the bare
+    hull on the same level (the numerical uncertainty of the actuator-surface model's prediction;
+    not its model-form uncertainty)."""
+    levels = {lv: load_records(os.path.join(HERE, "records", cfg, lv)) for lv in ("coarse", "medium", "fine")}
+    bare = {"coarse": bare_coarse, "medium": bare_medium, "fine": bare_fine}
+    out = []
+    for f in levels["fine"]:
+        b = f["beta_deg"]
+        pick = lambda rows: next((r for r in rows if abs(r["beta_deg"] - b) < 1e-9), None)
+        rec = {lv: pick(levels[lv]) for lv in levels}
+        ref = {lv: pick(bare[lv]) for lv in bare}
+        if not (rec["fine"] and rec["medium"]):
+            continue
+        if not rec["coarse"]:
+            # two levels (the coarse mesh cannot carry the plane's strips): fine minus medium
+            entry = {"beta_deg": b, "cells_fine_medium": [rec["fine"]["cells"], rec["medium"]["cells"]],
+                     "note": "two levels: the coarse mesh leaves a strip of the actuator surface without a cell centre"}
+            for ch in ("X", "Y", "N"):
+                fm = [rec["fine"]["prime"][ch], rec["medium"]["prime"][ch]]
+                entry[ch] = {"fine_medium": [float("%.6g" % x) for x in fm],
+                             "fine_minus_medium_pct": round(100 * (fm[0] - fm[1]) / fm[1], 2)}
+                if ref["fine"] and ref["medium"]:
+                    inc = [fm[0] - ref["fine"]["prime"][ch], fm[1] - ref["medium"]["prime"][ch]]
+                    entry[ch + "_increment"] = {"fine_medium": [float("%.6g" % x) for x in inc],
+                                                "fine_minus_medium_pct": round(100 * (inc[0] - inc[1]) / inc[1], 2)}
+            out.append(entry)
+            continue
+        cells = [rec[lv]["cells"] for lv in ("fine", "medium", "coarse")]
+        entry = {"beta_deg": b, "cells": cells}
+        for ch in ("X", "Y", "N"):
+            entry[ch] = gci3(cells, [rec[lv]["prime"][ch] for lv in ("fine", "medium", "coarse")])
+            if all(ref.values()):
+                entry[ch + "_increment"] = gci3(cells, [rec[lv]["prime"][ch] - ref[lv]["prime"][ch]
+                                                        for lv in ("fine", "medium", "coarse")])
+        out.append(entry)
+    return out
+
+
 def appended(cfg, conv, walls, bare_rows, bare_derivs, bare_dt48):
     """The summary entry of an appended configuration from records/<cfg>/{medium,arm,pmm} and fit/<cfg>/."""
     what, settings = APPENDED[cfg]
@@ -473,6 +513,8 @@ def main():
     for cfg in ("sail", "planes"):
         e = appended(cfg, conv, walls, med, derivs,
                      {k: v["48_steps_per_period"] for k, v in pmm_dt.items() if isinstance(v, dict)})
+        if e is not None:
+            e["grid_three_level"] = appended_grid(cfg, coarse, med, fine)
         s[cfg] = e
         if e is None:
             s[cfg + "_reason"] = missing
