@@ -30,6 +30,8 @@ using Mat3 = Eigen::Matrix3d;
 
 enum class GradScheme { gauss_linear, least_squares };
 enum class ConvectionScheme { upwind, linear, linear_upwind, van_leer, minmod };
+/// Whether the scheme's face value takes the cell gradient (linearUpwind, the TVD limiters).
+inline bool uses_gradient(ConvectionScheme s) { return s != ConvectionScheme::upwind && s != ConvectionScheme::linear; }
 enum class DdtScheme { steady, euler, bdf2 };
 
 GradScheme grad_scheme_from_string(const std::string& s, bool* ok);

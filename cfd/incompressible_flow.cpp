@@ -107,8 +107,10 @@ void IncompressibleFlow::initialise(FlowState& s) {
 FvMatrix<Vec3> IncompressibleFlow::momentum_predictor(FlowState& s, double alpha_U, IterationResiduals& r) {
   const Mesh& m = fm_.mesh();
   update_velocity_boundaries(s);
-  const auto gradU_conv = fvc::grad(fm_, s.U, s_.grad_U);
-  const auto gradU = s_.grad_U.separate_diffusion_gradient() ? fvc::grad(fm_, s.U, s_.grad_U.for_diffusion()) : gradU_conv;
+  const auto gradU = fvc::grad(fm_, s.U, s_.grad_U.for_diffusion());
+  std::vector<Mat3> gradU_limited;  // scope "convection": the convection's own, limited gradient
+  if (s_.grad_U.separate_diffusion_gradient() && uses_gradient(s_.div_U)) gradU_limited = fvc::grad(fm_, s.U, s_.grad_U);
+  const auto& gradU_conv = gradU_limited.empty() ? gradU : gradU_limited;
   const auto nuEff = turb_.nu_eff_faces();
   FvMatrix<Vec3> UEqn = fvm::ddt(m, s_.ddt, s_.dt, s.U_old, s.U_old_old) +
                         fvm::div(fm_, s.phi, s.U, s_.div_U, gradU_conv) -

@@ -291,7 +291,6 @@ RevolutionMeshSpec read_revolution_mesh_spec(const std::string& file) {
     s.casing.taper_fore = c.quantity("taper_fore", Dimension::length);
     s.casing.taper_aft = c.quantity("taper_aft", Dimension::length);
     s.casing.fade_length = c.quantity("fade_length", Dimension::length);
-    if (c.has("note")) c.string("note");
     c.finish();
     if (!(s.casing.height > 0)) d.add(file, "/casing/height_m", "a positive height", format_number(s.casing.height));
   }

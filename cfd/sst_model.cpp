@@ -118,8 +118,13 @@ void SstModel::correct(const FlowState& st, const std::vector<Mat3>& gradU) {
   const GradientSettings gd = s_.grad.for_diffusion();
   const auto gk = fvc::grad(fm_, k_, gd);
   const auto gw = fvc::grad(fm_, omega_, gd);
-  const auto gk_conv = s_.grad.separate_diffusion_gradient() ? fvc::grad(fm_, k_, s_.grad) : gk;
-  const auto gw_conv = s_.grad.separate_diffusion_gradient() ? fvc::grad(fm_, omega_, s_.grad) : gw;
+  std::vector<Vec3> gk_limited, gw_limited;
+  if (s_.grad.separate_diffusion_gradient() && uses_gradient(s_.div_scheme)) {
+    gk_limited = fvc::grad(fm_, k_, s_.grad);
+    gw_limited = fvc::grad(fm_, omega_, s_.grad);
+  }
+  const auto& gk_conv = gk_limited.empty() ? gk : gk_limited;
+  const auto& gw_conv = gw_limited.empty() ? gw : gw_limited;
   std::vector<double> S2(n), CD(n), Pk(n), divphi = fvc::div(m, st.phi);
 #pragma omp parallel for schedule(static)
   for (int c = 0; c < n; ++c) {
