@@ -26,8 +26,17 @@ LiftingPlane read_lifting_plane(JsonObjectReader& pr) {
   p.alpha_stall = pr.quantity("alpha_stall", Dimension::angle);
   p.alpha_width = pr.quantity("alpha_width", Dimension::angle);
   p.strips = pr.integer("strips");
+  p.sampling = read_inflow_sampling(pr);
   return p;
 }
+
+InflowSampling read_inflow_sampling(JsonObjectReader& r) {
+  const auto s = r.optional_choice("inflow_sampling", {"ahead", "wall_following"});
+  return s && *s == "wall_following" ? InflowSampling::wall_following : InflowSampling::ahead;
+}
+
+const char* to_string(InflowSampling s) { return s == InflowSampling::wall_following ? "wall_following" : "ahead"; }
+
 namespace {
 constexpr double pi = 3.14159265358979323846;
 
@@ -41,6 +50,61 @@ void section_axes(const LiftingPlane& p, double delta, const Eigen::Matrix3d& R,
   normal = R * (std::cos(delta) * n + std::sin(delta) * x);
   span = R * s;
 }
+}  // namespace
+
+namespace {
+// The mesh's wall faces, for the signed normal distance of a point from the nearest one
+// (positive in the fluid: boundary face normals point out of the domain).
+class WallSurface {
+ public:
+  explicit WallSurface(const Mesh& m) : m_(m) {
+    for (const auto& p : m.patches)
+      if (p.kind == PatchKind::wall)
+        for (int f = p.start; f < p.start + p.size; ++f) faces_.push_back(f);
+  }
+  double distance(const Vec3& x) const {
+    if (faces_.empty()) return std::numeric_limits<double>::infinity();
+    double best = std::numeric_limits<double>::infinity();
+    int bf = -1;
+    for (int f : faces_) {
+      const double d2 = (x - m_.Cf[f]).squaredNorm();
+      if (d2 < best) best = d2, bf = f;
+    }
+    return -(x - m_.Cf[bf]).dot(m_.Sf[bf]) / m_.magSf[bf];
+  }
+  /// The point x + t s whose distance is `target`, with t found by bracketing outward from
+  /// x in steps of a tenth of the span and bisection (the distance grows along s for a
+  /// plane whose span axis points away from the hull).
+  Vec3 along_to_distance(const Vec3& x, const Vec3& s, double target, const LiftingPlane& p) const {
+    if (faces_.empty())
+      throw InputError("", "actuator surface " + p.name + " inflow_sampling",
+                       "a mesh with a wall patch (wall_following measures the distance from the wall)", "no wall faces");
+    auto f = [&](double t) { return distance(x + t * s) - target; };
+    const double step = 0.1 * p.span;
+    double a = 0, fa = f(0), b = 0, fb = fa;
+    const double dir = fa < 0 ? 1.0 : -1.0;
+    for (int i = 0; i < 60 && (fa < 0) == (fb < 0); ++i) {
+      a = b, fa = fb;
+      b = a + dir * step;
+      fb = f(b);
+    }
+    if ((fa < 0) == (fb < 0))
+      throw InputError("", "actuator surface " + p.name + " inflow_sampling",
+                       "a point one chord ahead of every strip at the strip's distance from the wall, within 6 spans "
+                       "along the span axis",
+                       "none (is the span axis pointing away from the hull?)");
+    for (int i = 0; i < 60; ++i) {
+      const double c = 0.5 * (a + b), fc = f(c);
+      if ((fc < 0) == (fa < 0)) a = c, fa = fc;
+      else b = c, fb = fc;
+    }
+    return x + 0.5 * (a + b) * s;
+  }
+
+ private:
+  const Mesh& m_;
+  std::vector<int> faces_;
+};
 }  // namespace
 
 double LiftingPlane::lift_slope() const {
@@ -103,6 +167,8 @@ void ActuatorSurfaces::locate(const Mesh& mesh, const BodyPose& pose) {
   }
   // candidate cells: the box that any deflection up to about +-30 deg sweeps; the slab of
   // the deflected plane is chosen among them at every update
+  const WallSurface walls(mesh);
+  samples_.clear();
   for (auto& st : strips_) {
     const auto& p = planes_[st.plane];
     const Vec3 s = p.span_axis.normalized(), n = Vec3::UnitX().cross(s).normalized();
@@ -110,7 +176,15 @@ void ActuatorSurfaces::locate(const Mesh& mesh, const BodyPose& pose) {
     const double reach = std::max(p.hinge_fraction, 1 - p.hinge_fraction) * st.chord;
     const double half_t = 0.5 * p.thickness + 0.5 * reach;
     double best = std::numeric_limits<double>::infinity();
-    const Vec3 sample = pose.R * (st.le_body + st.chord * Vec3::UnitX()) + pose.origin;  // one chord ahead
+    StripSample ss;
+    ss.plane = st.plane;
+    ss.centre_mesh = pose.R * hinge + pose.origin;
+    Vec3 sample = pose.R * (st.le_body + st.chord * Vec3::UnitX()) + pose.origin;  // one chord ahead
+    ss.centre_wall_distance = walls.distance(ss.centre_mesh);
+    if (p.sampling == InflowSampling::wall_following) sample = walls.along_to_distance(sample, pose.R * s, ss.centre_wall_distance, p);
+    ss.sample_mesh = sample;
+    ss.sample_wall_distance = walls.distance(sample);
+    samples_.push_back(ss);
     for (int c = 0; c < mesh.n_cells; ++c) {
       const Vec3 d = pose.R.transpose() * (mesh.C[c] - pose.origin) - hinge;  // body axes
       if (std::abs(d.dot(s)) <= 0.5 * st.width && std::abs(d.dot(n)) <= half_t && std::abs(d.x()) <= reach + 0.5 * p.thickness)

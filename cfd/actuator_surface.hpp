@@ -13,7 +13,16 @@
 // the plane (the fluid velocity sampled one chord ahead of the strip's leading edge, so
 // that the plane's own induced velocity is largely excluded, minus the plane's own
 // velocity, the frame's at the strip's quarter chord), its
-// component in the section plane w2, and alpha the angle between w2 and the deflected chord:
+// component in the section plane w2, and alpha the angle between w2 and the deflected chord.
+// Where the inflow is sampled (InflowSampling):
+//  - ahead: the point one chord ahead along the body x axis, at the strip's own span
+//    position. On a tapering hull (a tail cone) the hull is wider there than at the plane,
+//    so the inner strips sample the wall cells or a point inside the hull and see almost no
+//    inflow: BB2's stern planes, rooted 0.15 m off the axis where the cone is 0.165 m in
+//    radius, sample two of four strips inside the hull (cfd/README.md, "Inflow sampling").
+//  - wall_following: one chord ahead, then moved along the span axis until the point is as
+//    far from the nearest wall as the strip's own centre (the normal distance to the
+//    nearest wall face): the strip sees the boundary-layer velocity at its own height.
 //
 //   L = 1/2 rho |w2|^2 c_k ds C_L(alpha),  D = 1/2 rho |w2|^2 c_k ds C_D(alpha),
 //   C_L = (1 - sigma) CLa alpha + sigma 2 sin(alpha) cos(alpha),
@@ -39,6 +48,9 @@ class JsonObjectReader;
 
 namespace freerun::cfd {
 
+/// Where a strip samples its inflow (see above).
+enum class InflowSampling { ahead, wall_following };
+
 struct LiftingPlane {
   std::string name;
   Vec3 root = Vec3::Zero();      ///< hinge line at the root, body axes, m
@@ -53,6 +65,7 @@ struct LiftingPlane {
   double alpha_stall = 0.0;      ///< rad
   double alpha_width = 0.0;      ///< rad, sharpness of the stall blend
   int strips = 8;
+  InflowSampling sampling = InflowSampling::ahead;
 
   double area() const { return 0.5 * (root_chord + tip_chord) * span; }
   double aspect_ratio() const { return span * span / area(); }
@@ -65,9 +78,15 @@ struct LiftingPlane {
 /// The geometry and section keys of a plane in a settings file: "name", "root_m" (hinge
 /// root, body axes), "spanwise_direction", "span_m", "root_chord_m", "tip_chord_m",
 /// "hinge_fraction", "thickness_m", "aspect_ratio_factor", "cd0", "oswald",
-/// "alpha_stall_deg", "alpha_width_deg", "strips". Errors go to the reader's diagnostics;
+/// "alpha_stall_deg", "alpha_width_deg", "strips", and the optional "inflow_sampling"
+/// ("ahead", the default when absent so that older settings give the same numbers, or
+/// "wall_following"). Errors go to the reader's diagnostics;
 /// the caller checks IsValid() and finishes the reader (other keys may follow).
 LiftingPlane read_lifting_plane(JsonObjectReader& r);
+
+/// The value of an "inflow_sampling" key; an unknown name is an error of the reader's key.
+InflowSampling read_inflow_sampling(JsonObjectReader& r);
+const char* to_string(InflowSampling s);
 
 /// Section coefficients of a plane at angle of attack alpha.
 struct SectionCoefficients {
@@ -107,6 +126,16 @@ class ActuatorSurfaces final : public MomentumSource {
   /// Volume integral of the applied source (the force on the fluid), mesh axes, N.
   Vec3 integrated_fluid_force(const Mesh& mesh) const;
 
+  /// Where each strip samples its inflow (set by locate()), for checks and reports.
+  struct StripSample {
+    int plane = -1;
+    Vec3 centre_mesh = Vec3::Zero();  ///< the strip's centre on the undeflected hinge line
+    Vec3 sample_mesh = Vec3::Zero();  ///< the sampling point
+    double centre_wall_distance = 0;  ///< signed normal distance from the nearest wall face, m (< 0: inside)
+    double sample_wall_distance = 0;  ///< the same for the sampling point
+  };
+  const std::vector<StripSample>& strip_samples() const { return samples_; }
+
  private:
   struct Strip {
     int plane;
@@ -128,6 +157,7 @@ class ActuatorSurfaces final : public MomentumSource {
   std::vector<double> delta_;
   std::vector<Strip> strips_;
   std::vector<PlaneLoad> loads_;
+  std::vector<StripSample> samples_;
   BodyPose pose_;
 };
 

@@ -57,6 +57,7 @@ CfdFreeRunSettings read_cfd_free_run_settings(const std::string& file) {
     s.planes.alpha_stall = p.quantity("alpha_stall", Dimension::angle);
     s.planes.alpha_width = p.quantity("alpha_width", Dimension::angle);
     s.planes.strips = p.integer("strips");
+    s.planes.sampling = read_inflow_sampling(p);
     if (const auto* o = p.raw("omit"); o && o->is_array())
       for (const auto& x : *o) s.planes.omit.push_back(x.get<std::string>());
     else

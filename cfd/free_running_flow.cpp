@@ -181,6 +181,7 @@ LiftingPlane sail_lifting_plane(const Sail& sail, const PlaneSurfaceModel& model
   p.alpha_stall = model.alpha_stall;
   p.alpha_width = model.alpha_width;
   p.strips = model.sail_strips;
+  p.sampling = model.sampling;
   return p;
 }
 
@@ -210,6 +211,7 @@ void CfdFreeRunningFlow::attach_planes(const Vehicle& v, const PlaneSurfaceModel
     p.alpha_stall = model.alpha_stall;
     p.alpha_width = model.alpha_width;
     p.strips = model.strips;
+    p.sampling = model.sampling;
     std::string e;
     if (!p.IsValid(&e)) throw InputError(file, "/planes/" + cp.name, "a valid lifting plane", e);
     lp.push_back(p);

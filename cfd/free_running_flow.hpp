@@ -74,6 +74,7 @@ struct PlaneSurfaceModel {
   double hinge_fraction = 0.25, thickness = 0, aspect_ratio_factor = 2, cd0 = 0, oswald = 0.9;
   double alpha_stall = 0, alpha_width = 0;  ///< rad
   int strips = 8;
+  InflowSampling sampling = InflowSampling::ahead;  ///< of the planes and the sail
   std::vector<std::string> omit;  ///< vehicle planes the flow does not carry (held, or no geometry)
   /// The vehicle's fixed sail as one more actuator surface (deflection 0) with this
   /// section model, its own slab thickness and strips.

@@ -1,0 +1,133 @@
+// Where an actuator surface samples its inflow, on BB2's X-stern planes and the coarse mesh
+// with the casing that the standard captive level and the free runs use
+// (cases/bb2/cfd-captive-casing.json, cfd-mesh-casing.json).
+//
+// The planes' roots sit 0.15 m off the axis, on the tail cone, which is 0.221 m in radius
+// one chord ahead. With "ahead" sampling (the point one chord ahead along the body x axis)
+// the inner strips sample at or inside the hull wall; with "wall_following" each strip
+// samples one chord ahead at its own distance from the wall. In an analytic boundary layer
+// u = U f(y), f = min(1, (y / delta)^(1/7)), the planes' force relative to that in the
+// undisturbed stream is then the strips' mean f(y_k)^2, and with "ahead" about half of it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "cfd/actuator_surface.hpp"
+#include "cfd/revolution_mesher.hpp"
+#include "cfd/sst_model.hpp"
+#include "freerun/json_input.hpp"
+
+using namespace freerun;
+using namespace freerun::cfd;
+
+namespace {
+const std::string source = FREERUN_SOURCE_DIR;
+
+std::vector<LiftingPlane> bb2_stern_planes(InflowSampling s) {
+  const std::string file = source + "/cases/bb2/cfd-captive-casing.json";
+  const auto j = load_json_file(file);
+  Diagnostics d;
+  std::vector<LiftingPlane> out;
+  for (const auto& pj : j.at("planes")) {
+    JsonObjectReader r(pj, file, "/planes", d);
+    LiftingPlane p = read_lifting_plane(r);
+    if (p.name.rfind("up_", 0) == 0 || p.name.rfind("down_", 0) == 0) {
+      p.sampling = s;
+      out.push_back(p);
+    }
+  }
+  d.throw_if_any();
+  return out;
+}
+
+struct Bb2Setup {
+  Mesh mesh;
+  BodyPose pose;  // x_mesh = R x_body + origin: mesh x from the nose aft, body origin 1.76 m aft of it
+};
+
+const Bb2Setup& bb2_coarse() {
+  static const Bb2Setup s = [] {
+    Bb2Setup st;
+    st.mesh = make_revolution_mesh(at_level(read_revolution_mesh_spec(source + "/cases/bb2/cfd-mesh-casing.json"), MeshLevel::coarse));
+    st.pose.R = Eigen::Vector3d(-1, 1, -1).asDiagonal();
+    st.pose.origin = Vec3(1.76, 0, 0);
+    return st;
+  }();
+  return s;
+}
+
+constexpr double kDelta = 0.06;  // boundary-layer thickness, m (0.37 x Re_x^-0.2 at the planes)
+double profile(double y) { return y <= 0 ? 0.0 : std::min(1.0, std::pow(y / kDelta, 1.0 / 7.0)); }
+
+// the planes' force in the analytic boundary layer over that in the undisturbed stream,
+// rudder 10 deg on every plane (the X-stern's rudder mixing)
+double force_ratio(InflowSampling s, double* expected) {
+  const Bb2Setup& S = bb2_coarse();
+  const auto planes = bb2_stern_planes(s);
+  ActuatorSurfaces a(planes, 1000.0);
+  a.locate(S.mesh, S.pose);
+  const double d10 = 10 * 3.14159265358979323846 / 180;
+  a.set_deflections({d10, d10, -d10, -d10});  // up_port, up_stbd, down_stbd, down_port
+  const double U = 1.19;
+  const Vec3 body_velocity_mesh(-U, 0, 0);  // the body moves nose first, mesh x points aft
+  const std::vector<double> y = wall_distance(S.mesh);
+  std::vector<Vec3> u(S.mesh.n_cells);
+  for (int c = 0; c < S.mesh.n_cells; ++c) u[c] = body_velocity_mesh * (1 - profile(y[c]));  // dragged by the wall
+  a.update(S.mesh, u, [&](const Vec3&) { return body_velocity_mesh; });
+  double f_bl = 0;
+  for (const auto& l : a.loads()) f_bl += l.force.norm();
+  a.update_uniform(Vec3(U, 0, 0));
+  double f_free = 0;
+  for (const auto& l : a.loads()) f_free += l.force.norm();
+  double e = 0;
+  for (const auto& ss : a.strip_samples()) e += std::pow(profile(ss.centre_wall_distance), 2);
+  *expected = e / a.strip_samples().size();
+  return f_bl / f_free;
+}
+}  // namespace
+
+TEST(InflowSampling, WallFollowingSamplesOneChordAheadAtTheStripsOwnWallDistance) {
+  const Bb2Setup& S = bb2_coarse();
+  for (InflowSampling mode : {InflowSampling::ahead, InflowSampling::wall_following}) {
+    const auto planes = bb2_stern_planes(mode);
+    ASSERT_EQ(planes.size(), 4u);
+    ActuatorSurfaces a(planes, 1000.0);
+    a.locate(S.mesh, S.pose);
+    const auto& ss = a.strip_samples();
+    ASSERT_EQ(ss.size(), 16u);
+    int at_wall = 0;
+    for (std::size_t k = 0; k < ss.size(); ++k) {
+      const LiftingPlane& p = planes[ss[k].plane];
+      // one chord ahead of the leading edge, whatever the mode
+      const double x_centre = S.pose.R.col(0).dot(ss[k].centre_mesh - S.pose.origin);
+      const double x_sample = S.pose.R.col(0).dot(ss[k].sample_mesh - S.pose.origin);
+      EXPECT_NEAR(x_sample - x_centre, (1 + p.hinge_fraction) * p.root_chord, 1e-12);
+      EXPECT_GT(ss[k].centre_wall_distance, 0.0) << "strip " << k << " centre inside the hull";
+      if (ss[k].sample_wall_distance < 0.25 * ss[k].centre_wall_distance) ++at_wall;
+      if (k < 4) std::printf("%-15s strip %zu: centre %.4f m from the wall, sample %.4f m\n", to_string(mode), k % 4,
+                  ss[k].centre_wall_distance, ss[k].sample_wall_distance);
+      if (mode == InflowSampling::wall_following) {
+        EXPECT_NEAR(ss[k].sample_wall_distance, ss[k].centre_wall_distance, 1e-9);
+        // moved outward along the span axis only
+        const Vec3 d = S.pose.R.transpose() * (ss[k].sample_mesh - ss[k].centre_mesh);
+        EXPECT_NEAR(d.dot(Vec3::UnitX().cross(p.span_axis).normalized()), 0.0, 1e-12);
+      }
+    }
+    if (mode == InflowSampling::ahead)
+      EXPECT_GE(at_wall, 4) << "the record of the defect: at least one strip per plane samples at the wall";
+    else
+      EXPECT_EQ(at_wall, 0);
+  }
+}
+
+TEST(InflowSampling, PlanesInAnAnalyticBoundaryLayerSeeTheirOwnHeightsVelocity) {
+  double expected = 0;
+  const double r_wall = force_ratio(InflowSampling::wall_following, &expected);
+  double expected_ahead = 0;
+  const double r_ahead = force_ratio(InflowSampling::ahead, &expected_ahead);
+  std::printf("force in the boundary layer / free stream: wall_following %.4f (mean f^2 at the strips %.4f), ahead %.4f\n",
+              r_wall, expected, r_ahead);
+  EXPECT_NEAR(r_wall, expected, 0.03 * expected);
+  EXPECT_LT(r_ahead, 0.75 * expected) << "the record of the defect";
+}
