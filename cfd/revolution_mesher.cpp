@@ -227,7 +227,9 @@ RevolutionMeshSpec at_level(const RevolutionMeshSpec& m, MeshLevel level) {
   s.cells_body = sc(m.cells_body);
   s.cells_downstream = sc(m.cells_downstream);
   s.cells_normal = sc(m.cells_normal);
-  if (m.topology == "full") s.cells_theta = sc(m.cells_theta);
+  if (m.topology == "full")
+    s.cells_theta = m.cells_theta_even ? std::max(2, 2 * static_cast<int>(std::lround(0.5 * m.cells_theta * f)))
+                                       : sc(m.cells_theta);
   s.nose_spacing = m.nose_spacing / f;
   s.tail_spacing = m.tail_spacing / f;
   s.first_cell_height = m.first_cell_height / f;
@@ -281,6 +283,9 @@ RevolutionMeshSpec read_revolution_mesh_spec(const std::string& file) {
   s.cells_normal = med.integer("cells_normal");
   if (s.topology == "full") s.cells_theta = med.integer("cells_theta");
   med.finish();
+  s.cells_theta_even = r.optional_boolean("cells_theta_even").value_or(false);
+  if (s.cells_theta_even && s.topology == "full" && s.cells_theta % 2 != 0)
+    d.add(file, "/medium/cells_theta", "an even sector count (cells_theta_even is true)", std::to_string(s.cells_theta));
   if (r.has("casing")) {
     auto c = r.object("casing");
     s.casing.height = c.quantity("height", Dimension::length);

@@ -60,6 +60,10 @@ struct RevolutionMeshSpec {
   double nose_spacing = 0, tail_spacing = 0;  ///< m, axial arc-length spacing at nose and tail
   double first_cell_height = 0;               ///< m
   double refinement_ratio = 1.4142135623730951;
+  /// Key "cells_theta_even" (optional, false when absent): the coarse and fine levels round
+  /// their scaled sector count to the nearest even number (with 22 at medium: 16 and 32, not
+  /// 16 and 31), so that every level is left-right symmetric, as a casing on top needs.
+  bool cells_theta_even = false;
   /// Meridian grid. "c": the lower boundary runs along the upstream axis into the nose
   /// and from the tail along the wake axis (90 deg corners at both ends, poor cells at a
   /// blunt nose); "o": the hull alone is the lower boundary, the upstream and wake axes are

@@ -1,6 +1,7 @@
 #include "identification/captive_programme.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <set>
 #include <sstream>
@@ -211,12 +212,38 @@ void parse_test(JsonObjectReader& t, double reference_length, double default_rat
   }
 }
 
+// "extends": "BASE.json" (relative to the file): the base programme's keys, overridden by
+// this file's, with this file's tests appended to the base's. Bases may extend in turn.
+nlohmann::json resolve_extends(const nlohmann::json& j, const std::string& file, Diagnostics& diag, int depth) {
+  if (!j.is_object() || !j.contains("extends")) return j;
+  const auto& e = j.at("extends");
+  if (!e.is_string()) {
+    diag.add(file, "/extends", "the file name of the base programme (a string)", json_type_name(e));
+    return j;
+  }
+  if (depth >= 8) {
+    diag.add(file, "/extends", "a chain of at most 8 base programmes", "more (a cycle?)");
+    return j;
+  }
+  const std::filesystem::path base_path = std::filesystem::path(file).parent_path() / e.get<std::string>();
+  nlohmann::json merged = resolve_extends(load_json_file(base_path.string()), base_path.string(), diag, depth + 1);
+  for (const auto& [k, v] : j.items()) {
+    if (k == "extends") continue;
+    if (k == "tests" && merged.contains("tests") && merged["tests"].is_array() && v.is_array())
+      for (const auto& t : v) merged["tests"].push_back(t);
+    else
+      merged[k] = v;
+  }
+  return merged;
+}
+
 }  // namespace
 
-CaptiveProgramme parse_programme(const nlohmann::json& j, const std::string& file,
+CaptiveProgramme parse_programme(const nlohmann::json& j_in, const std::string& file,
                                  Diagnostics& diag) {
   CaptiveProgramme p;
   p.file = file;
+  const nlohmann::json j = resolve_extends(j_in, file, diag, 0);
   p.resolved = j;
   JsonObjectReader r(j, file, "", diag);
   if (!r.valid()) return p;

@@ -43,6 +43,9 @@ struct CaptiveProgramme {
   nlohmann::json resolved;        ///< the programme as read, for sidecars
 };
 
+/// Read a programme. A file may name a base programme, "extends": "BASE.json" (relative to
+/// the file): the base's keys, overridden by the file's, and the base's tests followed by
+/// the file's; `resolved` holds the merged programme.
 CaptiveProgramme load_programme(const std::string& path);
 CaptiveProgramme parse_programme(const nlohmann::json& j, const std::string& file,
                                  Diagnostics& diag);

@@ -3,12 +3,16 @@
 
 Usage (from the repository root, after
     freerun pipeline cases/bb2/pipeline.json --level standard -o WORK):
-    python3 results/bb2-captive-standard/summarise.py WORK
+    python3 results/bb2-captive-standard/summarise.py WORK [WORK_STANDARD_ONLY]
+WORK_STANDARD_ONLY, optional: a work directory of the same level run with programme-standard.json
+alone (110 runs, without the turn arms), whose fit goes beside as "standard_cfd_without_turn_arms".
 
 Writes, beside this script:
   summary.json            the fitted derivatives beside the provisional set, the quick
-                          level's fit and the previous standard fit (summary-bare-hull.json:
-                          the bare hull, far_field, the limiter everywhere), the fast model's
+                          level's fit and the previous standard fits (summary-bare-hull.json:
+                          the bare hull, far_field, the limiter everywhere, session 14;
+                          summary-ahead-sampling.json: the casing mesh, the planes sampling
+                          "ahead", 110 runs, session 15), the fast model's
                           metrics with the fitted set beside MARIN and the CFD free run, and
                           the campaign's size
   identification-report.md, report-<manoeuvre>.md   copies of the pipeline's reports
@@ -46,9 +50,12 @@ def metrics(path):
 
 
 def main():
-    if len(sys.argv) != 2:
+    if len(sys.argv) not in (2, 3):
         sys.exit(__doc__)
     work = sys.argv[1]
+    without_arms = terms(os.path.join(sys.argv[2], "coefficients.json"))[0] if len(sys.argv) == 3 else None
+    ahead = json.load(open(os.path.join(HERE, "summary-ahead-sampling.json")))
+    level = json.load(open(os.path.join(ROOT, "cases", "bb2", "pipeline.json")))["levels"]["standard"]["captive"]
     fit, fit_doc = terms(os.path.join(work, "coefficients.json"))
     prov, _ = terms(os.path.join(ROOT, "cases", "bb2", "coefficients-provisional.json"))
     quick, _ = terms(os.path.join(ROOT, "results", "bb2-pipeline-quick", "coefficients.json"))
@@ -64,14 +71,18 @@ def main():
             continue
         rows[k] = {"standard_cfd": f, "std_error": fit[k].get("std_error"), "records": len(fit[k].get("records", [])),
                    "quick_cfd": value(quick, k), "provisional": value(prov, k),
-                   "standard_cfd_bare_hull": previous["derivatives_prime"].get(k, {}).get("standard_cfd")}
+                   "standard_cfd_bare_hull": previous["derivatives_prime"].get(k, {}).get("standard_cfd"),
+                   "standard_cfd_ahead_sampling": ahead["derivatives_prime"].get(k, {}).get("standard_cfd")}
+        if without_arms is not None:
+            rows[k]["standard_cfd_without_turn_arms"] = value(without_arms, k)
     manoeuvres = {}
     for name in sorted(os.listdir(os.path.join(work, "fast"))):
         mm = {"fast_model_standard_fit": metrics(os.path.join(work, "fast", name, "metrics.json")),
               "cfd_free_run": metrics(os.path.join(work, "cfd", name, "metrics.json"))}
-        prev = previous["manoeuvres"].get(name, {})
-        if prev:
-            mm["bare_hull"] = {k: prev[k] for k in ("fast_model_standard_fit", "cfd_free_run") if k in prev}
+        for label, doc in (("bare_hull", previous), ("ahead_sampling", ahead)):
+            prev = doc["manoeuvres"].get(name, {})
+            if prev:
+                mm[label] = {k: prev[k] for k in ("fast_model_standard_fit", "cfd_free_run") if k in prev}
         base = marin.get("aliases", {}).get(name, name)
         if base in ref:
             mm["marin"] = ref[base]
@@ -85,8 +96,8 @@ def main():
         "freerun": "bb2_captive_standard_summary",
         "produced_by": "results/bb2-captive-standard/summarise.py from `freerun pipeline cases/bb2/pipeline.json --level standard`",
         "freerun_version": camp["version"],
-        "programme": "cases/bb2/programme-standard.json",
-        "settings": "cases/bb2/cfd-captive-casing.json",
+        "programme": "cases/bb2/" + level["programme"],
+        "settings": "cases/bb2/" + level["settings"],
         "mesh": camp["mesh"],
         "runs": len(camp["runs"]),
         "runs_done": sum(r["status"] == "done" for r in camp["runs"]),

@@ -202,6 +202,10 @@ APPENDED = {
     "sail": ("the hull with its fairwater (sail), no stern appendages", "settings/cfd-captive-sail.json"),
     "planes": ("the hull with its four stern appendages (cruciform, baseline position, no ring wing), no sail",
                "settings/cfd-captive-planes.json"),
+    "planes-wf": ("the hull with its four stern appendages as 'planes', the planes sampling their inflow "
+                  "'wall_following' (one chord ahead at each strip's own wall distance; with 'ahead', the sampling of "
+                  "'planes', the inner two of each plane's four strips sampled inside the afterbody: cfd/README.md "
+                  "'Inflow sampling')", "settings/cfd-captive-planes-wf.json"),
 }
 REPRESENTATION = ("The appendages are fixed actuator surfaces (cfd/actuator_surface.hpp), not meshed: a lifting line per "
                   "strip with the inflow sampled from the flow one chord ahead, Helmbold lift slope at A_eff = 2 A (hull as "
@@ -510,10 +514,10 @@ def main():
             "grid_three_level": gci,
         },
     }
-    for cfg in ("sail", "planes"):
+    for cfg in ("sail", "planes", "planes-wf"):
         e = appended(cfg, conv, walls, med, derivs,
                      {k: v["48_steps_per_period"] for k, v in pmm_dt.items() if isinstance(v, dict)})
-        if e is not None:
+        if e is not None and os.path.isdir(os.path.join(HERE, "records", cfg, "fine")):
             e["grid_three_level"] = appended_grid(cfg, coarse, med, fine)
         s[cfg] = e
         if e is None:

@@ -92,6 +92,26 @@ TEST(CasingMesh, ValidSymmetricWallPatchWhoseVolumeConvergesToTheSpecifiedShape)
   EXPECT_LT(err[2], 0.01);
 }
 
+// cells_theta_even: every level keeps an even sector count (a grid line on the top and the
+// bottom, the casing left-right symmetric); without it the fine level would get 31.
+TEST(CasingMesh, EvenSectorCountsAtEveryLevel) {
+  RevolutionMeshSpec spec = read_revolution_mesh_spec(spec_file);
+  ASSERT_TRUE(spec.cells_theta_even);
+  EXPECT_EQ(spec.cells_theta, 22);
+  EXPECT_EQ(at_level(spec, MeshLevel::coarse).cells_theta, 16);
+  EXPECT_EQ(at_level(spec, MeshLevel::fine).cells_theta, 32);
+  spec.cells_theta_even = false;
+  EXPECT_EQ(at_level(spec, MeshLevel::coarse).cells_theta, 16);
+  EXPECT_EQ(at_level(spec, MeshLevel::fine).cells_theta, 31);
+  // the fine level's casing patch is symmetric
+  const Mesh m = make_revolution_mesh(light(at_level(read_revolution_mesh_spec(spec_file), MeshLevel::fine), 32, true));
+  const int pc = m.find_patch("casing");
+  ASSERT_GE(pc, 0);
+  double sy = 0, area = 0;
+  for (int f = m.patches[pc].start; f < m.patches[pc].start + m.patches[pc].size; ++f) sy += m.Cf[f].y() * m.magSf[f], area += m.magSf[f];
+  EXPECT_NEAR(sy / area, 0.0, 1e-12);
+}
+
 TEST(CasingMesh, CasingOnAWedgeOrWithABadShapeIsAnInputError) {
   RevolutionMeshSpec s = read_revolution_mesh_spec(spec_file);
   s.topology = "wedge";

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "freerun/units.hpp"
 #include "test_support.hpp"
@@ -36,6 +37,41 @@ TEST(CaptiveProgramme, StandardProgrammesLoad) {
   EXPECT_TRUE(names.count("arm_r-0.6_b8"));
   EXPECT_TRUE(names.count("tow_U0.73"));
   EXPECT_TRUE(names.count("yaw_a5deg_f0.2Hz"));
+}
+
+// A programme that extends another: the base's keys overridden, the base's tests first.
+TEST(CaptiveProgramme, ExtendsAppendsTestsToTheBase) {
+  const auto base = load_programme(source("cases/bb2/programme-standard.json"));
+  const auto turns = load_programme(source("cases/bb2/programme-standard-turns.json"));
+  ASSERT_EQ(turns.runs.size(), base.runs.size() + 10 + 4);
+  for (std::size_t i = 0; i < base.runs.size(); ++i) EXPECT_EQ(turns.runs[i].name, base.runs[i].name);
+  EXPECT_EQ(turns.runs[base.runs.size()].name, "arm-turn_r-0.9_b-16");
+  EXPECT_EQ(turns.runs.back().name, "arm-turn-rudder_r0.9_dr20");
+  EXPECT_EQ(turns.name, "bb2-standard-turns");
+  EXPECT_EQ(turns.vehicle, base.vehicle);
+  EXPECT_EQ(turns.reference_length, base.reference_length);
+  EXPECT_FALSE(turns.resolved.contains("extends"));
+  EXPECT_EQ(turns.resolved.at("tests").size(), base.resolved.at("tests").size() + 2);
+
+  const std::string dir = ::testing::TempDir();
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir + "/" + name) << text;
+    return dir + "/" + name;
+  };
+  const std::string missing = write("extends-missing.json", R"({"freerun": "captive_programme", "extends": "nowhere.json", "tests": []})");
+  try {
+    load_programme(missing);
+    FAIL() << "a missing base must be an error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("nowhere.json"), std::string::npos) << e.what();
+  }
+  const std::string bad = write("extends-bad.json", R"({"freerun": "captive_programme", "extends": 3, "tests": []})");
+  try {
+    load_programme(bad);
+    FAIL() << "a non-string base must be an error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/extends"), std::string::npos) << e.what();
+  }
 }
 
 CaptiveRun run_of(const nlohmann::json& test, double L = 4.0) {
