@@ -50,9 +50,7 @@ void section_axes(const LiftingPlane& p, double delta, const Eigen::Matrix3d& R,
   normal = R * (std::cos(delta) * n + std::sin(delta) * x);
   span = R * s;
 }
-}  // namespace
 
-namespace {
 // The mesh's wall faces, for the signed normal distance of a point from the nearest one
 // (positive in the fluid: boundary face normals point out of the domain).
 class WallSurface {
@@ -74,7 +72,8 @@ class WallSurface {
   }
   /// The point x + t s whose distance is `target`, with t found by bracketing outward from
   /// x in steps of a tenth of the span and bisection (the distance grows along s for a
-  /// plane whose span axis points away from the hull).
+  /// plane whose span axis points away from the hull). A strip whose centre lies inside the
+  /// hull (target < 0: a buried root) samples inside it too, and sees the wall's velocity.
   Vec3 along_to_distance(const Vec3& x, const Vec3& s, double target, const LiftingPlane& p) const {
     if (faces_.empty())
       throw InputError("", "actuator surface " + p.name + " inflow_sampling",
