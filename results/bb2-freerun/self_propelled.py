@@ -2,6 +2,11 @@
 """BB2 self-propelled straight lines in the native CFD (rpm_for_speed: the steady start's self-propulsion search).
 
     python3 results/bb2-freerun/self_propelled.py out/straight-0_73 out/straight-0_97 out/straight-1_19
+    python3 results/bb2-freerun/self_propelled.py --label casing-wf [--tow 1_19=N] RUN ...
+
+--label L writes straight-self-propelled-L.json and straight-<speed>-self-propelled-L-trajectory-1s.csv
+instead (other settings than the first runs'); --tow TAG=N replaces the towed appended resistance
+at a speed (for another mesh or settings).
 
 Each RUN is `freerun cfd simulate cases/bb2/cfd-freerun-coarse.json cases/bb2/vehicle.json
 cases/bb2/manoeuvres/straight-<speed>.json -o RUN`. Writes straight-self-propelled.json: per speed the
@@ -16,8 +21,21 @@ import csv, json, os, sys
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.normpath(os.path.join(here, "..", ".."))
 TOW_APPENDED_N = {"1_19": 15.30}  # hull + planes and sail as actuator surfaces, coarse (README.md)
+args, label, tow = sys.argv[1:], "", {}
+while args and args[0].startswith("--"):
+    if args[0] == "--label" and len(args) > 1:
+        label, args = "-" + args[1], args[2:]
+    elif args[0] == "--tow" and len(args) > 1:
+        tag, value = args[1].split("=", 1)
+        tow[tag], args = float(value), args[2:]
+    else:
+        sys.exit(__doc__)
+if label:  # another mesh or settings: the bare-mesh tow does not apply
+    TOW_APPENDED_N = tow
+else:
+    TOW_APPENDED_N.update(tow)
 out = {"description": __doc__.strip().splitlines()[0], "runs": {}}
-for run in sys.argv[1:]:
+for run in args:
     side = json.load(open(os.path.join(run, "trajectory.json")))
     name = side["manoeuvre"]["name"]
     tag = name.replace("straight-", "")
@@ -50,13 +68,13 @@ for run in sys.argv[1:]:
     if tag in TOW_APPENDED_N:
         e["thrust_deduction_against_appended_tow"] = round(1 - TOW_APPENDED_N[tag] / sp["thrust_N"], 3)
     out["runs"][name] = e
-    with open(os.path.join(here, "%s-self-propelled-trajectory-1s.csv" % name), "w", newline="") as f:
+    with open(os.path.join(here, "%s-self-propelled%s-trajectory-1s.csv" % (name, label)), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(rows[0].keys())
         for r in rows:
             if abs(float(r["t_s"]) - round(float(r["t_s"]))) < 1e-6:
                 w.writerow(r.values())
-json.dump(out, open(os.path.join(here, "straight-self-propelled.json"), "w"), indent=1)
+json.dump(out, open(os.path.join(here, "straight-self-propelled%s.json" % label), "w"), indent=1)
 for n, e in out["runs"].items():
     print(n, json.dumps({k: e[k] for k in ("cfd_self_propulsion", "fast_model_self_propulsion", "cfd_minus_fast_pct",
                                            "speed_end_mps")}), e["pitch_peak_to_peak_per_10s"])
