@@ -875,7 +875,9 @@ NativeCaptiveSetup prepare_native_captive(const CaptiveCfdOptions& o) {
 }
 
 std::vector<std::string> NativeCaptiveSetup::input_files() const {
-  std::vector<std::string> f = {programme.file, settings.file, settings.flow_case.file};
+  std::vector<std::string> f = programme.files.empty() ? std::vector<std::string>{programme.file} : programme.files;
+  f.push_back(settings.file);
+  f.push_back(settings.flow_case.file);
   f.push_back(options.mesh_spec.empty() ? settings.flow_case.mesh_path : options.mesh_spec);
   return f;
 }

@@ -214,7 +214,8 @@ void parse_test(JsonObjectReader& t, double reference_length, double default_rat
 
 // "extends": "BASE.json" (relative to the file): the base programme's keys, overridden by
 // this file's, with this file's tests appended to the base's. Bases may extend in turn.
-nlohmann::json resolve_extends(const nlohmann::json& j, const std::string& file, Diagnostics& diag, int depth) {
+nlohmann::json resolve_extends(const nlohmann::json& j, const std::string& file, Diagnostics& diag, int depth,
+                               std::vector<std::string>& files) {
   if (!j.is_object() || !j.contains("extends")) return j;
   const auto& e = j.at("extends");
   if (!e.is_string()) {
@@ -226,7 +227,8 @@ nlohmann::json resolve_extends(const nlohmann::json& j, const std::string& file,
     return j;
   }
   const std::filesystem::path base_path = std::filesystem::path(file).parent_path() / e.get<std::string>();
-  nlohmann::json merged = resolve_extends(load_json_file(base_path.string()), base_path.string(), diag, depth + 1);
+  files.push_back(base_path.string());
+  nlohmann::json merged = resolve_extends(load_json_file(base_path.string()), base_path.string(), diag, depth + 1, files);
   for (const auto& [k, v] : j.items()) {
     if (k == "extends") continue;
     if (k == "tests" && merged.contains("tests") && merged["tests"].is_array() && v.is_array())
@@ -243,7 +245,8 @@ CaptiveProgramme parse_programme(const nlohmann::json& j_in, const std::string& 
                                  Diagnostics& diag) {
   CaptiveProgramme p;
   p.file = file;
-  const nlohmann::json j = resolve_extends(j_in, file, diag, 0);
+  p.files = {file};
+  const nlohmann::json j = resolve_extends(j_in, file, diag, 0, p.files);
   p.resolved = j;
   JsonObjectReader r(j, file, "", diag);
   if (!r.valid()) return p;

@@ -41,11 +41,14 @@ struct CaptiveProgramme {
   double sample_rate = 50.0;      ///< Hz, default for every test
   std::vector<CaptiveRun> runs;
   nlohmann::json resolved;        ///< the programme as read, for sidecars
+  std::vector<std::string> files; ///< the file and every base it extends (the inputs of a stage key)
 };
 
 /// Read a programme. A file may name a base programme, "extends": "BASE.json" (relative to
 /// the file): the base's keys, overridden by the file's, and the base's tests followed by
-/// the file's; `resolved` holds the merged programme.
+/// the file's; `resolved` holds the merged programme, `files` the file and its bases. An
+/// error in a base's test is reported under this file's name, at the test's index in the
+/// merged list (the base's tests come first, so it is the index in the base).
 CaptiveProgramme load_programme(const std::string& path);
 CaptiveProgramme parse_programme(const nlohmann::json& j, const std::string& file,
                                  Diagnostics& diag);

@@ -430,7 +430,8 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
     s.name = "captive";
     s.outputs = {captive_dir};
     if (L->captive_engine == "rom") {
-      s.inputs = {L->programme, L->captive_coefficients};
+      s.inputs = identification::load_programme(L->programme).files;  // the file and any base it extends
+      s.inputs.push_back(L->captive_coefficients);
       s.parameters = {{"engine", L->captive_engine}, {"noise", L->noise}, {"seed", L->seed}};
       s.run = [&] {
         fs::remove_all(captive_dir);
@@ -451,7 +452,7 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
       if (native) {
         s.inputs = native->input_files();
       } else {
-        s.inputs = {L->programme};
+        s.inputs = identification::load_programme(L->programme).files;
         if (!k.settings.empty()) s.inputs.push_back(k.settings);
         const std::string mesh =
             !k.mesh.empty() ? k.mesh : (fs::path(pc.vehicle).parent_path() / "cfd-mesh.json").string();

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 
 #include "freerun/units.hpp"
@@ -51,6 +52,10 @@ TEST(CaptiveProgramme, ExtendsAppendsTestsToTheBase) {
   EXPECT_EQ(turns.vehicle, base.vehicle);
   EXPECT_EQ(turns.reference_length, base.reference_length);
   EXPECT_FALSE(turns.resolved.contains("extends"));
+  // the base is an input of whatever is keyed on the programme (a pipeline stage)
+  ASSERT_EQ(turns.files.size(), 2u);
+  EXPECT_EQ(std::filesystem::path(turns.files[1]).filename(), "programme-standard.json");
+  EXPECT_EQ(base.files.size(), 1u);
   EXPECT_EQ(turns.resolved.at("tests").size(), base.resolved.at("tests").size() + 2);
 
   const std::string dir = ::testing::TempDir();
