@@ -97,7 +97,15 @@ class WallSurface {
       if ((fc < 0) == (fa < 0)) a = c, fa = fc;
       else b = c, fb = fc;
     }
-    return x + 0.5 * (a + b) * s;
+    // the distance to the nearest face centre jumps where the nearest face changes; a
+    // bisection that closed on such a jump instead of a root is refused
+    const double t = 0.5 * (a + b), miss = std::abs(f(t));
+    if (miss > 0.05 * std::abs(target) + 1e-3)
+      throw InputError("", "actuator surface " + p.name + " inflow_sampling",
+                       "a point one chord ahead at the strip's wall distance " + format_number(target) + " m",
+                       "a jump of the wall distance along the span axis there (" + format_number(miss) +
+                       " m off; refine the mesh at the wall or use \"ahead\")");
+    return x + t * s;
   }
 
  private:

@@ -89,6 +89,11 @@ CfdFreeRunSettings read_cfd_free_run_settings(const std::string& file) {
                   "a fraction of the thrust between 0 and 0.5", format_number(s.self_propulsion_tolerance));
       sp->require(s.self_propulsion_interval > 0, "update_interval_iterations", "a positive number of iterations",
                   std::to_string(s.self_propulsion_interval));
+      if (const auto ft = sp->optional_number("flow_force_tolerance")) {
+        s.self_propulsion_flow_force_tolerance = *ft;
+        sp->require(*ft > 0 && *ft < 0.1, "flow_force_tolerance", "a relative force change between 0 and 0.1",
+                    format_number(*ft));
+      }
       sp->finish();
     }
     st.finish();
@@ -317,7 +322,8 @@ CfdFreeRunSummary run_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v
   } else {
     stepper->start();
     if (s.have_steady_start && self_propelled) {
-      SelfPropulsionSearch search{m_fixed.propulsion.rps, s.self_propulsion_tolerance, s.self_propulsion_interval};
+      SelfPropulsionSearch search{m_fixed.propulsion.rps, s.self_propulsion_tolerance, s.self_propulsion_interval,
+                                  s.self_propulsion_flow_force_tolerance};
       const int its = flow.start_steady(0.0, stepper->state().nu, run_up_steps, s.steady_case, &search);
       self_point = *flow.report().self_propulsion;
       prop = propulsion_at(search.rps);

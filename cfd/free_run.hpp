@@ -72,6 +72,7 @@ struct CfdFreeRunSettings {
   bool have_self_propulsion = false;  ///< steady_start.self_propulsion given
   double self_propulsion_tolerance = 0;
   int self_propulsion_interval = 0;
+  double self_propulsion_flow_force_tolerance = 0;  ///< optional; 0: the steady case's force tolerance
   bool have_planes = false;
   PlaneSurfaceModel planes;
   double run_up = 0;          ///< s

@@ -322,7 +322,9 @@ int CfdFreeRunningFlow::start_steady(double t0, const Vec6& nu0, int hold_steps,
   ForceReference ref = I.ref;
   std::vector<double> history;
   int it = 0;
-  bool converged = false, diverged = false;
+  bool converged = false, diverged = false, last_balanced = false;
+  double last_rmax = 0, last_dF = 0;
+  const double force_tolerance = sp && sp->flow_force_tolerance > 0 ? sp->flow_force_tolerance : sc.force_tolerance;
   for (it = 1; it <= sc.iterations; ++it) {
     if (sp) {
       const double VA = disk_->inflow_speed(I.mesh, ss.U.c, at_rest);
@@ -366,12 +368,22 @@ int CfdFreeRunningFlow::start_steady(double t0, const Vec6& nu0, int hold_steps,
       std::printf("\n");
       std::fflush(stdout);
     }
-    if ((rmax < sc.residual_tolerance || dF < sc.force_tolerance) && balanced) {
+    last_rmax = rmax, last_dF = dF, last_balanced = balanced;
+    if ((rmax < sc.residual_tolerance || dF < force_tolerance) && balanced) {
       converged = true;
       break;
     }
   }
   if (diverged) throw std::runtime_error("the steady start at " + format_number(sc.speed) + " m/s diverged at iteration " + std::to_string(it));
+  if (!converged && sp && last_balanced)
+    throw std::runtime_error("the steady start at " + format_number(sc.speed) + " m/s found the self-propulsion point (" +
+                             format_number(60 * n) + " rpm, net axial force " + format_number(point.net_X_N) +
+                             " N against a thrust of " + format_number(disk_->thrust()) + " N) but its flow did not converge in " +
+                             std::to_string(sc.iterations) + " iterations of " + file + ": the axial force still changes by " +
+                             format_number(last_dF) + " of itself over " + std::to_string(sc.force_window) +
+                             " iterations (force tolerance " + format_number(force_tolerance) + "), residual " +
+                             format_number(last_rmax) + " (residual_tolerance " + format_number(sc.residual_tolerance) +
+                             "); raise the steady case's iterations or steady_start.self_propulsion.flow_force_tolerance");
   if (!converged && sp)
     throw std::runtime_error("the self-propulsion search at " + format_number(sc.speed) + " m/s did not converge in " +
                              std::to_string(sc.iterations) + " iterations of " + file + ": at " + format_number(60 * n) +

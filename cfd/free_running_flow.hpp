@@ -96,6 +96,9 @@ struct SelfPropulsionSearch {
   double rps = 0;         ///< in: the first guess; out: the self-propulsion rps
   double tolerance = 0;   ///< |net X| / T at which the search has converged
   int interval = 0;       ///< SIMPLE iterations between rpm updates
+  /// The steady flow's force tolerance during the search (0: the steady case's own): with
+  /// the disk in, a flow that settles into a small limit cycle may need a looser one.
+  double flow_force_tolerance = 0;
 };
 
 /// The self-propulsion point a steady start found.

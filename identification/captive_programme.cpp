@@ -222,13 +222,24 @@ nlohmann::json resolve_extends(const nlohmann::json& j, const std::string& file,
     diag.add(file, "/extends", "the file name of the base programme (a string)", json_type_name(e));
     return j;
   }
+  const std::filesystem::path base_path = std::filesystem::path(file).parent_path() / e.get<std::string>();
+  for (const auto& f : files)
+    if (std::filesystem::weakly_canonical(f) == std::filesystem::weakly_canonical(base_path)) {
+      diag.add(file, "/extends", "a base programme that does not extend this one again", "a cycle through " + f);
+      return j;
+    }
   if (depth >= 8) {
-    diag.add(file, "/extends", "a chain of at most 8 base programmes", "more (a cycle?)");
+    diag.add(file, "/extends", "a chain of at most 8 base programmes", "more");
     return j;
   }
-  const std::filesystem::path base_path = std::filesystem::path(file).parent_path() / e.get<std::string>();
   files.push_back(base_path.string());
-  nlohmann::json merged = resolve_extends(load_json_file(base_path.string()), base_path.string(), diag, depth + 1, files);
+  const nlohmann::json base = load_json_file(base_path.string());
+  if (!base.is_object() || base.value("freerun", "") != "captive_programme") {
+    diag.add(base_path.string(), "/freerun", "\"captive_programme\" (the base that " + file + " extends)",
+             base.is_object() ? json_excerpt(base.value("freerun", nlohmann::json())) : json_type_name(base));
+    return j;
+  }
+  nlohmann::json merged = resolve_extends(base, base_path.string(), diag, depth + 1, files);
   for (const auto& [k, v] : j.items()) {
     if (k == "extends") continue;
     if (k == "tests" && merged.contains("tests") && merged["tests"].is_array() && v.is_array())

@@ -96,8 +96,8 @@ def main():
         "freerun": "bb2_captive_standard_summary",
         "produced_by": "results/bb2-captive-standard/summarise.py from `freerun pipeline cases/bb2/pipeline.json --level standard`",
         "freerun_version": camp["version"],
-        "programme": "cases/bb2/" + level["programme"],
-        "settings": "cases/bb2/" + level["settings"],
+        "programme": camp["programme_file"],  # as the campaign in WORK recorded it
+        "settings": "cases/bb2/" + level["settings"],  # the level's (the campaign keeps their content, not the path)
         "mesh": camp["mesh"],
         "runs": len(camp["runs"]),
         "runs_done": sum(r["status"] == "done" for r in camp["runs"]),

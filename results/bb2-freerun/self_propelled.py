@@ -25,7 +25,7 @@ args, label, tow = sys.argv[1:], "", {}
 while args and args[0].startswith("--"):
     if args[0] == "--label" and len(args) > 1:
         label, args = "-" + args[1], args[2:]
-    elif args[0] == "--tow" and len(args) > 1:
+    elif args[0] == "--tow" and len(args) > 1 and "=" in args[1]:
         tag, value = args[1].split("=", 1)
         tow[tag], args = float(value), args[2:]
     else:

@@ -104,7 +104,8 @@ TEST(CasingMesh, EvenSectorCountsAtEveryLevel) {
   EXPECT_EQ(at_level(spec, MeshLevel::coarse).cells_theta, 16);
   EXPECT_EQ(at_level(spec, MeshLevel::fine).cells_theta, 31);
   // the fine level's casing patch is symmetric
-  const Mesh m = make_revolution_mesh(light(at_level(read_revolution_mesh_spec(spec_file), MeshLevel::fine), 32, true));
+  const RevolutionMeshSpec fine = at_level(read_revolution_mesh_spec(spec_file), MeshLevel::fine);
+  const Mesh m = make_revolution_mesh(light(fine, fine.cells_theta, true));
   const int pc = m.find_patch("casing");
   ASSERT_GE(pc, 0);
   double sy = 0, area = 0;

@@ -46,14 +46,16 @@ struct Bb2Setup {
   BodyPose pose;  // x_mesh = R x_body + origin: mesh x from the nose aft, body origin 1.76 m aft of it
 };
 
+Bb2Setup bb2_at(MeshLevel level) {
+  Bb2Setup st;
+  st.mesh = make_revolution_mesh(at_level(read_revolution_mesh_spec(source + "/cases/bb2/cfd-mesh-casing.json"), level));
+  st.pose.R = Eigen::Vector3d(-1, 1, -1).asDiagonal();
+  st.pose.origin = Vec3(1.76, 0, 0);
+  return st;
+}
+
 const Bb2Setup& bb2_coarse() {
-  static const Bb2Setup s = [] {
-    Bb2Setup st;
-    st.mesh = make_revolution_mesh(at_level(read_revolution_mesh_spec(source + "/cases/bb2/cfd-mesh-casing.json"), MeshLevel::coarse));
-    st.pose.R = Eigen::Vector3d(-1, 1, -1).asDiagonal();
-    st.pose.origin = Vec3(1.76, 0, 0);
-    return st;
-  }();
+  static const Bb2Setup s = bb2_at(MeshLevel::coarse);
   return s;
 }
 
@@ -85,40 +87,54 @@ double force_ratio(InflowSampling s, double* expected) {
   *expected = e / a.strip_samples().size();
   return f_bl / f_free;
 }
+
+// The sampling points of both modes on one mesh; returns the number of strips whose
+// wall-following point had to move outward (those whose "ahead" point is at or in the wall).
+void check_sampling(const Bb2Setup& S, const char* level) {
+  const auto ahead_planes = bb2_stern_planes(InflowSampling::ahead);
+  const auto wall_planes = bb2_stern_planes(InflowSampling::wall_following);
+  ASSERT_EQ(ahead_planes.size(), 4u);
+  ActuatorSurfaces ahead(ahead_planes, 1000.0), wall(wall_planes, 1000.0);
+  ahead.locate(S.mesh, S.pose);
+  wall.locate(S.mesh, S.pose);
+  const auto& sa = ahead.strip_samples();
+  const auto& sw = wall.strip_samples();
+  ASSERT_EQ(sa.size(), 16u);
+  ASSERT_EQ(sw.size(), 16u);
+  std::vector<int> at_wall(4, 0), moved_out(4, 0);
+  for (std::size_t k = 0; k < sw.size(); ++k) {
+    const LiftingPlane& p = wall_planes[sw[k].plane];
+    const double eta = (k % p.strips + 0.5) / p.strips;
+    const double chord = p.root_chord + eta * (p.tip_chord - p.root_chord);
+    const double x_centre = S.pose.R.col(0).dot(sw[k].centre_mesh - S.pose.origin);
+    const double x_sample = S.pose.R.col(0).dot(sw[k].sample_mesh - S.pose.origin);
+    // one chord ahead of the leading edge (the hinge is a quarter chord behind it)
+    EXPECT_NEAR(x_sample - x_centre, (1 + p.hinge_fraction) * chord, 1e-12) << level << " strip " << k;
+    EXPECT_GT(sw[k].centre_wall_distance, 0.0) << level << " strip " << k << " centre inside the hull";
+    EXPECT_NEAR(sw[k].centre_wall_distance, sa[k].centre_wall_distance, 1e-15);
+    // wall_following: the "ahead" point moved along the span axis only, to the strip's distance
+    EXPECT_NEAR(sw[k].sample_wall_distance, sw[k].centre_wall_distance, 1e-6) << level << " strip " << k;
+    const Vec3 shift = S.pose.R.transpose() * (sw[k].sample_mesh - sa[k].sample_mesh);
+    EXPECT_LT(shift.cross(p.span_axis).norm(), 1e-12) << level << " strip " << k;
+    if (sa[k].sample_wall_distance < 0.25 * sa[k].centre_wall_distance) {
+      ++at_wall[sw[k].plane];
+      if (shift.dot(p.span_axis) > 0.01) ++moved_out[sw[k].plane];
+    }
+    if (k < 4)
+      std::printf("%-6s strip %zu: centre %.4f m from the wall; ahead samples at %.4f m, wall_following at %.4f m\n", level,
+                  k, sw[k].centre_wall_distance, sa[k].sample_wall_distance, sw[k].sample_wall_distance);
+  }
+  for (int ip = 0; ip < 4; ++ip) {
+    EXPECT_GE(at_wall[ip], 1) << level << " plane " << ip << ": the record of the defect, a strip sampling at the wall";
+    EXPECT_EQ(moved_out[ip], at_wall[ip]) << level << " plane " << ip << ": those strips' samples move outward";
+  }
+}
 }  // namespace
 
 TEST(InflowSampling, WallFollowingSamplesOneChordAheadAtTheStripsOwnWallDistance) {
-  const Bb2Setup& S = bb2_coarse();
-  for (InflowSampling mode : {InflowSampling::ahead, InflowSampling::wall_following}) {
-    const auto planes = bb2_stern_planes(mode);
-    ASSERT_EQ(planes.size(), 4u);
-    ActuatorSurfaces a(planes, 1000.0);
-    a.locate(S.mesh, S.pose);
-    const auto& ss = a.strip_samples();
-    ASSERT_EQ(ss.size(), 16u);
-    int at_wall = 0;
-    for (std::size_t k = 0; k < ss.size(); ++k) {
-      const LiftingPlane& p = planes[ss[k].plane];
-      // one chord ahead of the leading edge, whatever the mode
-      const double x_centre = S.pose.R.col(0).dot(ss[k].centre_mesh - S.pose.origin);
-      const double x_sample = S.pose.R.col(0).dot(ss[k].sample_mesh - S.pose.origin);
-      EXPECT_NEAR(x_sample - x_centre, (1 + p.hinge_fraction) * p.root_chord, 1e-12);
-      EXPECT_GT(ss[k].centre_wall_distance, 0.0) << "strip " << k << " centre inside the hull";
-      if (ss[k].sample_wall_distance < 0.25 * ss[k].centre_wall_distance) ++at_wall;
-      if (k < 4) std::printf("%-15s strip %zu: centre %.4f m from the wall, sample %.4f m\n", to_string(mode), k % 4,
-                  ss[k].centre_wall_distance, ss[k].sample_wall_distance);
-      if (mode == InflowSampling::wall_following) {
-        EXPECT_NEAR(ss[k].sample_wall_distance, ss[k].centre_wall_distance, 1e-9);
-        // moved outward along the span axis only
-        const Vec3 d = S.pose.R.transpose() * (ss[k].sample_mesh - ss[k].centre_mesh);
-        EXPECT_NEAR(d.dot(Vec3::UnitX().cross(p.span_axis).normalized()), 0.0, 1e-12);
-      }
-    }
-    if (mode == InflowSampling::ahead)
-      EXPECT_GE(at_wall, 4) << "the record of the defect: at least one strip per plane samples at the wall";
-    else
-      EXPECT_EQ(at_wall, 0);
-  }
+  check_sampling(bb2_coarse(), "coarse");
+  check_sampling(bb2_at(MeshLevel::medium), "medium");
+  check_sampling(bb2_at(MeshLevel::fine), "fine");
 }
 
 TEST(InflowSampling, PlanesInAnAnalyticBoundaryLayerSeeTheirOwnHeightsVelocity) {

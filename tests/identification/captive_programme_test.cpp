@@ -70,6 +70,21 @@ TEST(CaptiveProgramme, ExtendsAppendsTestsToTheBase) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("nowhere.json"), std::string::npos) << e.what();
   }
+  const std::string cycle = write("extends-cycle.json", R"({"freerun": "captive_programme", "extends": "extends-cycle.json", "tests": []})");
+  try {
+    load_programme(cycle);
+    FAIL() << "a programme that extends itself must be an error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cycle"), std::string::npos) << e.what();
+  }
+  write("not-a-programme.json", R"({"freerun": "vehicle"})");
+  const std::string wrong = write("extends-wrong.json", R"({"freerun": "captive_programme", "extends": "not-a-programme.json", "tests": []})");
+  try {
+    load_programme(wrong);
+    FAIL() << "a base that is not a programme must be an error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not-a-programme.json"), std::string::npos) << e.what();
+  }
   const std::string bad = write("extends-bad.json", R"({"freerun": "captive_programme", "extends": 3, "tests": []})");
   try {
     load_programme(bad);
