@@ -206,6 +206,9 @@ APPENDED = {
                   "'wall_following' (one chord ahead at each strip's own wall distance; with 'ahead', the sampling of "
                   "'planes', the inner two of each plane's four strips sampled inside the afterbody: cfd/README.md "
                   "'Inflow sampling')", "settings/cfd-captive-planes-wf.json"),
+    "sail-wf": ("the hull with its fairwater as 'sail', the sail sampling its inflow 'wall_following' (its "
+                "'ahead' point lies on the forebody, farther from the wall than the strips)",
+                "settings/cfd-captive-sail-wf.json"),
 }
 REPRESENTATION = ("The appendages are fixed actuator surfaces (cfd/actuator_surface.hpp), not meshed: a lifting line per "
                   "strip with the inflow sampled from the flow one chord ahead, Helmbold lift slope at A_eff = 2 A (hull as "
@@ -514,7 +517,7 @@ def main():
             "grid_three_level": gci,
         },
     }
-    for cfg in ("sail", "planes", "planes-wf"):
+    for cfg in ("sail", "planes", "planes-wf", "sail-wf"):
         e = appended(cfg, conv, walls, med, derivs,
                      {k: v["48_steps_per_period"] for k, v in pmm_dt.items() if isinstance(v, dict)})
         if e is not None and os.path.isdir(os.path.join(HERE, "records", cfg, "fine")):
