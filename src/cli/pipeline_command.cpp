@@ -430,7 +430,7 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
     s.name = "captive";
     s.outputs = {captive_dir};
     if (L->captive_engine == "rom") {
-      s.inputs = identification::load_programme(L->programme).files;  // the file and any base it extends
+      s.inputs = programme.files;  // the file and any base it extends
       s.inputs.push_back(L->captive_coefficients);
       s.parameters = {{"engine", L->captive_engine}, {"noise", L->noise}, {"seed", L->seed}};
       s.run = [&] {
@@ -452,7 +452,7 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
       if (native) {
         s.inputs = native->input_files();
       } else {
-        s.inputs = identification::load_programme(L->programme).files;
+        s.inputs = programme.files;
         if (!k.settings.empty()) s.inputs.push_back(k.settings);
         const std::string mesh =
             !k.mesh.empty() ? k.mesh : (fs::path(pc.vehicle).parent_path() / "cfd-mesh.json").string();
