@@ -27,6 +27,8 @@ LiftingPlane read_lifting_plane(JsonObjectReader& pr) {
   p.alpha_width = pr.quantity("alpha_width", Dimension::angle);
   p.strips = pr.integer("strips");
   p.sampling = read_inflow_sampling(pr);
+  p.settings_file = pr.file();
+  p.settings_path = pr.path();
   return p;
 }
 
@@ -39,6 +41,16 @@ const char* to_string(InflowSampling s) { return s == InflowSampling::wall_follo
 
 namespace {
 constexpr double pi = 3.14159265358979323846;
+
+// The error of a plane's settings key found when the plane meets the mesh: in the file and
+// at the path it was read from, or, for a plane built in memory, under its name.
+InputError plane_error(const LiftingPlane& p, const std::string& key, const std::string& expected,
+                       const std::string& found) {
+  const std::string path = p.settings_file.empty() && p.settings_path.empty()
+                               ? "actuator surface " + p.name + " " + key
+                               : p.settings_path + "/" + key;
+  return InputError(p.settings_file, path, expected + " (actuator surface " + p.name + ")", found);
+}
 
 // Deflected chord direction (leading to trailing edge) and normal of a plane.
 void section_axes(const LiftingPlane& p, double delta, const Eigen::Matrix3d& R, Vec3& chord, Vec3& normal, Vec3& span) {
@@ -76,8 +88,8 @@ class WallSurface {
   /// hull (target < 0: a buried root) samples inside it too, and sees the wall's velocity.
   Vec3 along_to_distance(const Vec3& x, const Vec3& s, double target, const LiftingPlane& p) const {
     if (faces_.empty())
-      throw InputError("", "actuator surface " + p.name + " inflow_sampling",
-                       "a mesh with a wall patch (wall_following measures the distance from the wall)", "no wall faces");
+      throw plane_error(p, "inflow_sampling", "a mesh with a wall patch (wall_following measures the distance from the wall)",
+                        "no wall faces");
     auto f = [&](double t) { return distance(x + t * s) - target; };
     const double step = 0.1 * p.span;
     double a = 0, fa = f(0), b = 0, fb = fa;
@@ -88,10 +100,10 @@ class WallSurface {
       fb = f(b);
     }
     if ((fa < 0) == (fb < 0))
-      throw InputError("", "actuator surface " + p.name + " inflow_sampling",
-                       "a point one chord ahead of every strip at the strip's distance from the wall, within 6 spans "
-                       "along the span axis",
-                       "none (is the span axis pointing away from the hull?)");
+      throw plane_error(p, "inflow_sampling",
+                        "a point one chord ahead of every strip at the strip's distance from the wall, within 6 spans "
+                        "along the span axis",
+                        "none (is the span axis pointing away from the hull?)");
     for (int i = 0; i < 60; ++i) {
       const double c = 0.5 * (a + b), fc = f(c);
       if ((fc < 0) == (fa < 0)) a = c, fa = fc;
@@ -101,10 +113,10 @@ class WallSurface {
     // bisection that closed on such a jump instead of a root is refused
     const double t = 0.5 * (a + b), miss = std::abs(f(t));
     if (miss > 0.05 * std::abs(target) + 1e-3)
-      throw InputError("", "actuator surface " + p.name + " inflow_sampling",
-                       "a point one chord ahead at the strip's wall distance " + format_number(target) + " m",
-                       "a jump of the wall distance along the span axis there (" + format_number(miss) +
-                       " m off; refine the mesh at the wall or use \"ahead\")");
+      throw plane_error(p, "inflow_sampling",
+                        "a point one chord ahead at the strip's wall distance " + format_number(target) + " m",
+                        "a jump of the wall distance along the span axis there (" + format_number(miss) +
+                            " m off; refine the mesh at the wall or use \"ahead\")");
     return x + t * s;
   }
 
@@ -226,9 +238,10 @@ void ActuatorSurfaces::assign_cells(const Mesh& mesh) {
       }
     }
     if (st.cells.empty())
-      throw InputError("", "actuator surface " + p.name,
-                       "cells inside every strip of the plane (refine the mesh, thicken the slab or use fewer strips)",
-                       "a strip with no cell centre");
+      throw plane_error(p, "thickness_m",
+                        "cells inside every strip of the plane (refine the mesh, thicken the slab or use fewer strips)",
+                        "a strip with no cell centre (slab " + format_number(p.thickness) + " m, " +
+                            std::to_string(p.strips) + " strips)");
   }
 }
 

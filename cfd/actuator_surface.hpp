@@ -66,6 +66,10 @@ struct LiftingPlane {
   double alpha_width = 0.0;      ///< rad, sharpness of the stall blend
   int strips = 8;
   InflowSampling sampling = InflowSampling::ahead;
+  /// Where the plane's settings were read: the file and the JSON path of the object that
+  /// holds "thickness_m", "strips" and "inflow_sampling" (empty when built in memory). The
+  /// errors found only when the plane meets a mesh name them.
+  std::string settings_file, settings_path;
 
   double area() const { return 0.5 * (root_chord + tip_chord) * span; }
   double aspect_ratio() const { return span * span / area(); }
@@ -80,7 +84,8 @@ struct LiftingPlane {
 /// "hinge_fraction", "thickness_m", "aspect_ratio_factor", "cd0", "oswald",
 /// "alpha_stall_deg", "alpha_width_deg", "strips", and the optional "inflow_sampling"
 /// ("ahead", the default when absent so that older settings give the same numbers, or
-/// "wall_following"). Errors go to the reader's diagnostics;
+/// "wall_following"). The plane's settings_file and settings_path are the reader's. Errors
+/// go to the reader's diagnostics;
 /// the caller checks IsValid() and finishes the reader (other keys may follow).
 LiftingPlane read_lifting_plane(JsonObjectReader& r);
 

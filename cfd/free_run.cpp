@@ -49,6 +49,7 @@ CfdFreeRunSettings read_cfd_free_run_settings(const std::string& file) {
   if (r.has("planes")) {
     auto p = r.object("planes");
     s.have_planes = true;
+    s.planes.file = file;
     s.planes.hinge_fraction = p.number("hinge_fraction");
     s.planes.thickness = p.quantity("thickness", Dimension::length);
     s.planes.aspect_ratio_factor = p.number("aspect_ratio_factor");

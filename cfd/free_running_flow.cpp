@@ -212,6 +212,8 @@ void CfdFreeRunningFlow::attach_planes(const Vehicle& v, const PlaneSurfaceModel
     p.alpha_width = model.alpha_width;
     p.strips = model.strips;
     p.sampling = model.sampling;
+    p.settings_file = model.file;
+    p.settings_path = "/planes";
     std::string e;
     if (!p.IsValid(&e)) throw InputError(file, "/planes/" + cp.name, "a valid lifting plane", e);
     lp.push_back(p);
@@ -220,7 +222,9 @@ void CfdFreeRunningFlow::attach_planes(const Vehicle& v, const PlaneSurfaceModel
   if (model.carry_sail) {
     if (!v.sail)
       throw InputError(file, "/sail", "a sail (the free-run settings carry one: sail.carried)", "none");
-    const LiftingPlane p = sail_lifting_plane(*v.sail, model);
+    LiftingPlane p = sail_lifting_plane(*v.sail, model);
+    p.settings_file = model.file;
+    p.settings_path = "/sail";
     std::string e;
     if (!p.IsValid(&e)) throw InputError(file, "/sail", "a valid lifting surface for the sail", e);
     lp.push_back(p);

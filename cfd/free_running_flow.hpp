@@ -81,6 +81,9 @@ struct PlaneSurfaceModel {
   bool carry_sail = false;
   double sail_thickness = 0;  ///< m
   int sail_strips = 0;
+  /// The settings file the model was read from ("" when built in memory): the surfaces'
+  /// errors found on the mesh name it, with the key under "/planes" or "/sail".
+  std::string file;
 };
 
 /// The actuator surface of a vehicle's fixed sail: hinge root on the deck at

@@ -147,3 +147,28 @@ TEST(InflowSampling, PlanesInAnAnalyticBoundaryLayerSeeTheirOwnHeightsVelocity) 
   EXPECT_NEAR(r_wall, expected, 0.03 * expected);
   EXPECT_LT(r_ahead, 0.75 * expected) << "the record of the defect";
 }
+
+// A fault found only when the planes meet the mesh (here a slab so thin that a strip holds
+// no cell centre) names the settings file and the key of the plane that was read from it.
+TEST(InflowSampling, AStripWithoutCellsNamesTheSettingsFileAndKey) {
+  const std::string file = source + "/cases/bb2/cfd-captive-casing.json";
+  const auto j = load_json_file(file);
+  Diagnostics d;
+  auto readers = JsonObjectReader(j, file, "", d).object_array("planes");
+  ASSERT_FALSE(readers.empty());
+  LiftingPlane p = read_lifting_plane(readers[0]);
+  d.throw_if_any();
+  EXPECT_EQ(p.settings_file, file);
+  EXPECT_EQ(p.settings_path, "/planes/0");
+  p.thickness = 1e-4;
+  ActuatorSurfaces a({p}, 1000.0);
+  try {
+    a.locate(bb2_coarse().mesh, bb2_coarse().pose);
+    FAIL() << "a 0.1 mm slab on the coarse mesh should leave a strip without a cell";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(file + ": /planes/0/thickness_m"), std::string::npos) << m;
+    EXPECT_NE(m.find("actuator surface " + p.name), std::string::npos) << m;
+    EXPECT_NE(m.find("no cell centre"), std::string::npos) << m;
+  }
+}
