@@ -354,6 +354,7 @@ FitResult fit_coefficients(const std::vector<CaptiveRecord>& records, const FitO
   std::vector<std::unique_ptr<ceres::CostFunction>> costs;
   std::unique_ptr<ceres::LossFunction> loss;
   ceres::Solver::Summary summary;
+  out.reweight_passes = o.reweight_passes;
   const int passes = 1 + o.reweight_passes;
   for (int pass = 0; pass < passes; ++pass) {
     ceres::Problem::Options po;

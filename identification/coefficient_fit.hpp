@@ -111,6 +111,7 @@ struct FitResult {
   std::array<double, 6> residual_variance{};  ///< chi^2_a / (m_a - p_a) of the weighted problem
   std::array<double, 6> min_eigenvalue{};     ///< of each axis' normalised Gram matrix
   std::size_t samples = 0;
+  int reweight_passes = 0;                    ///< FGLS passes after the force-level pass
   std::size_t residual_count = 0;
   std::string ceres_report;                ///< BriefReport of the last solve
   int iterations = 0;

@@ -58,8 +58,15 @@ std::string fit_report_markdown(const ReportInputs& in) {
   md << "## Method\n\n"
         "Least squares (Ceres) over all records jointly on the prime forces X'..N' of the Gertler & Hagen "
         "system, each record non-dimensionalised with its own speed, the regressors those of freerun's term "
-        "table. Residuals of each record and axis are weighted by the inverse of their noise level, "
-        "re-estimated from the residuals (feasible generalised least squares). Standard errors: "
+        "table. ";
+  if (fit.reweight_passes > 0)
+    md << "Residuals of each record and axis are weighted by the inverse of their noise level, "
+          "re-estimated from the residuals (feasible generalised least squares, "
+       << fit.reweight_passes << " passes after a first weighted by the force level). ";
+  else
+    md << "Residuals of each record and axis are weighted by the inverse of the RMS of that record's force on "
+          "that axis, and not re-estimated (`--reweight-passes 0`): a relative-error fit. ";
+  md << "Standard errors: "
         "`ceres::Covariance` of the weighted problem, scaled by the residual variance of each axis "
         "(weighted residual variance: ";
   for (int a = 0; a < 6; ++a) md << (a ? ", " : "") << axis_names[a] << " " << num(fit.residual_variance[a], 3);

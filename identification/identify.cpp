@@ -47,6 +47,7 @@ IdentifyOutcome identify(const IdentifyRequest& o) {
   fo.drop_terms = o.drop;
   fo.loss = o.loss;
   fo.loss_scale = o.loss_scale;
+  fo.reweight_passes = o.reweight_passes;
   fo.planes = plane_set(v.planes);
   fo.base = base ? &*base : nullptr;
   out.fit = fit_coefficients(records, fo);

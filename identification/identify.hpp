@@ -22,6 +22,9 @@ struct IdentifyRequest {
   std::vector<std::string> add, drop;
   Loss loss = Loss::none;
   double loss_scale = 0.0;
+  /// Passes that re-estimate each record's noise level from its residuals after the first,
+  /// which weights each record and axis by its force level (0: that first pass only).
+  int reweight_passes = 2;
   bool harmonic = true;
   /// The records' numerical uncertainty, relative, carried into the covariance
   /// (add_numerical_uncertainty; 0: the statistical covariance only), and its refits.

@@ -72,6 +72,7 @@ struct IdentifyOptions {
   std::string vehicle, out, report, base, loss = "none";
   std::vector<std::string> add, drop;
   double loss_scale = 0.0;
+  int reweight_passes = 2;
   bool no_harmonic = false;
   double numerical_uncertainty = 0.0;
   int numerical_refits = 200;
@@ -87,6 +88,8 @@ void identify_action(const IdentifyOptions& o, const std::string& command) {
   if (!(o.numerical_uncertainty >= 0 && o.numerical_uncertainty <= 0.5))
     throw InputError("", "--numerical-uncertainty", "a relative uncertainty of the records' forces from 0 to 0.5",
                      format_value(o.numerical_uncertainty));
+  if (o.reweight_passes < 0 || o.reweight_passes > 20)
+    throw InputError("", "--reweight-passes", "0 to 20 passes", std::to_string(o.reweight_passes));
   if (o.numerical_refits < 2)
     throw InputError("", "--numerical-refits", "at least 2 refits", std::to_string(o.numerical_refits));
   IdentifyRequest rq;
@@ -99,6 +102,7 @@ void identify_action(const IdentifyOptions& o, const std::string& command) {
   rq.drop = o.drop;
   rq.loss = o.loss == "huber" ? Loss::huber : (o.loss == "cauchy" ? Loss::cauchy : Loss::none);
   rq.loss_scale = o.loss_scale;
+  rq.reweight_passes = o.reweight_passes;
   rq.harmonic = !o.no_harmonic;
   rq.numerical_uncertainty = o.numerical_uncertainty;
   rq.numerical_refits = o.numerical_refits;
@@ -174,6 +178,10 @@ void add_identification_commands(CLI::App& app) {
         ->check(CLI::IsMember({"none", "huber", "cauchy"}))
         ->capture_default_str();
     cmd->add_option("--loss-scale", o.loss_scale, "robust-loss scale in noise standard deviations (0: default)");
+    cmd->add_option("--reweight-passes", o.reweight_passes,
+                    "passes that re-estimate each record's noise level from its residuals (feasible GLS) after the "
+                    "first, which weights each record and axis by its force level; 0: that relative-error fit only")
+        ->capture_default_str();
     cmd->add_option("--report", o.report, "fit report (markdown; the plot goes beside it as .svg)");
     cmd->add_option("--base", o.base,
                     "coefficient file giving the terms no record excites (marked as not identified)")
@@ -191,6 +199,7 @@ void add_identification_commands(CLI::App& app) {
       for (const auto& t : o.add) command += " --add-term " + t;
       for (const auto& t : o.drop) command += " --drop-term " + t;
       if (o.loss != "none") command += " --loss " + o.loss;
+      if (o.reweight_passes != 2) command += " --reweight-passes " + std::to_string(o.reweight_passes);
       if (!o.base.empty()) command += " --base " + o.base;
       if (!o.report.empty()) command += " --report " + o.report;
       identify_action(o, command);
