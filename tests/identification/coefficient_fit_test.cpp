@@ -341,6 +341,50 @@ TEST(CoefficientFit, HuberLossResistsOutliers) {
   std::cout << "[outliers] largest |error| / SE on Y and N: least squares " << za << ", Huber " << zb << "\n";
 }
 
+// Records the term set cannot follow (model-form error, which CFD records carry far above
+// their noise): the rudder sweep's side force and yaw moment soften with the rudder
+// angle, as planes that stall do, f = 1 - 0.33 (delta / 30 deg)^2. The feasible-GLS passes
+// weight each record by its own residual, so the sweep's records that the linear rudder
+// terms miss most lose weight and those it follows decide; without them
+// (reweight_passes = 0) every record keeps the weight of its force level, and the misfit is
+// shared. Measured by the largest relative N residual over the sweep.
+TEST(CoefficientFit, WithoutReweightingAModelFormErrorIsSharedByTheRecords) {
+  auto records = virtual_records(bb2_programme(5.0), 0.002, 7);  // 0.2 % noise: no record fits exactly
+  constexpr double pi = 3.14159265358979323846;
+  int softened = 0;
+  for (auto& r : records) {
+    if (r.run.type != TestType::plane_sweep || r.name.rfind("rudder", 0) != 0) continue;
+    ++softened;
+    for (auto& s : r.samples) {
+      const double x = s.delta_r / (30 * pi / 180);
+      const double f = 1 - 0.33 * x * x;
+      s.tau(1) *= f;
+      s.tau(5) *= f;
+    }
+  }
+  ASSERT_EQ(softened, 8);
+  FitOptions fgls, relative;
+  relative.reweight_passes = 0;
+  const auto a = fit_coefficients(records, fgls);
+  const auto b = fit_coefficients(records, relative);
+  ASSERT_TRUE(a.ok()) << a.message;
+  ASSERT_TRUE(b.ok()) << b.message;
+  EXPECT_EQ(a.reweight_passes, 2);
+  EXPECT_EQ(b.reweight_passes, 0);
+  auto worst_sweep_N = [](const FitResult& f) {
+    double w = 0;
+    for (const auto& rr : f.residuals)
+      if (rr.type == TestType::plane_sweep && rr.record.rfind("rudder", 0) == 0)
+        w = std::max(w, rr.rms_si[5] / rr.force_rms_si[5]);
+    return w;
+  };
+  const double truth = bb2_truth().values()[*term_index("Ndr")];
+  std::cout << "[model-form error] worst relative N residual of the rudder sweep: FGLS " << worst_sweep_N(a)
+            << ", relative-error fit " << worst_sweep_N(b) << "; N'dr: FGLS " << a.estimate("Ndr")->value
+            << ", relative-error fit " << b.estimate("Ndr")->value << ", small-angle truth " << truth << "\n";
+  EXPECT_LT(worst_sweep_N(b), worst_sweep_N(a));
+}
+
 // The records' numerical uncertainty carried into the covariance. Four noise-free straight
 // tows at 0.73 to 1.4 m/s give X'u|u| alone, each record the same prime force with the same
 // weight, so a relative error u, systematic within a record and independent between records,
