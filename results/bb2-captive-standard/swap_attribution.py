@@ -63,20 +63,27 @@ def hybrid(base, donor, names):
     return out
 
 
+KEYS = ["advance_L", "transfer_L", "tactical_diameter_L", "turning_radius_L"]
+
+
+def fly(freerun, cfile, out, manoeuvres):
+    """The fast model's turning metrics of BB2 with the coefficient file cfile, per manoeuvre."""
+    man = [os.path.join(CASES, "manoeuvres", m + ".json") for m in manoeuvres]
+    subprocess.run([freerun, "simulate", os.path.join(CASES, "vehicle.json"), *man, "--coefficients", cfile, "-o", out],
+                   check=True, stdout=subprocess.DEVNULL)
+    res = {}
+    for m in manoeuvres:
+        with open(os.path.join(out, m, "metrics.json")) as f:
+            met = json.load(f)
+        res[m] = {k: met[k] for k in KEYS}
+    return res
+
+
 def run(freerun, coeffs, tmp, label):
     cfile = os.path.join(tmp, label + ".json")
     with open(cfile, "w") as f:
         json.dump(coeffs, f)
-    out = os.path.join(tmp, label)
-    man = [os.path.join(CASES, "manoeuvres", m + ".json") for m in MARIN]
-    subprocess.run([freerun, "simulate", os.path.join(CASES, "vehicle.json"), *man, "--coefficients", cfile, "-o", out],
-                   check=True, stdout=subprocess.DEVNULL)
-    res = {}
-    for m in MARIN:
-        with open(os.path.join(out, m, "metrics.json")) as f:
-            met = json.load(f)
-        res[m] = {k: met[k] for k in MARIN[m]}
-    return res
+    return fly(freerun, cfile, os.path.join(tmp, label), list(MARIN))
 
 
 def main():
