@@ -28,6 +28,13 @@ PROGRAMME = os.path.join(HERE, "programme-rudder-curve.json")
 SETS = {"cfd_set": "cases/bb2/coefficients-cfd-coarse.json", "provisional_set": "cases/bb2/coefficients-provisional.json"}
 
 
+def record_names(campaign):
+    """The records of a campaign directory in its campaign.json order (CFD: "runs", fast model: "records")."""
+    with open(os.path.join(campaign, "campaign.json")) as f:
+        c = json.load(f)
+    return [r["name"] if isinstance(r, dict) else r for r in c.get("runs", c.get("records", []))]
+
+
 def final_row(campaign, name):
     with open(os.path.join(campaign, name + ".json")) as f:
         side = json.load(f)
@@ -40,11 +47,7 @@ def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
     freerun, cfd = sys.argv[1], sys.argv[2]
-    with open(os.path.join(cfd, "campaign.json")) as f:
-        campaign = json.load(f)
-    names = [r["name"] if isinstance(r, dict) else r for r in campaign.get("runs", campaign.get("records", []))]
-    if not names:
-        names = sorted(f[:-5] for f in os.listdir(cfd) if f.endswith(".json") and f != "campaign.json")
+    names = record_names(cfd)
     out = {"what": __doc__.split("\n\n")[0], "programme": os.path.relpath(PROGRAMME, ROOT), "records": {}}
     with tempfile.TemporaryDirectory() as tmp:
         for key, cset in SETS.items():

@@ -23,7 +23,6 @@ coarse-casing-wf) and MARIN. With the rudder-curve campaign (rudder_curve.py) as
 argument, each set also flies that programme. Writes weighting-experiment.json; the sets
 themselves stay in a scratch directory. Nothing here replaces the vehicle's set.
 """
-import csv
 import json
 import os
 import subprocess
@@ -33,6 +32,7 @@ import tempfile
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 from swap_attribution import KEYS, fly  # noqa: E402
+from rudder_curve import final_row, record_names  # noqa: E402
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 CASES = os.path.join(ROOT, "cases", "bb2")
 VARIANTS = {"default": [], "relative": ["--reweight-passes", "0"],
@@ -41,15 +41,8 @@ TURNS = ["turn-port-20-cfd", "turn-port-30-cfd"]
 
 
 def final_N(campaign):
-    """The last sample's N (N m) of every record in a campaign directory."""
-    res = {}
-    for f in sorted(os.listdir(campaign)):
-        if f.endswith(".json") and f != "campaign.json":
-            with open(os.path.join(campaign, f)) as s:
-                side = json.load(s)
-            with open(os.path.join(campaign, side["csv"])) as c:
-                res[f[:-5]] = float(list(csv.DictReader(c))[-1]["N_Nm"])
-    return res
+    """The last sample's N (N m) of every record in a campaign directory, by name."""
+    return {n: float(final_row(campaign, n)[1]["N_Nm"]) for n in sorted(record_names(campaign))}
 
 
 def rudder_records(freerun, coeffs, out):
