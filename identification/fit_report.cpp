@@ -70,8 +70,8 @@ std::string fit_report_markdown(const ReportInputs& in) {
         "`ceres::Covariance` of the weighted problem, scaled by the residual variance of each axis "
         "(weighted residual variance: ";
   for (int a = 0; a < 6; ++a) md << (a ? ", " : "") << axis_names[a] << " " << num(fit.residual_variance[a], 3);
-  md << "). Terms: every term some record excites, plus the core linear derivatives, plus `--add-term`, "
-        "minus `--drop-term`.\n\n";
+  md << "). Terms: every term some record excites (the opt-in stall terms only when named), plus the core "
+        "linear derivatives, plus `--add-term`, minus `--drop-term`.\n\n";
 
   md << "## Identifiability\n\n";
   if (fit.issues.empty() && fit.warnings.empty()) md << "Every term of the structure is excited and separable.\n";

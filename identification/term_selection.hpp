@@ -8,6 +8,8 @@
 //
 //   (every term some record excites) + (the core terms) + (--add-term) - (--drop-term)
 //
+// except that an opt-in term of the table (HydroTerm::opt_in, the planes' cubic stall
+// terms) is in the structure only when --add-term names it;
 // where the core terms are the linear derivatives every manoeuvring model needs: the
 // resistance X'u|u| and surge added mass X'udot; on Y, K, N the terms linear in one of v,
 // p, r, v_dot, p_dot, r_dot and, on Y and N, delta_r; on Z and M the terms linear in one

@@ -7,6 +7,8 @@ using F = Factor;
 constexpr std::string_view gh = "Gertler & Hagen 1967";
 constexpr std::string_view fe = "Feldman 1979 / Prestero 2001 (r|r|, q|q| rotary drag)";
 constexpr std::string_view re = "Gertler & Hagen 1967 (propulsion ratio eta - 1)";
+constexpr std::string_view st =
+    "plane stall, cubic in the plane angle (extension beyond G&H; opt-in: identify --add-term)";
 constexpr std::string_view xr = "resistance u|u| (explicit propeller model, G&H thrust terms replaced)";
 
 constexpr HydroTerm T1(std::string_view n, Axis a, int k, F f1, std::string_view o = gh) {
@@ -26,6 +28,12 @@ constexpr HydroTerm T4(std::string_view n, Axis a, int k, F f1, F f2, F f3, F f4
 constexpr HydroTerm T5(std::string_view n, Axis a, int k, F f1, F f2, F f3, F f4, F f5,
                        std::string_view o = gh) {
   return {n, a, k, {f1, f2, f3, f4, f5}, 5, o};
+}
+
+/// An opt-in extension term (HydroTerm::opt_in).
+constexpr HydroTerm opt_in(HydroTerm t) {
+  t.opt_in = true;
+  return t;
 }
 
 constexpr Axis X = Axis::X, Y = Axis::Y, Z = Axis::Z, K = Axis::K, M = Axis::M, N = Axis::N;
@@ -73,6 +81,7 @@ constexpr HydroTerm table[] = {
     T2("Yvabsv", Y, 2, F::v, F::Vvw),
     T2("Yvw", Y, 2, F::v, F::w),
     T3("Ydr", Y, 2, F::u, F::u, F::dr),
+    opt_in(T5("Ydrdrdr", Y, 2, F::u, F::u, F::dr, F::dr, F::dr, st)),
     T3("Yreta", Y, 3, F::u, F::r, F::eta1, re),
     T3("Yveta", Y, 2, F::u, F::v, F::eta1, re),
     T3("Yvabsveta", Y, 2, F::v, F::Vvw, F::eta1, re),
@@ -95,6 +104,7 @@ constexpr HydroTerm table[] = {
     T2("Zww", Z, 2, F::abs_w, F::Vvw),
     T2("Zvv", Z, 2, F::v, F::v),
     T3("Zds", Z, 2, F::u, F::u, F::ds),
+    opt_in(T5("Zdsdsds", Z, 2, F::u, F::u, F::ds, F::ds, F::ds, st)),
     T3("Zdb", Z, 2, F::u, F::u, F::db),
     T3("Zqeta", Z, 3, F::u, F::q, F::eta1, re),
     T3("Zweta", Z, 2, F::u, F::w, F::eta1, re),
@@ -135,6 +145,7 @@ constexpr HydroTerm table[] = {
     T2("Mww", M, 3, F::abs_w, F::Vvw),
     T2("Mvv", M, 3, F::v, F::v),
     T3("Mds", M, 3, F::u, F::u, F::ds),
+    opt_in(T5("Mdsdsds", M, 3, F::u, F::u, F::ds, F::ds, F::ds, st)),
     T3("Mdb", M, 3, F::u, F::u, F::db),
     T3("Mqeta", M, 4, F::u, F::q, F::eta1, re),
     T3("Mweta", M, 3, F::u, F::w, F::eta1, re),
@@ -159,6 +170,7 @@ constexpr HydroTerm table[] = {
     T2("Nvabsv", N, 3, F::v, F::Vvw),
     T2("Nvw", N, 3, F::v, F::w),
     T3("Ndr", N, 3, F::u, F::u, F::dr),
+    opt_in(T5("Ndrdrdr", N, 3, F::u, F::u, F::dr, F::dr, F::dr, st)),
     T3("Nreta", N, 4, F::u, F::r, F::eta1, re),
     T3("Nveta", N, 3, F::u, F::v, F::eta1, re),
     T3("Nvabsveta", N, 3, F::v, F::Vvw, F::eta1, re),

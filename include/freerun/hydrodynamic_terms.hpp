@@ -21,7 +21,8 @@
 // starboard, delta_s > 0 and delta_b > 0 pitch the bow up.
 //
 // Adding a term is one line in hydrodynamic_terms.cpp; the test checks that every line
-// is dimensionally consistent.
+// is dimensionally consistent. Terms marked opt-in (the cubic plane terms Y'dr^3, N'dr^3,
+// Z'ds^3, M'ds^3, for the planes' stall) are fitted only when a fit names them.
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -62,6 +63,10 @@ struct HydroTerm {
   std::array<Factor, 5> factors;  ///< first n_factors used
   int n_factors;
   std::string_view origin;        ///< "G&H 1967", "Feldman 1979 / Prestero 2001", ...
+  /// An extension beyond the standard set (the planes' stall): a fit takes it only when
+  /// asked (`freerun identify --add-term`), never because a record excites it, so the
+  /// standard model of every existing fit stays what it was.
+  bool opt_in = false;
 
   /// "u*r", "v*|(v^2+w^2)^1/2|", "u^2*delta_r" ...
   std::string regressor_text() const;

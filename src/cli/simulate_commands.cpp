@@ -330,7 +330,8 @@ void terms_action(bool markdown) {
                 << " | " << x.regressor_text() << " | " << x.origin << " |\n";
     else
       std::cout << std::left << std::setw(11) << x.name << axis_names[static_cast<int>(x.axis)] << "  (rho/2) L^"
-                << x.L_power << "  " << x.regressor_text() << "\n";
+                << x.L_power << "  " << x.regressor_text() << (x.opt_in ? "  (opt-in: identify --add-term)" : "")
+                << "\n";
   }
 }
 

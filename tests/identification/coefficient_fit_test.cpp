@@ -385,6 +385,45 @@ TEST(CoefficientFit, WithoutReweightingAModelFormErrorIsSharedByTheRecords) {
   EXPECT_LT(worst_sweep_N(b), worst_sweep_N(a));
 }
 
+// The planes' stall as an opt-in term. Virtual records from a truth whose rudder force and
+// moment fall below the linear line as delta_r^3, a third short at 30 deg
+// (Y'dr^3 = -Y'dr / (3 delta_30^2)). The default fit leaves the cubic terms out although the
+// rudder sweep excites them, so a fit's standard structure does not change when the table
+// grows; named with --add-term, they are fitted, and the fit recovers the truth's linear and
+// cubic rudder terms, which the linear-only fit cannot (its N'dr absorbs the stall).
+TEST(CoefficientFit, TheStallTermsJoinOnlyWhenNamedAndThenRecoverTheTruth) {
+  constexpr double pi = 3.14159265358979323846;
+  const double d30 = 30 * pi / 180;
+  CoefficientSet truth = bb2_truth();
+  ASSERT_FALSE(truth.has("Ndrdrdr"));
+  truth.set("Ydrdrdr", -truth.value("Ydr") / (3 * d30 * d30), "test truth");
+  truth.set("Ndrdrdr", -truth.value("Ndr") / (3 * d30 * d30), "test truth");
+  rom::CaptiveNoise noise;
+  noise.fraction = 0.002;
+  noise.seed = 11;
+  const auto records = rom::run_virtual_captive(bb2_programme(5.0), truth, noise);
+  FitOptions standard, stall;
+  stall.add_terms = {"Ydrdrdr", "Ndrdrdr"};
+  const auto a = fit_coefficients(records, standard);
+  const auto b = fit_coefficients(records, stall);
+  ASSERT_TRUE(a.ok()) << a.message;
+  ASSERT_TRUE(b.ok()) << b.message;
+  EXPECT_EQ(a.estimate("Ndrdrdr"), nullptr);
+  EXPECT_EQ(a.estimate("Ydrdrdr"), nullptr);
+  ASSERT_NE(b.estimate("Ndrdrdr"), nullptr);
+  ASSERT_NE(b.estimate("Ydrdrdr"), nullptr);
+  for (const char* t : {"Ndr", "Ndrdrdr", "Ydr", "Ydrdrdr"}) {
+    const double want = truth.value(t), got = b.estimate(t)->value;
+    std::cout << "[stall] " << t << ": truth " << want << ", fit with the stall terms " << got << " +- "
+              << b.estimate(t)->std_error << "\n";
+    EXPECT_NEAR(got, want, 0.01 * std::abs(want)) << t;
+  }
+  const double linear_only = a.estimate("Ndr")->value;
+  std::cout << "[stall] N'dr of the linear-only fit " << linear_only << "\n";
+  // the linear-only fit's N'dr is the secant through the swept angles, not the slope
+  EXPECT_GT(std::abs(linear_only - truth.value("Ndr")), 0.05 * std::abs(truth.value("Ndr")));
+}
+
 // The records' numerical uncertainty carried into the covariance. Four noise-free straight
 // tows at 0.73 to 1.4 m/s give X'u|u| alone, each record the same prime force with the same
 // weight, so a relative error u, systematic within a record and independent between records,
