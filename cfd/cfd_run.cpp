@@ -304,9 +304,11 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
   {
     // Wall data per no-slip wall face at the end of the run: the wall shear as the force
     // integration takes it, the friction velocity and the y+ of the wall-adjacent cell centre
-    // from it (u_tau y_P / nu; the k-based y+ that switches the wall treatment beside it).
+    // from it (u_tau y_P / nu; the k-based y+ that switches the wall treatment beside it), and
+    // the pressure coefficient of the face pressure the force integration takes,
+    // c_p = p / (U^2/2) with the far field's p = 0.
     std::ofstream wall(c.output_dir + "/wall.csv");
-    wall << "patch,face,x_m,y_m,z_m,yP_m,tau_w_m2ps2,cf,yplus,yplus_k\n" << std::setprecision(9);
+    wall << "patch,face,x_m,y_m,z_m,yP_m,tau_w_m2ps2,cf,yplus,yplus_k,cp\n" << std::setprecision(9);
     const auto nueff = turb->nu_eff_faces();
     const auto ypk = sst ? sst->wall_yplus() : std::vector<double>(mesh.n_faces() - mesh.n_internal_faces(), 0.0);
     const int ni = mesh.n_internal_faces();
@@ -321,7 +323,7 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
         const double yP = fm.boundary_distance()[k], tau = nueff[f] * du.norm() / yP;
         wall << p.name << ',' << f << ',' << mesh.Cf[f].x() << ',' << mesh.Cf[f].y() << ',' << mesh.Cf[f].z() << ','
              << yP << ',' << tau << ',' << tau / std::max(q0, 1e-300) << ',' << std::sqrt(tau) * yP / c.nu << ','
-             << ypk[k] << '\n';
+             << ypk[k] << ',' << st.p.b[k] / std::max(q0, 1e-300) << '\n';
       }
     }
   }

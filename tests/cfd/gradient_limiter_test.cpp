@@ -36,7 +36,7 @@ namespace {
 double deck_over_bottom_friction(const fs::path& wall_csv) {
   std::ifstream in(wall_csv);
   std::string line;
-  std::getline(in, line);  // patch,face,x_m,y_m,z_m,yP_m,tau_w_m2ps2,cf,yplus,yplus_k
+  std::getline(in, line);  // patch,face,x_m,y_m,z_m,yP_m,tau_w_m2ps2,cf,yplus,yplus_k,cp
   double deck = 0, bottom = 0;
   int nd = 0, nb = 0;
   while (std::getline(in, line)) {
