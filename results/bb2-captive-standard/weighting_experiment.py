@@ -11,6 +11,9 @@ ways and flies the fast model with each set:
   default          freerun identify as the pipeline runs it (must give the vehicle's set)
   relative         --reweight-passes 0: every record and axis weighted by its force level
   no-r-dr          the default, with Y'|r|dr and N'|r|dr dropped
+  stall            the default, with the opt-in stall terms Y'dr^3 and N'dr^3 added
+  stall-relative   the stall terms and --reweight-passes 0
+  stall-no-r-dr    the stall terms, without Y'|r|dr and N'|r|dr
 
     freerun cfd captive cases/bb2/programme-standard-turns.json --engine native \\
         --vehicle cases/bb2/vehicle.json --mesh cases/bb2/cfd-mesh-casing.json --level coarse \\
@@ -37,6 +40,9 @@ ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 CASES = os.path.join(ROOT, "cases", "bb2")
 VARIANTS = {"default": [], "relative": ["--reweight-passes", "0"],
             "no-r-dr": ["--drop-term", "Yabsrdr", "--drop-term", "Nabsrdr"]}
+STALL = ["--add-term", "Ydrdrdr", "--add-term", "Ndrdrdr"]
+VARIANTS.update({"stall": STALL, "stall-relative": STALL + VARIANTS["relative"],
+                 "stall-no-r-dr": STALL + VARIANTS["no-r-dr"]})
 TURNS = ["turn-port-20-cfd", "turn-port-30-cfd"]
 
 
@@ -80,7 +86,7 @@ def main():
             with open(cf) as f:
                 terms = json.load(f)["terms"]
             fit = {"options": extra, "terms": {k: terms[k]["value"] for k in
-                                               ("Ydr", "Ndr", "Yabsrdr", "Nabsrdr", "Yv", "Nv", "Yr", "Nr", "Nvabsv",
+                                               ("Ydr", "Ndr", "Ydrdrdr", "Ndrdrdr", "Yabsrdr", "Nabsrdr", "Yv", "Nv", "Yr", "Nr", "Nvabsv",
                                                 "Nrabsr", "Yvabsr", "Nabsvr") if k in terms},
                    "turns": fly(freerun, cf, os.path.join(tmp, name), TURNS)}
             fit["against_cfd_percent"] = {m: {k: round(100 * (fit["turns"][m][k] - cfd[m][k]) / cfd[m][k], 1) for k in KEYS}
@@ -98,13 +104,14 @@ def main():
     with open(dest, "w") as f:
         json.dump(out, f, indent=1)
     td = "tactical_diameter_L"
-    print(f"{'fit':10s} {'20 deg TD':>10s} {'vs CFD':>8s} {'30 deg TD':>10s} {'vs CFD':>8s}   N'dr      N'|r|dr")
-    print(f"{'CFD run':10s} {cfd[TURNS[0]][td]:10.3f} {'':8s} {cfd[TURNS[1]][td]:10.3f}")
+    print(f"{'fit':14s} {'20 deg TD':>10s} {'vs CFD':>8s} {'30 deg TD':>10s} {'vs CFD':>8s}   N'dr      N'|r|dr   N'dr^3")
+    print(f"{'CFD run':14s} {cfd[TURNS[0]][td]:10.3f} {'':8s} {cfd[TURNS[1]][td]:10.3f}")
     for name, fit in out["fits"].items():
         t = fit["turns"]
-        print(f"{name:10s} {t[TURNS[0]][td]:10.3f} {fit['against_cfd_percent'][TURNS[0]][td]:+7.1f}% "
+        print(f"{name:14s} {t[TURNS[0]][td]:10.3f} {fit['against_cfd_percent'][TURNS[0]][td]:+7.1f}% "
               f"{t[TURNS[1]][td]:10.3f} {fit['against_cfd_percent'][TURNS[1]][td]:+7.1f}%   "
-              f"{fit['terms'].get('Ndr', 0):.5f}  {fit['terms'].get('Nabsrdr', 0):.5f}")
+              f"{fit['terms'].get('Ndr', 0):.5f}  {fit['terms'].get('Nabsrdr', 0):.5f}  "
+              f"{fit['terms'].get('Ndrdrdr', 0):.5f}")
     if "default" in out["fits"]:
         print("default fit against the vehicle's set: largest relative difference",
               out["fits"]["default"]["largest_relative_difference_from_the_vehicle_set"])
