@@ -126,12 +126,19 @@ def main():
     wallres.sort(key=lambda r: r["speed_kn"])
     for rows in levels.values():
         rows.sort(key=lambda r: r["speed_kn"])
-    gcis = []
-    for kn in sorted(MEASURED):
-        by = {lev: next((r for r in levels.get(lev, []) if r["speed_kn"] == kn), None) for lev in ("fine", "medium", "coarse")}
-        if all(by.values()) and all(by[l]["resistance_N"] is not None for l in by):
-            g = gci([by[l]["cells"] for l in ("fine", "medium", "coarse")], [by[l]["resistance_N"] for l in ("fine", "medium", "coarse")])
-            gcis.append({"speed_kn": kn, "resistance_N": [by[l]["resistance_N"] for l in ("fine", "medium", "coarse")], **g})
+    def gci_series(rows_of):
+        """GCI per tank speed where all three levels have a resistance; rows_of(level) -> rows."""
+        out = []
+        for kn in sorted(MEASURED):
+            by = {lev: next((r for r in rows_of(lev) if r["speed_kn"] == kn), None) for lev in ("fine", "medium", "coarse")}
+            if all(by.values()) and all(by[l]["resistance_N"] is not None for l in by):
+                f = [by[l]["resistance_N"] for l in ("fine", "medium", "coarse")]
+                g = gci([by[l]["cells"] for l in ("fine", "medium", "coarse")], f)
+                out.append({"speed_kn": kn, "resistance_N": f, "measured_N": MEASURED[kn], **g})
+        return out
+
+    gcis = gci_series(lambda lev: levels.get(lev, []))
+    wallres_gcis = gci_series(lambda lev: [r for r in wallres if r["level"] == lev])
     versions = sorted({r["version"] for rows in list(levels.values()) + [wallres] for r in rows})
     summary = {
         "freerun": "suboff_resistance_summary",
@@ -146,12 +153,14 @@ def main():
     if wallres:
         summary["wall_resolved_at_top_speed"] = {
             "mesh_spec": json.load(open(os.path.join(HERE, "..", "..", "cases", "suboff", "cfd-mesh-wall-top-speed.json"))),
-            "note": "the medium level with the first cell for y+ 0.25 at 17.78 kn (cases/suboff/cfd-mesh-wall-top-speed.json), every tank speed on the same mesh",
+            "note": "the first cell for y+ 0.25 at 17.78 kn (cases/suboff/cfd-mesh-wall-top-speed.json), every tank speed on the same mesh of each level; freestream far field",
             "rows": wallres,
+            "gci": wallres_gcis,
         }
     json.dump(summary, open(os.path.join(HERE, "summary.json"), "w"), indent=1)
     print(json.dumps({lev: [(r["speed_kn"], r["resistance_N"], r.get("error_pct"), r["status"]) for r in rows] for lev, rows in summary["levels"].items()}, indent=0))
     print(json.dumps(gcis, indent=0))
+    print(json.dumps(wallres_gcis, indent=0))
 
 
 THESIS_SPHEROID = {0.5: 0.646, 1.0: 2.325, 1.2: 3.251, 2.0: 8.455, 2.5: 12.851}  # spec section 8, thesis Table I-1 (CFX)
