@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Summarise the SUBOFF (and cfd-validation) runs: resistance from the last 500 SIMPLE
-iterations of each run (mean, and the min-max band as the iterative uncertainty),
+"""Summarise the SUBOFF (and cfd-validation) runs: resistance of each run (a converged run's
+final value with the min-max over its force window; otherwise the mean of the last 500
+SIMPLE iterations with their min-max band, as the iterative uncertainty),
 GCI per speed with `freerun cfd gci` (cells, dim 2), a coarse force history every 50
 iterations. Standard library only.
 
@@ -23,13 +24,17 @@ def read_run(d):
     rows = list(csv.DictReader(open(os.path.join(d, "forces.csv"))))
     if not rows:
         return None
-    tail = rows[-WINDOW:]
-    tot = [-float(r["hull_total_X_N"]) for r in tail]
-    pre = [-float(r["hull_pressure_X_N"]) for r in tail]
-    vis = [-float(r["hull_viscous_X_N"]) for r in tail]
     mem = re.search(r"Maximum resident set size \(kbytes\): (\d+)", log)
     wall = re.search(r"after (\d+) iterations, ([0-9.]+) s, (\d+) cells", log)
     status = "converged" if "below tolerance" in log else "diverged" if "diverged" in log else "iteration limit"
+    # a converged run: its final value, and the band over the force window that stopped it
+    # (a mean over WINDOW iterations would reach back into the start of a run that converged
+    # in fewer than 2 WINDOW iterations); otherwise the mean over the last WINDOW
+    converged = status == "converged"
+    tail = rows[-int(meta.get("case", {}).get("simple", {}).get("force_window", 100)):] if converged else rows[-WINDOW:]
+    tot = [-float(r["hull_total_X_N"]) for r in tail]
+    pre = [-float(r["hull_pressure_X_N"]) for r in tail]
+    vis = [-float(r["hull_viscous_X_N"]) for r in tail]
     # coarse history
     with open(os.path.join(d, "history-every50.csv"), "w", newline="") as f:
         w = csv.writer(f)
@@ -37,7 +42,7 @@ def read_run(d):
         for r in rows:
             if int(r["iteration"]) % 50 == 0 or r is rows[-1]:
                 w.writerow([r["iteration"], -float(r["hull_total_X_N"]), -float(r["hull_pressure_X_N"]), -float(r["hull_viscous_X_N"])])
-    mean = lambda v: sum(v) / len(v)
+    mean = (lambda v: v[-1]) if converged else (lambda v: sum(v) / len(v))
     # y+ of the wall-adjacent cell centres from the final wall shear (wall.csv of cfd run)
     yplus = None
     if os.path.exists(os.path.join(d, "wall.csv")):
@@ -126,26 +131,44 @@ def main():
     wallres.sort(key=lambda r: r["speed_kn"])
     for rows in levels.values():
         rows.sort(key=lambda r: r["speed_kn"])
-    def gci_series(rows_of):
-        """GCI per tank speed where all three levels have a resistance; rows_of(level) -> rows."""
+    def gci_series(rows_of, key="resistance_N"):
+        """GCI per tank speed where all three levels have the value; rows_of(level) -> rows."""
         out = []
         for kn in sorted(MEASURED):
             by = {lev: next((r for r in rows_of(lev) if r["speed_kn"] == kn), None) for lev in ("fine", "medium", "coarse")}
-            if all(by.values()) and all(by[l]["resistance_N"] is not None for l in by):
-                f = [by[l]["resistance_N"] for l in ("fine", "medium", "coarse")]
+            if all(by.values()) and all(by[l][key] is not None for l in by):
+                f = [by[l][key] for l in ("fine", "medium", "coarse")]
                 g = gci([by[l]["cells"] for l in ("fine", "medium", "coarse")], f)
-                out.append({"speed_kn": kn, "resistance_N": f, "measured_N": MEASURED[kn], **g})
+                out.append({"speed_kn": kn, key: f, "measured_N": MEASURED[kn], **g})
+        return out
+
+    def by_components(rows_of):
+        """The pressure and viscous parts converge at their own rates (and with opposite signs
+        here), so their sum can show no order where each part has one: GCI per part, and the
+        sum of the parts' extrapolated values where both have one."""
+        parts = {k: {g["speed_kn"]: g for g in gci_series(rows_of, k)} for k in ("pressure_N", "viscous_N")}
+        out = []
+        for kn in sorted(parts["pressure_N"]):
+            p, v = parts["pressure_N"][kn], parts.get("viscous_N", {}).get(kn)
+            row = {"speed_kn": kn, "pressure": p, "viscous": v}
+            if v and "extrapolated_f" in p and "extrapolated_f" in v:
+                row["extrapolated_total_N"] = round(p["extrapolated_f"] + v["extrapolated_f"], 3)
+                row["extrapolated_total_error_pct"] = round(100 * (row["extrapolated_total_N"] / MEASURED[kn] - 1), 2)
+            out.append(row)
         return out
 
     gcis = gci_series(lambda lev: levels.get(lev, []))
-    wallres_gcis = gci_series(lambda lev: [r for r in wallres if r["level"] == lev])
+    wallres_of = lambda lev: [r for r in wallres if r["level"] == lev]
+    wallres_gcis = gci_series(wallres_of)
+    wallres_parts = by_components(wallres_of)
     versions = sorted({r["version"] for rows in list(levels.values()) + [wallres] for r in rows})
     summary = {
         "freerun": "suboff_resistance_summary",
         "produced_by": "results/suboff-resistance/summarise.py; runs by results/run_cases.sh",
         "versions": versions,
         "reference": "Liu & Huang 1998 Table 14 (Crook 1990), ../shared/data/reference.md section 2.1, bare hull AFF-1",
-        "resistance_definition": "-X (body axes) on patch hull, mean of the last %d SIMPLE iterations; band_N: min and max over them" % WINDOW,
+        "resistance_definition": "-X (body axes) on patch hull: a run that met its force tolerance, the final value, band_N the min and max over its force window; "
+                                 "any other run, the mean of the last %d SIMPLE iterations, band_N the min and max over them" % WINDOW,
         "mesh_spec": json.load(open(os.path.join(HERE, "..", "..", "cases", "suboff", "cfd-mesh.json"))),
         "levels": {lev: levels[lev] for lev in ("coarse", "medium", "fine") if lev in levels},
         "gci": gcis,
@@ -156,11 +179,16 @@ def main():
             "note": "the first cell for y+ 0.25 at 17.78 kn (cases/suboff/cfd-mesh-wall-top-speed.json), every tank speed on the same mesh of each level; freestream far field",
             "rows": wallres,
             "gci": wallres_gcis,
+            "gci_by_component": wallres_parts,
         }
     json.dump(summary, open(os.path.join(HERE, "summary.json"), "w"), indent=1)
     print(json.dumps({lev: [(r["speed_kn"], r["resistance_N"], r.get("error_pct"), r["status"]) for r in rows] for lev, rows in summary["levels"].items()}, indent=0))
     print(json.dumps(gcis, indent=0))
     print(json.dumps(wallres_gcis, indent=0))
+    for r in wallres_parts:
+        print(r["speed_kn"], "pressure p", r["pressure"].get("apparent_order_p"), "viscous p",
+              (r["viscous"] or {}).get("apparent_order_p"), "extrapolated total", r.get("extrapolated_total_N"),
+              r.get("extrapolated_total_error_pct"))
 
 
 THESIS_SPHEROID = {0.5: 0.646, 1.0: 2.325, 1.2: 3.251, 2.0: 8.455, 2.5: 12.851}  # spec section 8, thesis Table I-1 (CFX)
