@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
-"""Does the fit's weighting make the fast model's BB2 turns tight?
+"""Does the fit's weighting, or its linear rudder, make the fast model's BB2 turns tight?
 
 The vehicle's CFD-identified set (cases/bb2/coefficients-cfd-coarse.json) comes from the
 standard level's 124 CFD records, fitted with the default feasible-GLS weighting (each
 record and axis weighted by its own residual after a first pass weighted by its force
 level). The rudder curve (rudder-curve.json) shows that this set's rudder is 28 % weak in
-the straight sweep and 55 % strong in the r' = 0.9 arm. This refits the same records three
+the straight sweep and 55 % strong in the r' = 0.9 arm. This refits the same records six
 ways and flies the fast model with each set:
 
   default          freerun identify as the pipeline runs it (must give the vehicle's set)
