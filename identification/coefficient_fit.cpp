@@ -199,8 +199,11 @@ FitResult fit_coefficients(const std::vector<CaptiveRecord>& records, const FitO
   std::vector<std::string> advice_order;
   for (std::size_t j = 0; j < n_terms; ++j) {
     if (dropped.count(j)) continue;
-    // an opt-in term (the planes' stall) joins only when named, excited or not
-    const bool excited = !excited_by[j].empty() && (!table[j].opt_in || added.count(j));
+    // an opt-in term (the planes' stall) joins only when named, excited or not; unnamed, it
+    // is not taken from the base set either (a base's N'dr^3 beside a linear N'dr fitted
+    // without it would count the stall twice)
+    if (table[j].opt_in && !added.count(j)) continue;
+    const bool excited = !excited_by[j].empty();
     const bool wanted = excited || is_core_term(table[j], o.planes) || added.count(j);
     if (!wanted) {
       if (o.base && o.base->entries[j]) out.from_base.push_back(j);  // keeps the output complete

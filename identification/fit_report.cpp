@@ -83,13 +83,18 @@ std::string fit_report_markdown(const ReportInputs& in) {
     for (auto j : fit.from_base) in_fit.insert(j);
     for (const auto& i : fit.issues)
       for (auto j : i.terms) in_fit.insert(j);
-    std::string rest;
-    for (std::size_t j = 0; j < table.size(); ++j)
-      if (!in_fit.count(j)) rest += (rest.empty() ? "" : ", ") + prime_name(table[j]);
+    std::string rest, opt_in;
+    for (std::size_t j = 0; j < table.size(); ++j) {
+      if (in_fit.count(j)) continue;
+      std::string& list = table[j].opt_in ? opt_in : rest;
+      list += (list.empty() ? "" : ", ") + prime_name(table[j]);
+    }
     if (!rest.empty())
       md << "\nTerms of the table that no record excites (not fitted; absent from the output unless a base set "
             "gives them): "
          << rest << ".\n";
+    if (!opt_in.empty())
+      md << "\nOpt-in terms not named by `--add-term` (not fitted, absent from the output): " << opt_in << ".\n";
   }
   md << "\n";
 

@@ -5,6 +5,7 @@
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <random>
@@ -385,38 +386,49 @@ TEST(CoefficientFit, WithoutReweightingAModelFormErrorIsSharedByTheRecords) {
   EXPECT_LT(worst_sweep_N(b), worst_sweep_N(a));
 }
 
-// The planes' stall as an opt-in term. Virtual records from a truth whose rudder force and
-// moment fall below the linear line as delta_r^3, a third short at 30 deg
-// (Y'dr^3 = -Y'dr / (3 delta_30^2)). The default fit leaves the cubic terms out although the
-// rudder sweep excites them, so a fit's standard structure does not change when the table
-// grows; named with --add-term, they are fitted, and the fit recovers the truth's linear and
-// cubic rudder terms, which the linear-only fit cannot (its N'dr absorbs the stall).
+// The planes' stall as an opt-in term. Virtual records from a truth whose rudder and
+// sternplane forces and moments fall below the linear line as delta^3, a third short at
+// 30 deg (Y'dr^3 = -Y'dr / (3 delta_30^2), and so on). The default fit leaves the cubic
+// terms out although the plane sweeps excite them, so a fit's standard structure does not
+// change when the table grows, and it does not take them from a base set that has them
+// (that would count the stall twice beside a linear term fitted without it). Named with
+// --add-term, they are fitted, and the fit recovers the truth's linear and cubic plane
+// terms, which the linear-only fit cannot (its N'dr absorbs the stall).
 TEST(CoefficientFit, TheStallTermsJoinOnlyWhenNamedAndThenRecoverTheTruth) {
   constexpr double pi = 3.14159265358979323846;
   const double d30 = 30 * pi / 180;
   CoefficientSet truth = bb2_truth();
-  ASSERT_FALSE(truth.has("Ndrdrdr"));
-  truth.set("Ydrdrdr", -truth.value("Ydr") / (3 * d30 * d30), "test truth");
-  truth.set("Ndrdrdr", -truth.value("Ndr") / (3 * d30 * d30), "test truth");
+  const std::vector<std::pair<const char*, const char*>> cubic_of = {
+      {"Ydrdrdr", "Ydr"}, {"Ndrdrdr", "Ndr"}, {"Zdsdsds", "Zds"}, {"Mdsdsds", "Mds"}};
+  for (const auto& [cubic, linear] : cubic_of) {
+    ASSERT_FALSE(truth.has(cubic));
+    truth.set(cubic, -truth.value(linear) / (3 * d30 * d30), "test truth");
+  }
   rom::CaptiveNoise noise;
   noise.fraction = 0.002;
   noise.seed = 11;
   const auto records = rom::run_virtual_captive(bb2_programme(5.0), truth, noise);
-  FitOptions standard, stall;
-  stall.add_terms = {"Ydrdrdr", "Ndrdrdr"};
+  FitOptions standard, from_base, stall;
+  from_base.base = &truth;
+  for (const auto& [cubic, linear] : cubic_of) stall.add_terms.push_back(cubic);
   const auto a = fit_coefficients(records, standard);
   const auto b = fit_coefficients(records, stall);
+  const auto c = fit_coefficients(records, from_base);
   ASSERT_TRUE(a.ok()) << a.message;
   ASSERT_TRUE(b.ok()) << b.message;
-  EXPECT_EQ(a.estimate("Ndrdrdr"), nullptr);
-  EXPECT_EQ(a.estimate("Ydrdrdr"), nullptr);
-  ASSERT_NE(b.estimate("Ndrdrdr"), nullptr);
-  ASSERT_NE(b.estimate("Ydrdrdr"), nullptr);
-  for (const char* t : {"Ndr", "Ndrdrdr", "Ydr", "Ydrdrdr"}) {
-    const double want = truth.value(t), got = b.estimate(t)->value;
-    std::cout << "[stall] " << t << ": truth " << want << ", fit with the stall terms " << got << " +- "
-              << b.estimate(t)->std_error << "\n";
-    EXPECT_NEAR(got, want, 0.01 * std::abs(want)) << t;
+  ASSERT_TRUE(c.ok()) << c.message;
+  for (const auto& [cubic, linear] : cubic_of) {
+    EXPECT_EQ(a.estimate(cubic), nullptr) << cubic;
+    EXPECT_EQ(c.estimate(cubic), nullptr) << cubic;
+    const auto idx = *term_index(cubic);
+    EXPECT_EQ(std::count(c.from_base.begin(), c.from_base.end(), idx), 0) << cubic << " taken from the base set";
+    for (const char* t : {cubic, linear}) {
+      ASSERT_NE(b.estimate(t), nullptr) << t;
+      const double want = truth.value(t), got = b.estimate(t)->value;
+      std::cout << "[stall] " << t << ": truth " << want << ", fit with the stall terms " << got << " +- "
+                << b.estimate(t)->std_error << "\n";
+      EXPECT_NEAR(got, want, 0.01 * std::abs(want)) << t;
+    }
   }
   const double linear_only = a.estimate("Ndr")->value;
   std::cout << "[stall] N'dr of the linear-only fit " << linear_only << "\n";
