@@ -139,7 +139,10 @@ def main():
             if all(by.values()) and all(by[l][key] is not None for l in by):
                 f = [by[l][key] for l in ("fine", "medium", "coarse")]
                 g = gci([by[l]["cells"] for l in ("fine", "medium", "coarse")], f)
-                out.append({"speed_kn": kn, key: f, "measured_N": MEASURED[kn], **g})
+                row = {"speed_kn": kn, key: f, **g}
+                if key == "resistance_N":  # the tank measures the total only
+                    row = {"speed_kn": kn, key: f, "measured_N": MEASURED[kn], **g}
+                out.append(row)
         return out
 
     def by_components(rows_of):

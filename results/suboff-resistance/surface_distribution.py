@@ -8,10 +8,11 @@ the Preston-tube C_f at five of the HP meridian. The body is axisymmetric and st
 so every meridian is the same. The runs' wall.csv (freerun cfd run, one row per hull face:
 x, c_f, c_p) is interpolated linearly in x to the taps.
 
-The wind tunnel's Reynolds number is not in reference.md; the run used is the tank run at the
-nearest Reynolds number, 5.92 kn (Re_L 1.32e7). Over the tap stations C_p hardly depends on
-Re; C_f does, and the ITTC-57 line falls by the ratio printed as `cf_ratio_per_10pct_Re`
-for a 10 % higher Re, as a yardstick of that sensitivity (no correction is applied).
+The wind tunnel's Reynolds number is not in reference.md; the runs are at Re_L 1.2e7, the
+number in the name of the reference file that reference.md cites for the wetted area
+(cases/aff1-*-Re1.2e7.json). Over the tap stations C_p hardly depends on Re; C_f does, and
+the ITTC-57 line changes by the ratio printed as `cf_ratio_per_10pct_Re` for a 10 % higher
+Re, as a yardstick of that sensitivity (no correction is applied).
 
     python3 results/suboff-resistance/surface_distribution.py RUN_DIR [RUN_DIR...]
 
@@ -69,7 +70,6 @@ def main():
     out = {"what": __doc__.split("\n\n")[0],
            "reference": "Liu & Huang 1998 Table 13 (AFF-1 wind tunnel, OCR), ../shared/data/reference.md section 2.3",
            "cp_uncertainty": "+0.01/-0.0085 (nose +0.013/-0.012)", "cf_uncertainty": CF_UNCERTAINTY, "runs": {}}
-    re_ratio = math.log10(1.1)
     for run in sys.argv[1:]:
         rows = stations(run)
         meta = json.load(open(os.path.join(run, "forces.json")))
