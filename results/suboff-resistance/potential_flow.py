@@ -29,6 +29,8 @@ import os
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+from surface_distribution import CP_TAPS, at  # noqa: E402  (the taps and their interpolation)
 FT = 0.3048
 L_OA = 14.291666 * FT
 RMAX = 5.0 / 6.0 * FT
@@ -73,10 +75,10 @@ def panels(pts):
     for (x0, r0), (x1, r1) in zip(pts, pts[1:]):
         dx, dr = x1 - x0, r1 - r0
         ln = math.hypot(dx, dr)
-        # midpoint on the straight panel: close enough for the collocation (the panels are short)
-        out.append(((x0 + x1) / 2, (r0 + r1) / 2, dr / ln * -1.0, dx / ln, ln))
-    # normal (n_x, n_r) = (-dr, dx)/ln points outward for x increasing along the top meridian
-    return [(x, r, nx, nr, ln) for (x, r, nx, nr, ln) in out]
+        # midpoint on the straight panel: close enough for the collocation (the panels are short);
+        # normal (n_x, n_r) = (-dr, dx)/ln points outward for x increasing along the top meridian
+        out.append(((x0 + x1) / 2, (r0 + r1) / 2, -dr / ln, dx / ln, ln))
+    return out
 
 
 def ring_velocity(x, r, xs, rs, m=None):
@@ -129,19 +131,15 @@ def surface_cp(pts, depth=1.0, m=None):
         d = depth * ln
         xs, rs = x - d * nx, r - d * nr
         src.append((xs, max(rs, 1e-9 * ln)))
-    A = [[0.0] * len(pan) for _ in pan]
-    for i, (x, r, nx, nr, ln) in enumerate(pan):
-        for j, (xs, rs) in enumerate(src):
-            ux, ur = ring_velocity(x, r, xs, rs, m)
-            A[i][j] = ux * nx + ur * nr
+    # velocity of every ring at every collocation point, for the normal condition and then
+    # for the surface speed
+    V = [[ring_velocity(x, r, xs, rs, m) for (xs, rs) in src] for (x, r, nx, nr, ln) in pan]
+    A = [[ux * nx + ur * nr for (ux, ur) in row] for row, (x, r, nx, nr, ln) in zip(V, pan)]
     q = solve(A, [-nx for (x, r, nx, nr, ln) in pan])
     cps = []
-    for (x, r, nx, nr, ln) in pan:
-        ux, ur = 1.0, 0.0
-        for (xs, rs), qj in zip(src, q):
-            vx, vr = ring_velocity(x, r, xs, rs, m)
-            ux += qj * vx
-            ur += qj * vr
+    for row, (x, r, nx, nr, ln) in zip(V, pan):
+        ux = 1.0 + sum(qj * vx for (vx, vr), qj in zip(row, q))
+        ur = sum(qj * vr for (vx, vr), qj in zip(row, q))
         cps.append((x, r, 1 - (ux * ux + ur * ur)))
     return cps, sum(q)
 
@@ -176,8 +174,6 @@ def main():
     # SUBOFF: clustered at the nose (the steep suction) and the tail
     pts = meridian(n, L_OA, suboff_radius)
     cps, total = surface_cp(pts)
-    taps = [("hu1", 0.0), ("hu2", 0.034985), ("hu3", 0.069971), ("hu4", 0.104956), ("hu5", 0.180758)]
-    measured = {"hu1": 0.990007, "hu2": -0.113978, "hu3": -0.070548, "hu4": -0.054790, "hu5": -0.097342}
     rans = {}
     sd = os.path.join(HERE, "surface-distribution.json")
     if os.path.exists(sd):
@@ -185,21 +181,13 @@ def main():
         if "aff1-fine-Re1.2e7" in runs:
             rans = {e["tap"]: e["computed"] for e in runs["aff1-fine-Re1.2e7"]["cp"]}
 
-    def at(xl):
-        x = xl * L_OA
-        if x <= cps[0][0]:
-            return cps[0][2]
-        for p, q in zip(cps, cps[1:]):
-            if p[0] <= x <= q[0]:
-                t = (x - p[0]) / (q[0] - p[0])
-                return p[2] + t * (q[2] - p[2])
-        return cps[-1][2]
     rows = []
     print(f"SUBOFF: {len(cps)} panels, net source {total:+.1e}, C_p minimum on the forebody "
           f"{min(cp for x, r, cp in cps if x < 0.3 * L_OA):.4f}")
     print(f"{'tap':5s} {'x/L':>7s} {'measured':>9s} {'potential':>9s} {'RANS fine':>9s}")
-    for tap, xl in taps:
-        row = {"tap": tap, "x_L": xl, "measured": measured[tap], "potential": round(at(xl), 4),
+    stations = [(x / L_OA, r, cp) for x, r, cp in cps]
+    for tap, xl, measured in CP_TAPS:
+        row = {"tap": tap, "x_L": xl, "measured": measured, "potential": round(at(stations, xl, 2), 4),
                "rans_fine": rans.get(tap)}
         rows.append(row)
         print(f"{tap:5s} {xl:7.4f} {row['measured']:9.4f} {row['potential']:9.4f} "
