@@ -13,7 +13,7 @@ FREERUN is the freerun binary, WORK a scratch directory. Each variant's vehicle 
 are written to WORK (vehicle-LABEL.json, settings-LABEL.json) and run into WORK/out-LABEL
 with OMP_NUM_THREADS=1, one after another; a variant whose metrics.json exists is not run
 again. Then results/bb2-freerun/geometry-sensitivity.json is written from every variant that
-has finished.
+has finished in WORK; the variants the file already holds and WORK does not keep their rows.
 
 Variants (the stern planes' tips reach 0.326 m from the axis in the vehicle file; an X-stern
 whose tips stay inside the square envelope of the hull's beam and keel, |y|, |z| <= 0.2615 m,
@@ -27,6 +27,9 @@ can reach 0.37 m, a span of 0.22 m, which is the span x 1.25 variant):
   nosail                the sail's actuator surface left out (the casing stays meshed)
   stall30               the section model's stall angle 30 deg instead of 18 deg (low-aspect-
                         ratio planes stall late; the planes' and the sail's, one setting)
+  span080               stern-plane span x 0.8 (0.1408 m; area x 0.8): weaker planes, the
+                        direction in which resolved planes differ from the actuator surfaces
+                        on SUBOFF (results/openfoam-appended, session 19)
 and the 30 deg turn of base-slab015 and span125-slab015, and the 20 deg turn of these two at the
 medium level (cfd-freerun-medium-casing.json).
 """
@@ -78,6 +81,7 @@ VARIANTS = {
                              "stern-plane span and chord x 1.25, slab 0.15 m"),
     "nosail": (None, no_sail, "turn-port-20-cfd", "no sail actuator surface"),
     "stall30": (None, stall(30.0), "turn-port-20-cfd", "the planes' and the sail's stall angle 30 deg instead of 18"),
+    "span080": (stern(span=0.8), None, "turn-port-20-cfd", "stern-plane span x 0.8"),
     "base-slab015-turn30": (None, slab(0.15), "turn-port-30-cfd", "planes' slab 0.15 m"),
     "span125-slab015-turn30": (stern(span=1.25), slab(0.15), "turn-port-30-cfd",
                                "stern-plane span x 1.25, slab 0.15 m"),
@@ -140,7 +144,11 @@ def main():
         if label not in VARIANTS:
             sys.exit(f"geometry_sensitivity.py: unknown variant '{label}' (known: {', '.join(VARIANTS)})")
         run(a.freerun, a.work, label)
+    dest = os.path.join(HERE, "geometry-sensitivity.json")
     rows = {}
+    if os.path.exists(dest):
+        with open(dest) as f:
+            rows = json.load(f)["variants"]  # the rows of earlier WORK directories
     for label, (_, _, man, what, *_) in VARIANTS.items():
         mf = os.path.join(a.work, "out-" + label, "metrics.json")
         if not os.path.exists(mf):
@@ -166,7 +174,7 @@ def main():
     out = {"what": __doc__.split("\n\n")[0] + " " + __doc__.split("\n\n")[1].replace("\n", " "),
            "produced_by": "python3 results/bb2-freerun/geometry_sensitivity.py FREERUN WORK",
            "marin": {k: marin[k] for k in ("turn-port-20", "turn-port-30") if k in marin}, "variants": rows}
-    dest = os.path.join(HERE, "geometry-sensitivity.json")
+    rows = {k: rows[k] for k in VARIANTS if k in rows}
     with open(dest, "w") as f:
         json.dump(out, f, indent=1)
     print(f"{'variant':24s} " + " ".join(f"{k[:-2]:>18s}" for k in KEYS))
