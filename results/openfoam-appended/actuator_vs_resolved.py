@@ -5,7 +5,8 @@ and at 4 deg drift, 3.05 m/s (session 19, issue 6: the planes' model form).
 
     python3 results/openfoam-appended/actuator_vs_resolved.py \
         --foam rudder_L4=/tmp/of-rudder-p4/cases/rudder_dr10 --foam rudder_L5=... --foam rudder_L6=... \
-        --foam drift4=/tmp/of-drift4-aff8/cases/drift_b4 --foam drift4_bare=/tmp/of-drift4-bare/cases/drift_b4 \
+        --foam rudder_hull4_L5=/tmp/of-rudder-h4p5/cases/rudder_dr10 --foam drift4=/tmp/of-drift4-aff8/cases/drift_b4 \
+        --foam drift4_L6_sail5=/tmp/of-drift4-p6s5/cases/drift_b4 --foam drift4_bare=/tmp/of-drift4-bare/cases/drift_b4 \
         --native results/openfoam-appended/native/records --from 500 > table.md
 
 writes results/openfoam-appended/actuator-vs-resolved.json (means and bands over the
@@ -114,25 +115,30 @@ def main():
 
     def band(q):
         return "%.1f [%.1f, %.1f]" % tuple(q)
-    for k in levels:
+    labels = {"rudder_L4": "resolved, planes at level 4 (hull 3)", "rudder_L5": "resolved, planes at level 5 (hull 3)",
+              "rudder_L6": "resolved, planes at level 6 (hull 3)", "rudder_hull4_L5": "resolved, planes at level 5, hull 4"}
+    for k in [k for k in labels if k in foam]:
         p = foam[k]["parts"]
-        print("| resolved, planes at level %s | %s | %s | %s | %s | %s | %s |" % (
-            k[-1], "{:,}".format(foam[k]["cells"] or 0), band(p["upper_rudder"]["Y"]), band(p["lower_rudder"]["Y"]),
+        print("| %s | %s | %s | %s | %s | %s | %s |" % (
+            labels[k], "{:,}".format(foam[k]["cells"] or 0), band(p["upper_rudder"]["Y"]), band(p["lower_rudder"]["Y"]),
             band(p["hull"]["Y"]), band(p["total"]["Y"]), band(p["total"]["N"])))
     if "rudder_dr10" in native:
         p = native["rudder_dr10"]["parts"]
         print("| actuator surfaces (native, 64,000 cells) | | %.1f | %.1f | %.1f | %.1f | %.1f |" % (
             p["upper_rudder"]["Y"], p["lower_rudder"]["Y"], p["hull"]["Y"], p["total"]["Y"], p["total"]["N"]))
     print("| one isolated rudder, lifting line | | %.1f | | | | |\n" % -lift10)
-    if "drift4" in foam and "drift_b4" in native:
+    drifts = {"drift4": "resolved, planes and sail at level 4", "drift4_L6_sail5": "resolved, planes at 6, sail at 5"}
+    if "drift_b4" in native and any(k in foam for k in drifts):
         print("Drift 4 deg at 3.05 m/s, appended and bare: Y (N), N (N m).\n")
         print("| | rudders Y (upper, lower) | sail Y | hull Y | total Y | total N | bare hull Y | bare hull N |")
         print("|---|---|---|---|---|---|---|---|")
-        p, b = foam["drift4"]["parts"], foam.get("drift4_bare", {}).get("parts", {})
-        print("| resolved (OpenFOAM) | %s, %s | %s | %s | %s | %s | %s | %s |" % (
-            band(p["upper_rudder"]["Y"]), band(p["lower_rudder"]["Y"]), band(p["sail"]["Y"]), band(p["hull"]["Y"]),
-            band(p["total"]["Y"]), band(p["total"]["N"]),
-            band(b["total"]["Y"]) if b else "", band(b["total"]["N"]) if b else ""))
+        b = foam.get("drift4_bare", {}).get("parts", {})
+        for k in [k for k in drifts if k in foam]:
+            p = foam[k]["parts"]
+            print("| %s | %s, %s | %s | %s | %s | %s | %s | %s |" % (
+                drifts[k], band(p["upper_rudder"]["Y"]), band(p["lower_rudder"]["Y"]), band(p["sail"]["Y"]),
+                band(p["hull"]["Y"]), band(p["total"]["Y"]), band(p["total"]["N"]),
+                band(b["total"]["Y"]) if b else "", band(b["total"]["N"]) if b else ""))
         p = native["drift_b4"]["parts"]
         bb = native.get("bare_drift_b4", {}).get("parts")
         print("| actuator surfaces (native) | %.1f, %.1f | %.1f | %.1f | %.1f | %.1f | %s | %s |" % (

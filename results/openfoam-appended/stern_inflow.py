@@ -83,6 +83,9 @@ def foam_profiles(case, station):
                    check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     base = os.path.join(case, "postProcessing", "sternInflow")
     latest = max(os.listdir(base), key=float)
+    if float(latest) <= 0:
+        raise SystemExit("stern_inflow.py: %s: expected a solved case (a time after 0), found only the initial "
+                         "field; run its run.sh first" % case)
     out = {}
     for name in lines:
         rows = [[float(v) for v in line.split()] for line in open(os.path.join(base, latest, name + "_U.xy")) if line.strip()]
