@@ -15,7 +15,7 @@ chords ahead of the hinge at 3.8607 m) against the distance from the wall:
   tow-bare-vtk.json) within 0.02 m of the station, at every azimuth (the bare hull's flow
   is axisymmetric).
 
-    python3 results/openfoam-appended/stern_inflow.py --native /tmp/nat-bare-vtk/fields.vtk \
+    python3 results/openfoam-appended/stern_inflow.py --native out/suboff-bare-tow-vtk/fields.vtk \
         --foam planes_L6=/tmp/of-rudder-p6/cases/rudder_dr10 ... > table.md
 
 writes stern-inflow.json: u/U at the four strips' wall distances, and the strips' mean
