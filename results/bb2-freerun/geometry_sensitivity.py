@@ -13,7 +13,8 @@ FREERUN is the freerun binary, WORK a scratch directory. Each variant's vehicle 
 are written to WORK (vehicle-LABEL.json, settings-LABEL.json) and run into WORK/out-LABEL
 with OMP_NUM_THREADS=1, one after another; a variant whose metrics.json exists is not run
 again. Then results/bb2-freerun/geometry-sensitivity.json is written from every variant that
-has finished in WORK; the variants the file already holds and WORK does not keep their rows.
+has finished in WORK; the variants the file already holds and WORK does not keep their rows
+(and their change against their base, which is recomputed only between rows of one freerun version).
 
 Variants (the stern planes' tips reach 0.326 m from the axis in the vehicle file; an X-stern
 whose tips stay inside the square envelope of the hull's beam and keel, |y|, |z| <= 0.2615 m,
@@ -164,9 +165,10 @@ def main():
                        "sail_carried": t["settings"].get("sail", {}).get("carried"),
                        "planes_thickness_m": t["settings"]["planes"]["thickness_m"],
                        "wall_s": t.get("wall_time_s"), **{k: m.get(k) for k in KEYS + EXTRA}}
+    rows = {k: rows[k] for k in VARIANTS if k in rows}  # in the order of VARIANTS; a row of a removed variant goes
     for label, r in rows.items():
         b = BASE_OF.get(label, None if label.endswith("turn30") or label.startswith("medium") else "base")
-        if b in rows and b != label:
+        if b in rows and b != label and rows[b].get("freerun_version") == r.get("freerun_version"):
             r["compared_with"] = b
             r["change_percent"] = {k: round(100 * (r[k] - rows[b][k]) / rows[b][k], 2) for k in KEYS}
     with open(os.path.join(ROOT, "cases", "bb2", "marin-turning.json")) as f:
@@ -174,7 +176,6 @@ def main():
     out = {"what": __doc__.split("\n\n")[0] + " " + __doc__.split("\n\n")[1].replace("\n", " "),
            "produced_by": "python3 results/bb2-freerun/geometry_sensitivity.py FREERUN WORK",
            "marin": {k: marin[k] for k in ("turn-port-20", "turn-port-30") if k in marin}, "variants": rows}
-    rows = {k: rows[k] for k in VARIANTS if k in rows}
     with open(dest, "w") as f:
         json.dump(out, f, indent=1)
     print(f"{'variant':24s} " + " ".join(f"{k[:-2]:>18s}" for k in KEYS))

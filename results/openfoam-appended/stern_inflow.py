@@ -11,15 +11,21 @@ chords ahead of the hinge at 3.8607 m) against the distance from the wall:
   script writes) along radial lines at the station, one each towards the starboard and
   port sternplanes (undeflected in the rudder runs) and towards the lower rudder, on each
   case's latest time.
-* native: the cell centres of the VTK field file of a `freerun cfd run` (native/
-  tow-bare-vtk.json) within 0.02 m of the station, at every azimuth (the bare hull's flow
-  is axisymmetric).
+* native: the VTK field file of a `freerun cfd run` (native/tow-bare-vtk.json): the value
+  of the cell whose meridian quadrilateral holds each point of a radial line at the
+  station, averaged over the azimuths (the bare hull's flow is axisymmetric).
+
+The strips' wall distances are their centres' normal distances from the tail cone at the
+hinge (where `wall_following` puts the sample). The actuator samples each strip one of its
+own chords ahead of its leading edge (x = 3.583 to 3.658 m); here one station stands for
+all four. OpenFOAM's profiles are of the last iteration, not means over a window.
 
     python3 results/openfoam-appended/stern_inflow.py --native out/suboff-bare-tow-vtk/fields.vtk \
         --foam planes_L6=/tmp/of-rudder-p6/cases/rudder_dr10 ... > table.md
 
-writes stern-inflow.json: u/U at the four strips' wall distances, and the strips' mean
-(u/U)^2, the factor by which the boundary layer scales a strip-theory plane's load.
+writes stern-inflow.json: u/U at the four strips' wall distances, and the strips'
+chord-weighted mean (u/U)^2, the factor by which the boundary layer scales a strip-theory
+plane's load.
 """
 import argparse
 import bisect
@@ -34,7 +40,8 @@ U = 3.05
 HINGE = 3.8607
 STATIONS = {"sampling": HINGE - 1.25 * 0.1951, "hinge": HINGE}  # x from the nose, m
 SPAN, ROOT, TIP = 0.1713, 0.2323, 0.1524
-STRIP_D = [SPAN * (i + 0.5) / 4 for i in range(4)]  # each strip centre's distance from the root on the wall
+STRIP_SPAN = [SPAN * (i + 0.5) / 4 for i in range(4)]  # each strip centre's distance from the root, along the span
+STRIP_CHORD = [ROOT + (TIP - ROOT) * (i + 0.5) / 4 for i in range(4)]
 
 
 def hull_radius(x_m):
@@ -103,6 +110,11 @@ def wall_distance(x, r):
     return best
 
 
+# each strip centre's normal distance from the tail cone at the hinge: the distance at which
+# `wall_following` samples it, and at which the plane's own strip stands
+STRIP_D = [wall_distance(HINGE, hull_radius(HINGE) + d) for d in STRIP_SPAN]
+
+
 def native_profile(vtk, X):
     """u/U at (X, r) along the radial line: the value of the hexahedral cell whose meridian
     quadrilateral holds the point, averaged over the azimuths (the flow is axisymmetric)."""
@@ -124,9 +136,11 @@ def native_profile(vtk, X):
         if not min(xs) <= X <= max(xs):
             continue
         # the meridian quad: the four distinct (x, r) corners, in order around the quad
+        # corners that coincide in the meridian plane to the file's precision are one corner
+        tol = 1e-6 * (max(xs) - min(xs) + max(p[1] for p in mer) - min(p[1] for p in mer))
         quad = []
         for p in mer:
-            if all(abs(p[0] - q[0]) + abs(p[1] - q[1]) > 1e-12 for q in quad):
+            if all(abs(p[0] - q[0]) + abs(p[1] - q[1]) > tol for q in quad):
                 quad.append(p)
         if len(quad) != 4:
             continue
@@ -149,9 +163,12 @@ def native_profile(vtk, X):
 
 
 def summary(profile):
+    """u/U at the strips' wall distances and the chord-weighted mean (u/U)^2 (a strip's load
+    goes with its chord times its dynamic pressure)."""
     u = [interpolate(profile, d) for d in STRIP_D]
     ok = all(v is not None for v in u)
-    return {"u_over_U_at_strips": u, "mean_u2_over_U2": sum(v * v for v in u) / 4 if ok else None}
+    m = sum(c * v * v for c, v in zip(STRIP_CHORD, u)) / sum(STRIP_CHORD) if ok else None
+    return {"u_over_U_at_strips": u, "chord_weighted_mean_u2_over_U2": m}
 
 
 def main():
@@ -162,6 +179,7 @@ def main():
     a = ap.parse_args()
     out = {"description": __doc__.split("\n\n")[0], "stations_x_from_nose_m": STATIONS,
            "hull_radius_m": {k: hull_radius(x) for k, x in STATIONS.items()}, "strip_wall_distance_m": STRIP_D,
+           "strip_chord_m": STRIP_CHORD,
            "native_bare_tow": {k: summary(native_profile(a.native, x)) for k, x in STATIONS.items()},
            "openfoam": {}}
     for spec in a.foam:
@@ -170,14 +188,15 @@ def main():
     json.dump(out, open(a.o, "w"), indent=1)
     open(a.o, "a").write("\n")
     print("Axial velocity u/U at the stern-plane strips' wall distances %s m, 1.25 mean chords ahead of the "
-          "hinge (the actuator surfaces' sampling station) and at the hinge; last column the strips' mean "
-          "(u/U)^2.\n" % ", ".join("%.4f" % d for d in STRIP_D))
+          "hinge (the actuator surfaces' sampling station, taken at one x for all strips) and at the hinge; last "
+          "column the strips' chord-weighted mean (u/U)^2. OpenFOAM: the cases' last iteration.\n"
+          % ", ".join("%.4f" % d for d in STRIP_D))
     print("| station (x from nose, hull radius) | hull, line | strip 1 | strip 2 | strip 3 | strip 4 | mean (u/U)^2 |")
     print("|---|---|---|---|---|---|---|")
 
     def row(st, name, s):
         u = ["%.3f" % v if v is not None else "" for v in s["u_over_U_at_strips"]]
-        m = "%.3f" % s["mean_u2_over_U2"] if s["mean_u2_over_U2"] is not None else ""
+        m = "%.3f" % s["chord_weighted_mean_u2_over_U2"] if s["chord_weighted_mean_u2_over_U2"] is not None else ""
         print("| %s (%.3f m, %.4f m) | %s | %s | %s |" % (st, STATIONS[st], hull_radius(STATIONS[st]), name,
                                                          " | ".join(u), m))
     for st in STATIONS:
