@@ -6,6 +6,7 @@ and at 4 deg drift, 3.05 m/s (session 19, issue 6: the planes' model form).
     python3 results/openfoam-appended/actuator_vs_resolved.py \
         --foam rudder_L4=/tmp/of-rudder-p4/cases/rudder_dr10 --foam rudder_L5=... --foam rudder_L6=... \
         --foam rudder_hull4_L5=/tmp/of-rudder-h4p5/cases/rudder_dr10 --foam rudder20_L5=/tmp/of-rudder20-p5/cases/rudder_dr20 \
+        --foam rudder5_L5=/tmp/of-rudder5-p5/cases/rudder_dr5 \
         --foam drift4=/tmp/of-drift4-aff8/cases/drift_b4 \
         --foam drift4_L6_sail5=/tmp/of-drift4-p6s5/cases/drift_b4 --foam drift4_bare=/tmp/of-drift4-bare/cases/drift_b4 \
         --native results/openfoam-appended/native/records --from 500 > table.md
@@ -92,6 +93,7 @@ def main():
                        "parts": {p: {k: list(v) for k, v in q.items()} for p, q in w.items()}}
     native = {}
     for label, path in [("tow", "aff8/tow"), ("rudder_dr10", "aff8/rudder_dr10"), ("rudder_dr20", "aff8/rudder_dr20"),
+                        ("rudder_dr5", "aff8/rudder_dr5"),
                         ("drift_b4", "aff8/drift_b4"),
                         ("bare_tow", "bare/tow"), ("bare_drift_b4", "bare/drift_b4")]:
         if os.path.exists(os.path.join(a.native, path + ".json")):
@@ -110,7 +112,7 @@ def main():
     json.dump(out, open(a.o, "w"), indent=1)
     open(a.o, "a").write("\n")
 
-    print("Rudder +10 deg (and +20 deg) at 3.05 m/s: side force Y (N) and yaw moment N (N m) about 2.013 m aft of"
+    print("Rudder +10 deg (and +5, +20 deg) at 3.05 m/s: side force Y (N) and yaw moment N (N m) about 2.013 m aft of"
           " the nose; OpenFOAM as mean [min, max] over iterations %g to the end.\n" % a.start)
     print("| | cells | upper rudder Y | lower rudder Y | hull Y | total Y | total N |")
     print("|---|---|---|---|---|---|---|")
@@ -119,6 +121,7 @@ def main():
         return "%.1f [%.1f, %.1f]" % tuple(q)
     labels = {"rudder_L4": "resolved, planes at level 4 (hull 3)", "rudder_L5": "resolved, planes at level 5 (hull 3)",
               "rudder_L6": "resolved, planes at level 6 (hull 3)", "rudder_hull4_L5": "resolved, planes at level 5, hull 4",
+              "rudder5_L5": "+5 deg: resolved, planes at level 5 (hull 3)",
               "rudder20_L5": "+20 deg: resolved, planes at level 5 (hull 3)"}
     for k in [k for k in labels if k in foam]:
         p = foam[k]["parts"]
@@ -126,13 +129,14 @@ def main():
             labels[k], "{:,}".format(foam[k]["cells"] or 0), band(p["upper_rudder"]["Y"]), band(p["lower_rudder"]["Y"]),
             band(p["hull"]["Y"]), band(p["total"]["Y"]), band(p["total"]["N"])))
     for rec, what in [("rudder_dr10", "actuator surfaces (native, 64,000 cells)"),
+                      ("rudder_dr5", "+5 deg: actuator surfaces (native)"),
                       ("rudder_dr20", "+20 deg: actuator surfaces (native)")]:
         if rec in native:
             p = native[rec]["parts"]
             print("| %s | | %.1f | %.1f | %.1f | %.1f | %.1f |" % (
                 what, p["upper_rudder"]["Y"], p["lower_rudder"]["Y"], p["hull"]["Y"], p["total"]["Y"], p["total"]["N"]))
-    print("| one isolated rudder, lifting line (linear, +10 / +20 deg) | | %.1f / %.1f | | | | |\n" % (
-        -lift10, -helmbold_lift(20.0)[0]))
+    print("| one isolated rudder, lifting line (linear, +5 / +10 / +20 deg) | | %.1f / %.1f / %.1f | | | | |\n" % (
+        -helmbold_lift(5.0)[0], -lift10, -helmbold_lift(20.0)[0]))
     drifts = {"drift4": "resolved, planes and sail at level 4", "drift4_L6_sail5": "resolved, planes at 6, sail at 5"}
     if "drift_b4" in native and any(k in foam for k in drifts):
         print("Drift 4 deg at 3.05 m/s, appended and bare: Y (N), N (N m).\n")
