@@ -31,6 +31,9 @@ can reach 0.37 m, a span of 0.22 m, which is the span x 1.25 variant):
   span080               stern-plane span x 0.8 (0.1408 m; area x 0.8): weaker planes, the
                         direction in which resolved planes differ from the actuator surfaces
                         on SUBOFF (results/openfoam-appended, session 19)
+  stall12               the section model's stall angle 12 deg instead of 18 deg (the resolved
+                        SUBOFF rudder's lift stops growing between 10 and 20 deg; the planes'
+                        and the sail's, one setting)
 and the 30 deg turn of base-slab015 and span125-slab015, and the 20 deg turn of these two at the
 medium level (cfd-freerun-medium-casing.json).
 """
@@ -83,6 +86,7 @@ VARIANTS = {
     "nosail": (None, no_sail, "turn-port-20-cfd", "no sail actuator surface"),
     "stall30": (None, stall(30.0), "turn-port-20-cfd", "the planes' and the sail's stall angle 30 deg instead of 18"),
     "span080": (stern(span=0.8), None, "turn-port-20-cfd", "stern-plane span x 0.8"),
+    "stall12": (None, stall(12.0), "turn-port-20-cfd", "the planes' and the sail's stall angle 12 deg instead of 18"),
     "base-slab015-turn30": (None, slab(0.15), "turn-port-30-cfd", "planes' slab 0.15 m"),
     "span125-slab015-turn30": (stern(span=1.25), slab(0.15), "turn-port-30-cfd",
                                "stern-plane span x 1.25, slab 0.15 m"),
