@@ -33,7 +33,6 @@ SPAN, ROOT, TIP = 0.1713, 0.2323, 0.1524
 AREA = 0.5 * (ROOT + TIP) * SPAN
 NATIVE_NAMES = {"upper_rudder": "upper_rudder", "lower_rudder": "lower_rudder",
                 "stbd_plane": "stbd_sternplane", "port_plane": "port_sternplane", "sail": "sail"}
-RUDDERS = ["upper_rudder", "lower_rudder"]
 
 
 def helmbold_lift(alpha_deg):
@@ -57,16 +56,6 @@ def native_record(path):
     parts["total"] = total
     return {"record": os.path.relpath(path, os.path.dirname(os.path.abspath(__file__))),
             "freerun_version": r["freerun_version"], "test": r["test"], "parts": parts}
-
-
-def richardson(f1, f2, f3, r=2.0):
-    """Coarse, medium, fine: the observed order and the extrapolated value, or None if the
-    changes do not shrink monotonically."""
-    e21, e32 = f2 - f1, f3 - f2
-    if e21 == 0 or e32 / e21 <= 0 or abs(e32) >= abs(e21):
-        return None
-    p = math.log(abs(e21 / e32)) / math.log(r)
-    return {"order": p, "extrapolated": f3 + e32 / (r ** p - 1)}
 
 
 def main():
@@ -105,10 +94,6 @@ def main():
                                             "area_m2": AREA},
            "openfoam": foam, "native": native}
 
-    levels = [k for k in ["rudder_L4", "rudder_L5", "rudder_L6"] if k in foam]
-    if len(levels) == 3:
-        out["resolved_rudder_grid"] = {
-            part: richardson(*[foam[k]["parts"][part]["Y"][0] for k in levels]) for part in RUDDERS + ["total"]}
     json.dump(out, open(a.o, "w"), indent=1)
     open(a.o, "a").write("\n")
 

@@ -33,28 +33,18 @@ import json
 import math
 import os
 import subprocess
+import sys
 
-FT = 0.3048
-R_MAX = 5.0 / 6.0 * FT
-U = 3.05
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "suboff-resistance"))
+from actuator_vs_resolved import ROOT, SPAN, TIP, U  # noqa: E402  (the planform and the speed)
+from potential_flow import suboff_radius as hull_radius  # noqa: E402  (Groves et al. 1989, x from the nose in m)
+
 HINGE = 3.8607
 STATIONS = {"sampling": HINGE - 1.25 * 0.1951, "hinge": HINGE}  # x from the nose, m
-SPAN, ROOT, TIP = 0.1713, 0.2323, 0.1524
 STRIP_SPAN = [SPAN * (i + 0.5) / 4 for i in range(4)]  # each strip centre's distance from the root, along the span
 STRIP_CHORD = [ROOT + (TIP - ROOT) * (i + 0.5) / 4 for i in range(4)]
-
-
-def hull_radius(x_m):
-    """Groves et al. 1989 afterbody (reference.md 1.1), x from the nose in metres."""
-    x = x_m / FT
-    if x < 10.645833:
-        return R_MAX
-    rh, K0, K1 = 0.1175, 10.0, 44.6244
-    xi = (13.979167 - x) / 3.333333
-    s = (rh * rh + rh * K0 * xi ** 2 + (20 - 20 * rh * rh - 4 * rh * K0 - K1 / 3) * xi ** 3
-         + (-45 + 45 * rh * rh + 6 * rh * K0 + K1) * xi ** 4 + (36 - 36 * rh * rh - 4 * rh * K0 - K1) * xi ** 5
-         + (-10 + 10 * rh * rh + rh * K0 + K1 / 3) * xi ** 6)
-    return R_MAX * math.sqrt(s)
 
 
 def interpolate(profile, d):
