@@ -166,6 +166,17 @@ CfdCase read_cfd_case(const std::string& file) {
     c.mesh_axes = f.choice("mesh_axes", {"body", "x_aft"});
     f.finish();
   }
+  if (r.has("trip_wire")) {
+    auto t = r.object("trip_wire");
+    CfdCase::TripWireInput w;
+    w.patch = t.string("patch");
+    w.position = t.quantity3("position", Dimension::length);
+    w.diameter = t.quantity("diameter", Dimension::length);
+    w.drag_coefficient = t.number("drag_coefficient");
+    if (t.has("source")) t.string("source");
+    t.finish();
+    c.trip_wire = w;
+  }
   {
     auto o = r.object("output");
     c.output_dir = resolve(o.string("directory"));
@@ -211,6 +222,12 @@ void check_case_against_mesh(const CfdCase& c, const Mesh& m) {
   }
   for (const auto& f : c.force_patches)
     if (m.find_patch(f) < 0) d.add(c.file, "/forces/patches", "patch names of the mesh", "'" + f + "'");
+  if (c.trip_wire) {
+    const int pi = m.find_patch(c.trip_wire->patch);
+    if (pi < 0 || m.patches[pi].kind != PatchKind::wall)
+      d.add(c.file, "/trip_wire/patch", "a wall patch of the mesh",
+            pi < 0 ? "no patch '" + c.trip_wire->patch + "'" : "patch kind " + to_string(m.patches[pi].kind));
+  }
   d.throw_if_any();
 }
 

@@ -57,6 +57,13 @@ struct CfdCase {
   Vec3 reference_point = Vec3::Zero();
   double reference_area = 0, reference_length = 0;
   std::string mesh_axes;  ///< body (identity) | x_aft (x from the nose aft, body x forward)
+  // boundary-layer trip wire (optional; trip_wire.hpp): the model's wire, as a momentum sink
+  struct TripWireInput {
+    std::string patch;
+    Vec3 position = Vec3::Zero();  ///< a point of the wire's plane (normal: the flow direction), mesh axes
+    double diameter = 0, drag_coefficient = 0;
+  };
+  std::optional<TripWireInput> trip_wire;
   // output
   std::string output_dir;
   int checkpoint_interval = 0, progress_interval = 0;

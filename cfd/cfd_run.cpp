@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "cfd/mesh_io.hpp"
+#include "cfd/trip_wire.hpp"
 #include "freerun/version.hpp"
 
 namespace freerun::cfd {
@@ -106,6 +107,17 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
   std::unique_ptr<TurbulenceModel>& turb = fields.turbulence;
   SstModel* sst = fields.sst;
   IncompressibleFlow flow(fm, c.flow, *turb);
+  std::unique_ptr<TripWire> trip;
+  if (c.trip_wire) {
+    TripWireGeometry g;
+    g.patch = mesh.find_patch(c.trip_wire->patch);
+    g.point = c.trip_wire->position;
+    g.normal = c.flow_direction;
+    g.diameter = c.trip_wire->diameter;
+    g.drag_coefficient = c.trip_wire->drag_coefficient;
+    trip = std::make_unique<TripWire>(mesh, g, c.file);
+    flow.add_source(trip.get());
+  }
   flow.initialise(st);
   if (c.initial_field == "potential" && !o.restart) flow.potential_initialise(st, Vec3(c.speed * c.flow_direction), 3);
   fs::create_directories(c.output_dir);
@@ -180,6 +192,7 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
         for (const char* ax : {"K", "M", "N"}) frc_csv << ',' << n << '_' << part << '_' << ax << "_Nm";
       }
     for (const auto& n : c.force_patches) frc_csv << ',' << n << "_CX," << n << "_CY," << n << "_CZ," << n << "_CK," << n << "_CM," << n << "_CN";
+    if (trip) frc_csv << ",trip_wire_X_N,trip_wire_Y_N,trip_wire_Z_N,trip_wire_K_Nm,trip_wire_M_Nm,trip_wire_N_Nm";
     frc_csv << '\n';
   }
   res_csv << std::setprecision(10);
@@ -194,6 +207,11 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
     side["reference"] = {{"density_kgpm3", c.rho}, {"speed_mps", c.speed}, {"area_m2", c.reference_area},
                          {"length_m", c.reference_length}, {"dynamic_pressure_Pa", q}};
     side["columns"] = "forces.csv: body axes (x forward, y starboard, z down); coefficients F/(q A), M/(q A L)";
+    if (trip)
+      side["trip_wire"] = {{"cells", trip->cells()},
+                           {"frontal_area_m2", trip->frontal_area() * ref.scale},
+                           {"columns", "trip_wire_*: the wire's drag, on the body; not in the patches' columns, in the "
+                                       "convergence monitor's force"}};
     std::ofstream(c.output_dir + "/forces.json") << side.dump(2) << '\n';
   }
   auto write_checkpoint = [&]() {
@@ -259,8 +277,14 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
       const Vec3 F = f.total_N() / (q * c.reference_area), M = f.total_moment_Nm() / (q * c.reference_area * c.reference_length);
       frc_csv << ',' << F.x() << ',' << F.y() << ',' << F.z() << ',' << M.x() << ',' << M.y() << ',' << M.z();
     }
-    frc_csv << '\n';
     double Ftot = 0;
+    if (trip) {
+      const auto [F, M] = trip->force_on_wire(mesh, st, ref);
+      frc_csv << ',' << F.x() << ',' << F.y() << ',' << F.z() << ',' << M.x() << ',' << M.y() << ',' << M.z();
+      sum.trip_wire_N = F;
+      Ftot += F.x();
+    }
+    frc_csv << '\n';
     for (const auto& f : sum.forces) Ftot += f.total_N().x();
     force_history.push_back(Ftot);
     double dF = 1e300;

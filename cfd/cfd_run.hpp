@@ -11,6 +11,7 @@
 // change of the total force magnitude over force_window iterations below
 // force_tolerance. Divergence (a non-finite value, or |U| > 100 U_inf): the run stops
 // with the iteration, cell, position and field, and keeps the last good checkpoint.
+#include <optional>
 #include <string>
 
 #include <memory>
@@ -28,6 +29,7 @@ struct RunSummary {
   std::string message;
   int iterations = 0;
   std::vector<PatchForces> forces;  ///< last iteration, body axes
+  std::optional<Vec3> trip_wire_N;   ///< the trip wire's force, body axes, if the case has one
   double wall_time_s = 0;
   int n_cells = 0;
 };

@@ -71,6 +71,7 @@ void add_cfd_commands(CLI::App& app) {
       for (const auto& f : s.forces)
         std::printf("%s: X %.6g N (pressure %.6g, viscous %.6g), body axes\n", f.patch.c_str(), f.total_N().x(),
                     f.pressure_N.x(), f.viscous_N.x());
+      if (s.trip_wire_N) std::printf("trip wire: X %.6g N, body axes\n", s.trip_wire_N->x());
       std::printf("%s after %d iterations, %.1f s, %d cells\n", s.message.c_str(), s.iterations, s.wall_time_s, s.n_cells);
       if (s.status == RunStatus::diverged) throw RunFailure(s.message);
     });

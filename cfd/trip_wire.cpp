@@ -1,0 +1,94 @@
+#include "cfd/trip_wire.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "freerun/input_error.hpp"
+#include "freerun/json_input.hpp"
+
+namespace freerun::cfd {
+
+TripWire::TripWire(const Mesh& mesh, const TripWireGeometry& g, const std::string& source) : g_(g) {
+  Diagnostics d;
+  if (!(g.diameter > 0)) d.add(source, "/trip_wire/diameter", "a positive wire diameter", format_number(g.diameter));
+  if (!(g.drag_coefficient > 0))
+    d.add(source, "/trip_wire/drag_coefficient", "a positive drag coefficient", format_number(g.drag_coefficient));
+  if (g.patch < 0 || g.patch >= static_cast<int>(mesh.patches.size()) || mesh.patches[g.patch].kind != PatchKind::wall)
+    d.add(source, "/trip_wire/patch", "a wall patch of the mesh", g.patch < 0 ? "none" : mesh.patches[g.patch].name);
+  d.throw_if_any();
+  g_.normal = g.normal.normalized();
+  const Patch& wall = mesh.patches[g.patch];
+  const double s_w = g_.point.dot(g_.normal);
+  // the wall faces the plane cuts: a cell near the wire takes its wall normal from one of them
+  std::vector<int> cut_faces;
+  for (int f = wall.start; f < wall.start + wall.size; ++f) {
+    double lo = 1e300, hi = -1e300;
+    for (const int* p = mesh.face_begin(f); p != mesh.face_begin(f) + mesh.face_size(f); ++p) {
+      const double s = mesh.points[*p].dot(g_.normal);
+      lo = std::min(lo, s), hi = std::max(hi, s);
+    }
+    if (lo <= s_w && s_w <= hi) cut_faces.push_back(f);
+  }
+  if (cut_faces.empty())
+    throw InputError(source, "/trip_wire/position_m", "a plane that crosses patch '" + wall.name + "'",
+                     "a plane at " + format_number(s_w) + " m along the flow, which misses it");
+  for (int c = 0; c < mesh.n_cells; ++c) {
+    double lo = 1e300, hi = -1e300;
+    for (int k = mesh.cell_face_offsets[c]; k < mesh.cell_face_offsets[c + 1]; ++k) {
+      const int f = mesh.cell_faces[k];
+      for (const int* p = mesh.face_begin(f); p != mesh.face_begin(f) + mesh.face_size(f); ++p) {
+        const double s = mesh.points[*p].dot(g_.normal);
+        lo = std::min(lo, s), hi = std::max(hi, s);
+      }
+    }
+    if (!(lo <= s_w && s_w < hi)) continue;
+    // nearest face of the wall patch, and the cell's wall-normal range from it
+    int best = -1;
+    double best_d2 = 1e300;
+    for (int f : cut_faces) {
+      const double d2 = (mesh.C[c] - mesh.Cf[f]).squaredNorm();
+      if (d2 < best_d2) best_d2 = d2, best = f;
+    }
+    if (best < 0) continue;
+    const Vec3 n_in = -mesh.Sf[best] / mesh.magSf[best];  // into the fluid
+    double ylo = 1e300, yhi = -1e300;
+    for (int k = mesh.cell_face_offsets[c]; k < mesh.cell_face_offsets[c + 1]; ++k) {
+      const int f = mesh.cell_faces[k];
+      for (const int* p = mesh.face_begin(f); p != mesh.face_begin(f) + mesh.face_size(f); ++p) {
+        const double y = (mesh.points[*p] - mesh.Cf[best]).dot(n_in);
+        ylo = std::min(ylo, y), yhi = std::max(yhi, y);
+      }
+    }
+    ylo = std::max(ylo, 0.0);
+    if (!(yhi > ylo) || ylo >= g_.diameter) continue;
+    const double frac = (std::min(yhi, g_.diameter) - ylo) / (yhi - ylo);
+    cells_.push_back({c, mesh.V[c] * frac / (hi - lo)});
+  }
+  if (cells_.empty())
+    throw InputError(source, "/trip_wire/position",
+                     "a plane that cuts the boundary-layer cells of patch '" + wall.name + "'",
+                     "no cell within " + format_number(g_.diameter) + " m of the wall is cut by it");
+}
+
+void TripWire::add(const Mesh& mesh, const FlowState& state, std::vector<Vec3>&, std::vector<double>& sp) const {
+  for (const auto& w : cells_) sp[w.cell] -= 0.5 * g_.drag_coefficient * state.U.c[w.cell].norm() * w.area / mesh.V[w.cell];
+}
+
+std::pair<Vec3, Vec3> TripWire::force_on_wire(const Mesh& mesh, const FlowState& state, const ForceReference& ref) const {
+  Vec3 F = Vec3::Zero(), M = Vec3::Zero();
+  for (const auto& w : cells_) {
+    const Vec3& u = state.U.c[w.cell];
+    const Vec3 f = 0.5 * ref.rho * g_.drag_coefficient * u.norm() * w.area * u;  // on the wire, along the flow
+    F += f;
+    M += (mesh.C[w.cell] - ref.point).cross(f);
+  }
+  return {ref.scale * (ref.R_BM * F), ref.scale * (ref.R_BM * M)};
+}
+
+double TripWire::frontal_area() const {
+  double a = 0;
+  for (const auto& w : cells_) a += w.area;
+  return a;
+}
+
+}  // namespace freerun::cfd

@@ -1,0 +1,64 @@
+#pragma once
+// A boundary-layer trip wire as a momentum sink: a wire of diameter d lying on a wall
+// patch along the line where the patch crosses a plane (point x_w, normal e, the flow
+// direction), as on towing-tank models (SUBOFF: 0.025 in at 8.5 in from the nose,
+// ../shared/data/reference.md section 1.1). The wire is far thinner than a cell along the
+// wall, so it is not meshed. Its drag is that of a bluff body in the local boundary-layer
+// velocity: per unit frontal area rho C_d |u| u / 2, with u the cell velocity, over the
+// wire's frontal area, which the cells crossed by the plane within a wall distance d hold.
+//
+// A cell belongs to the wire if the plane cuts it (its points' projections on e straddle
+// x_w, half-open so that a plane through a mesh face takes one column of cells) and the
+// wall-normal range of its points, measured from the nearest face of the patch, overlaps
+// [0, d]. Its frontal area is A_c = V_c f_c / L_c: L_c the cell's extent along e, f_c the
+// fraction of its wall-normal extent below d. For a column of stacked cells sum A_c is d
+// times the wire's length (a test checks). The sink is implicit: sp_c = -C_d |u_c| A_c /
+// (2 V_c), so the force on the fluid is sum sp_c u_c V_c rho, and the wire, part of the
+// model, receives the opposite. C_d is the case's input: a circular cylinder at the wire
+// Reynolds numbers of a tank model (10^3 to 10^4) has about 1 to 1.2 in a uniform stream,
+// and less on a wall; no published value for a wire inside a boundary layer is built in.
+//
+// Fixed meshes only (freerun cfd run): the velocity relative to the wire is the cell
+// velocity.
+#include <string>
+#include <vector>
+
+#include "cfd/forces.hpp"
+#include "cfd/incompressible_flow.hpp"
+
+namespace freerun::cfd {
+
+struct TripWireGeometry {
+  int patch = -1;                ///< wall patch the wire lies on
+  Vec3 point = Vec3::Zero();     ///< a point of the wire's plane, mesh axes, m
+  Vec3 normal = Vec3::UnitX();   ///< the plane's normal (the flow direction), unit
+  double diameter = 0;           ///< d, m
+  double drag_coefficient = 0;   ///< C_d on the local velocity
+};
+
+class TripWire final : public MomentumSource {
+ public:
+  /// Throws InputError (naming `source`, the case file) when the diameter or C_d is not
+  /// positive or no cell of the patch's boundary layer is cut by the plane.
+  TripWire(const Mesh& mesh, const TripWireGeometry& g, const std::string& source);
+
+  void add(const Mesh& mesh, const FlowState& state, std::vector<Vec3>& su, std::vector<double>& sp) const override;
+
+  /// Force and moment on the wire (the opposite of what it does to the fluid), in the
+  /// reference's body axes and scale (a wedge's 2 pi / angle), N and N m.
+  std::pair<Vec3, Vec3> force_on_wire(const Mesh& mesh, const FlowState& state, const ForceReference& ref) const;
+
+  std::size_t cells() const { return cells_.size(); }
+  /// sum A_c, m^2: the frontal area the mesh gives the wire (d times its length).
+  double frontal_area() const;
+
+ private:
+  struct WireCell {
+    int cell;
+    double area;  ///< A_c, m^2
+  };
+  TripWireGeometry g_;
+  std::vector<WireCell> cells_;
+};
+
+}  // namespace freerun::cfd

@@ -1,0 +1,104 @@
+// The trip wire's momentum sink (cfd/trip_wire.hpp) gives the wire its frontal area d W
+// exactly on a wall-graded box, whether the wire's plane cuts a column of cells or runs
+// along a mesh face (one column, not two), and its force in a uniform stream is the
+// bluff-body drag rho C_d U^2 d W / 2 along the stream, equal to minus what the implicit
+// sink does to the fluid. Bad geometry is an InputError naming the key.
+#include "cfd/trip_wire.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cfd/mesh_builder.hpp"
+
+using namespace freerun;
+using namespace freerun::cfd;
+
+namespace {
+// 0.4 m along the stream (x), 0.02 m from the wall at y = 0, 0.1 m wide (z); cells graded
+// towards the wall so that the wire (0.6 mm) spans several with a partial one on top
+Mesh plate(int nx) {
+  BoxSpec s;
+  s.lo = Vec3(0, 0, 0);
+  s.hi = Vec3(0.4, 0.02, 0.1);
+  s.nx = nx, s.ny = 40, s.nz = 3;
+  s.names = {"inlet", "outlet", "wall", "top", "side", "side"};
+  s.kinds = {PatchKind::patch, PatchKind::patch, PatchKind::wall, PatchKind::patch, PatchKind::symmetry, PatchKind::symmetry};
+  Mesh m = make_box_mesh(s, {}, [](int dir, double u) { return dir == 1 ? u * u * u : u; });
+  m.update_geometry();
+  return m;
+}
+TripWireGeometry wire(const Mesh& m, double x) {
+  TripWireGeometry g;
+  g.patch = m.find_patch("wall");
+  g.point = Vec3(x, 0.01, 0.05);
+  g.normal = Vec3::UnitX();
+  g.diameter = 6.35e-4;
+  g.drag_coefficient = 1.1;
+  return g;
+}
+}  // namespace
+
+TEST(TripWire, FrontalAreaIsDiameterTimesLength) {
+  const Mesh m = plate(20);
+  for (double x : {0.0517, 0.1, 0.2, 0.3333}) {  // 0.1, 0.2: on cell faces
+    const TripWire t(m, wire(m, x), "case.json");
+    EXPECT_NEAR(t.frontal_area() / (6.35e-4 * 0.1), 1.0, 1e-12) << x;
+    // one column of cells (3 across the width) up to the wire's height, not two
+    EXPECT_EQ(t.cells() % 3, 0u) << x;
+    EXPECT_LT(t.cells(), 3u * 40) << x;
+  }
+  const TripWire a(m, wire(m, 0.1), "case.json"), b(m, wire(m, 0.11), "case.json");
+  EXPECT_EQ(a.cells(), b.cells());
+}
+
+TEST(TripWire, UniformStreamDragIsTheBluffBodyDragAndOpposesTheSink) {
+  const Mesh m = plate(20);
+  const TripWire t(m, wire(m, 0.1517), "case.json");
+  FlowState s;
+  const Vec3 U(2.5, 0.0, 0.3);
+  s.U = VectorField("U", m, U);
+  ForceReference ref;
+  ref.rho = 998;
+  ref.point = Vec3(0.2, 0, 0);
+  const auto [F, M] = t.force_on_wire(m, s, ref);
+  const double D = 0.5 * 998 * 1.1 * U.squaredNorm() * 6.35e-4 * 0.1;
+  EXPECT_NEAR(F.norm() / D, 1.0, 1e-12);
+  EXPECT_NEAR(F.normalized().dot(U.normalized()), 1.0, 1e-12);
+  // what the sink does to the fluid, rho sp U V summed, is the opposite
+  std::vector<Vec3> su(m.n_cells, Vec3::Zero());
+  std::vector<double> sp(m.n_cells, 0.0);
+  t.add(m, s, su, sp);
+  Vec3 on_fluid = Vec3::Zero();
+  for (int c = 0; c < m.n_cells; ++c) {
+    on_fluid += 998 * sp[c] * U * m.V[c];
+    EXPECT_EQ(su[c].norm(), 0.0);
+  }
+  EXPECT_NEAR((on_fluid + F).norm() / D, 0.0, 1e-12);
+  // a wedge's scale and the body axes apply to the reported force
+  ref.scale = 72;
+  ref.R_BM = Eigen::Vector3d(-1, 1, -1).asDiagonal();
+  EXPECT_NEAR(t.force_on_wire(m, s, ref).first.x() / (-72 * F.x()), 1.0, 1e-12);
+}
+
+TEST(TripWire, BadGeometryIsAnInputErrorNamingTheKey) {
+  const Mesh m = plate(10);
+  auto g = wire(m, 0.1);
+  g.diameter = 0;
+  try {
+    TripWire t(m, g, "case.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/trip_wire/diameter"), std::string::npos) << e.what();
+  }
+  g = wire(m, 0.5);  // beyond the plate's end
+  try {
+    TripWire t(m, g, "case.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/trip_wire/position_m"), std::string::npos) << e.what();
+  }
+  g = wire(m, 0.1);
+  g.patch = m.find_patch("top");
+  EXPECT_THROW(TripWire(m, g, "case.json"), InputError);
+}
