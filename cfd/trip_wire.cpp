@@ -62,7 +62,19 @@ TripWire::TripWire(const Mesh& mesh, const TripWireGeometry& g, const std::strin
     ylo = std::max(ylo, 0.0);
     if (!(yhi > ylo) || ylo >= g_.diameter) continue;
     const double frac = (std::min(yhi, g_.diameter) - ylo) / (yhi - ylo);
-    cells_.push_back({c, mesh.V[c] * frac / (hi - lo)});
+    // the cell's length along the wall in the stream's direction (on a sloping wall, as on
+    // a bow, its extent along the normal e would overstate the frontal area by 1 / cos)
+    Vec3 t = g_.normal - g_.normal.dot(n_in) * n_in;
+    t = t.norm() > 1e-12 ? Vec3(t.normalized()) : g_.normal;
+    double tlo = 1e300, thi = -1e300;
+    for (int k = mesh.cell_face_offsets[c]; k < mesh.cell_face_offsets[c + 1]; ++k) {
+      const int f = mesh.cell_faces[k];
+      for (const int* p = mesh.face_begin(f); p != mesh.face_begin(f) + mesh.face_size(f); ++p) {
+        const double s = mesh.points[*p].dot(t);
+        tlo = std::min(tlo, s), thi = std::max(thi, s);
+      }
+    }
+    cells_.push_back({c, mesh.V[c] * frac / (thi - tlo)});
   }
   if (cells_.empty())
     throw InputError(source, "/trip_wire/position",

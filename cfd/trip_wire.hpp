@@ -10,8 +10,9 @@
 // A cell belongs to the wire if the plane cuts it (its points' projections on e straddle
 // x_w, half-open so that a plane through a mesh face takes one column of cells) and the
 // wall-normal range of its points, measured from the nearest face of the patch, overlaps
-// [0, d]. Its frontal area is A_c = V_c f_c / L_c: L_c the cell's extent along e, f_c the
-// fraction of its wall-normal extent below d. For a column of stacked cells sum A_c is d
+// [0, d]. Its frontal area is A_c = V_c f_c / L_c: L_c the cell's extent along the wall in
+// the stream's direction (e with its wall-normal part removed), f_c the fraction of its
+// wall-normal extent below d. For a column of stacked cells sum A_c is d
 // times the wire's length (a test checks). The sink is implicit: sp_c = -C_d |u_c| A_c /
 // (2 V_c), so the force on the fluid is sum sp_c u_c V_c rho, and the wire, part of the
 // model, receives the opposite. C_d is the case's input: a circular cylinder at the wire

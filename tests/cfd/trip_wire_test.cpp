@@ -1,5 +1,5 @@
 // The trip wire's momentum sink (cfd/trip_wire.hpp) gives the wire its frontal area d W
-// exactly on a wall-graded box, whether the wire's plane cuts a column of cells or runs
+// exactly on a wall-graded box, on a wall sloping to the stream too, whether the wire's plane cuts a column of cells or runs
 // along a mesh face (one column, not two), and its force in a uniform stream is the
 // bluff-body drag rho C_d U^2 d W / 2 along the stream, equal to minus what the implicit
 // sink does to the fluid. Bad geometry is an InputError naming the key.
@@ -17,14 +17,16 @@ using namespace freerun::cfd;
 namespace {
 // 0.4 m along the stream (x), 0.02 m from the wall at y = 0, 0.1 m wide (z); cells graded
 // towards the wall so that the wire (0.6 mm) spans several with a partial one on top
-Mesh plate(int nx) {
+Mesh plate(int nx, double slope_deg = 0) {
   BoxSpec s;
   s.lo = Vec3(0, 0, 0);
   s.hi = Vec3(0.4, 0.02, 0.1);
   s.nx = nx, s.ny = 40, s.nz = 3;
   s.names = {"inlet", "outlet", "wall", "top", "side", "side"};
   s.kinds = {PatchKind::patch, PatchKind::patch, PatchKind::wall, PatchKind::patch, PatchKind::symmetry, PatchKind::symmetry};
-  Mesh m = make_box_mesh(s, {}, [](int dir, double u) { return dir == 1 ? u * u * u : u; });
+  const double a = slope_deg * 3.14159265358979323846 / 180;
+  auto rotate = [a](const Vec3& p) { return Vec3(p.x() * std::cos(a) - p.y() * std::sin(a), p.x() * std::sin(a) + p.y() * std::cos(a), p.z()); };
+  Mesh m = make_box_mesh(s, rotate, [](int dir, double u) { return dir == 1 ? u * u * u : u; });
   m.update_geometry();
   return m;
 }
@@ -50,6 +52,11 @@ TEST(TripWire, FrontalAreaIsDiameterTimesLength) {
   }
   const TripWire a(m, wire(m, 0.1), "case.json"), b(m, wire(m, 0.11), "case.json");
   EXPECT_EQ(a.cells(), b.cells());
+  // a wall sloping at 20 deg to the stream, as a bow is near the wire: the frontal area is
+  // still d W (the cells' extent along the stream would give it 1 / cos 20 = 6 % larger)
+  const Mesh sloped = plate(20, 20.0);
+  const TripWire t(sloped, wire(sloped, 0.1517), "case.json");
+  EXPECT_NEAR(t.frontal_area() / (6.35e-4 * 0.1), 1.0, 1e-9);
 }
 
 TEST(TripWire, UniformStreamDragIsTheBluffBodyDragAndOpposesTheSink) {
