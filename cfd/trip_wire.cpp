@@ -74,7 +74,17 @@ TripWire::TripWire(const Mesh& mesh, const TripWireGeometry& g, const std::strin
         tlo = std::min(tlo, s), thi = std::max(thi, s);
       }
     }
-    cells_.push_back({c, mesh.V[c] * frac / (thi - tlo)});
+    // the approach velocity: the neighbour across the cell's upstream face
+    int up = c;
+    double most = 0;
+    for (int k = mesh.cell_face_offsets[c]; k < mesh.cell_face_offsets[c + 1]; ++k) {
+      const int f = mesh.cell_faces[k];
+      if (f >= mesh.n_internal_faces()) continue;
+      const bool own = mesh.owner[f] == c;
+      const double along = (own ? 1.0 : -1.0) * mesh.Sf[f].dot(g_.normal) / mesh.magSf[f];
+      if (along < most) most = along, up = own ? mesh.neighbour[f] : mesh.owner[f];
+    }
+    cells_.push_back({c, up, mesh.V[c] * frac / (thi - tlo)});
   }
   if (cells_.empty())
     throw InputError(source, "/trip_wire/position",
@@ -83,14 +93,21 @@ TripWire::TripWire(const Mesh& mesh, const TripWireGeometry& g, const std::strin
 }
 
 void TripWire::add(const Mesh& mesh, const FlowState& state, std::vector<Vec3>&, std::vector<double>& sp) const {
-  for (const auto& w : cells_) sp[w.cell] -= 0.5 * g_.drag_coefficient * state.U.c[w.cell].norm() * w.area / mesh.V[w.cell];
+  // magnitude from the approach velocity, direction (and the implicit coefficient) from the
+  // cell's own: at convergence the force on the fluid is -C_d |u_a|^2 A u / (2 |u|)
+  for (const auto& w : cells_) {
+    const double ua2 = state.U.c[w.upstream].squaredNorm(), u = state.U.c[w.cell].norm();
+    if (u > 1e-300) sp[w.cell] -= 0.5 * g_.drag_coefficient * ua2 / u * w.area / mesh.V[w.cell];
+  }
 }
 
 std::pair<Vec3, Vec3> TripWire::force_on_wire(const Mesh& mesh, const FlowState& state, const ForceReference& ref) const {
   Vec3 F = Vec3::Zero(), M = Vec3::Zero();
   for (const auto& w : cells_) {
     const Vec3& u = state.U.c[w.cell];
-    const Vec3 f = 0.5 * ref.rho * g_.drag_coefficient * u.norm() * w.area * u;  // on the wire, along the flow
+    if (u.norm() <= 1e-300) continue;
+    // on the wire, along the flow (the opposite of what add() does to the fluid)
+    const Vec3 f = 0.5 * ref.rho * g_.drag_coefficient * state.U.c[w.upstream].squaredNorm() * w.area * u.normalized();
     F += f;
     M += (mesh.C[w.cell] - ref.point).cross(f);
   }

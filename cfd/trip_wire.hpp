@@ -3,21 +3,26 @@
 // patch along the line where the patch crosses a plane (point x_w, normal e, the flow
 // direction), as on towing-tank models (SUBOFF: 0.025 in at 8.5 in from the nose,
 // ../shared/data/reference.md section 1.1). The wire is far thinner than a cell along the
-// wall, so it is not meshed. Its drag is that of a bluff body in the local boundary-layer
-// velocity: per unit frontal area rho C_d |u| u / 2, with u the cell velocity, over the
-// wire's frontal area, which the cells crossed by the plane within a wall distance d hold.
+// wall, so it is not meshed. Its drag is that of a bluff body in the boundary layer's
+// approach velocity: per unit frontal area rho C_d |u_a|^2 / 2, along the local flow, with
+// u_a the velocity of the cell upstream of each wire cell (the neighbour across its most
+// upstream face), over the frontal area that the cells crossed by the plane within a wall
+// distance d hold. A bluff body's C_d refers to the approach stream. A sink on the cell's
+// own velocity acts like a screen, which the flow partly bypasses, and so gives less than
+// C_d times the approach dynamic pressure (results/suboff-resistance/README.md, session 20,
+// has both on SUBOFF).
 //
 // A cell belongs to the wire if the plane cuts it (its points' projections on e straddle
 // x_w, half-open so that a plane through a mesh face takes one column of cells) and the
 // wall-normal range of its points, measured from the nearest face of the patch, overlaps
 // [0, d]. Its frontal area is A_c = V_c f_c / L_c: L_c the cell's extent along the wall in
 // the stream's direction (e with its wall-normal part removed), f_c the fraction of its
-// wall-normal extent below d. For a column of stacked cells sum A_c is d
-// times the wire's length (a test checks). The sink is implicit: sp_c = -C_d |u_c| A_c /
-// (2 V_c), so the force on the fluid is sum sp_c u_c V_c rho, and the wire, part of the
-// model, receives the opposite. C_d is the case's input: a circular cylinder at the wire
-// Reynolds numbers of a tank model (10^3 to 10^4) has about 1 to 1.2 in a uniform stream,
-// and less on a wall; no published value for a wire inside a boundary layer is built in.
+// wall-normal extent below d. For a column of stacked cells sum A_c is d times the wire's
+// length (a test checks). The sink is implicit, sp_c = -C_d A_c |u_a|^2 / (2 V_c |u_c|), so
+// the force on the fluid is sum rho sp_c u_c V_c, and the wire, part of the model, receives
+// the opposite. C_d is the case's input: a circular cylinder at the wire Reynolds numbers
+// of a tank model (10^3 to 10^4) has about 1 to 1.2 in a uniform stream, and less on a
+// wall; no published value for a wire inside a boundary layer is built in.
 //
 // Fixed meshes only (freerun cfd run): the velocity relative to the wire is the cell
 // velocity.
@@ -56,7 +61,8 @@ class TripWire final : public MomentumSource {
  private:
   struct WireCell {
     int cell;
-    double area;  ///< A_c, m^2
+    int upstream;  ///< the cell whose velocity is the approach velocity
+    double area;   ///< A_c, m^2
   };
   TripWireGeometry g_;
   std::vector<WireCell> cells_;

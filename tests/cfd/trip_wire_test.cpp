@@ -2,7 +2,8 @@
 // exactly on a wall-graded box, on a wall sloping to the stream too, whether the wire's plane cuts a column of cells or runs
 // along a mesh face (one column, not two), and its force in a uniform stream is the
 // bluff-body drag rho C_d U^2 d W / 2 along the stream, equal to minus what the implicit
-// sink does to the fluid. Bad geometry is an InputError naming the key.
+// sink does to the fluid, and stays so when the wire's own cells are slowed (the drag
+// refers to the approach velocity, taken one cell upstream). Bad geometry is an InputError naming the key.
 #include "cfd/trip_wire.hpp"
 
 #include <gtest/gtest.h>
@@ -82,6 +83,23 @@ TEST(TripWire, UniformStreamDragIsTheBluffBodyDragAndOpposesTheSink) {
     EXPECT_EQ(su[c].norm(), 0.0);
   }
   EXPECT_NEAR((on_fluid + F).norm() / D, 0.0, 1e-12);
+  // the drag refers to the approach stream: the wire's cells slowed to half the speed (as
+  // the sink slows them) do not change it
+  FlowState slowed = s;
+  {
+    std::vector<Vec3> su1(m.n_cells, Vec3::Zero());
+    std::vector<double> sp1(m.n_cells, 0.0);
+    t.add(m, s, su1, sp1);
+    for (int c = 0; c < m.n_cells; ++c)
+      if (sp1[c] != 0) slowed.U.c[c] = 0.5 * U;
+    const Vec3 Fs = t.force_on_wire(m, slowed, ref).first;
+    EXPECT_NEAR((Fs - F).norm() / D, 0.0, 1e-12);
+    std::fill(sp1.begin(), sp1.end(), 0.0);
+    t.add(m, slowed, su1, sp1);
+    Vec3 on_slowed = Vec3::Zero();
+    for (int c = 0; c < m.n_cells; ++c) on_slowed += 998 * sp1[c] * slowed.U.c[c] * m.V[c];
+    EXPECT_NEAR((on_slowed + F).norm() / D, 0.0, 1e-12);
+  }
   // a wedge's scale and the body axes apply to the reported force
   ref.scale = 72;
   ref.R_BM = Eigen::Vector3d(-1, 1, -1).asDiagonal();
