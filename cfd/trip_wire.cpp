@@ -10,7 +10,7 @@ namespace freerun::cfd {
 
 TripWire::TripWire(const Mesh& mesh, const TripWireGeometry& g, const std::string& source) : g_(g) {
   Diagnostics d;
-  if (!(g.diameter > 0)) d.add(source, "/trip_wire/diameter", "a positive wire diameter", format_number(g.diameter));
+  if (!(g.diameter > 0)) d.add(source, "/trip_wire/diameter_m", "a positive wire diameter", format_number(g.diameter));
   if (!(g.drag_coefficient > 0))
     d.add(source, "/trip_wire/drag_coefficient", "a positive drag coefficient", format_number(g.drag_coefficient));
   if (g.patch < 0 || g.patch >= static_cast<int>(mesh.patches.size()) || mesh.patches[g.patch].kind != PatchKind::wall)
@@ -87,7 +87,7 @@ TripWire::TripWire(const Mesh& mesh, const TripWireGeometry& g, const std::strin
     cells_.push_back({c, up, mesh.V[c] * frac / (thi - tlo)});
   }
   if (cells_.empty())
-    throw InputError(source, "/trip_wire/position",
+    throw InputError(source, "/trip_wire/position_m",
                      "a plane that cuts the boundary-layer cells of patch '" + wall.name + "'",
                      "no cell within " + format_number(g_.diameter) + " m of the wall is cut by it");
 }

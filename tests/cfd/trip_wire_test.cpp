@@ -114,7 +114,7 @@ TEST(TripWire, BadGeometryIsAnInputErrorNamingTheKey) {
     TripWire t(m, g, "case.json");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("/trip_wire/diameter"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("/trip_wire/diameter_m"), std::string::npos) << e.what();
   }
   g = wire(m, 0.5);  // beyond the plate's end
   try {
