@@ -8,6 +8,27 @@
 
 namespace freerun::cfd {
 
+namespace {
+/// Range of (x - origin) . dir over the points of face f.
+std::pair<double, double> face_extent(const Mesh& m, int f, const Vec3& dir, const Vec3& origin) {
+  double lo = 1e300, hi = -1e300;
+  for (const int* p = m.face_begin(f); p != m.face_begin(f) + m.face_size(f); ++p) {
+    const double s = (m.points[*p] - origin).dot(dir);
+    lo = std::min(lo, s), hi = std::max(hi, s);
+  }
+  return {lo, hi};
+}
+/// The same over the points of cell c.
+std::pair<double, double> cell_extent(const Mesh& m, int c, const Vec3& dir, const Vec3& origin) {
+  double lo = 1e300, hi = -1e300;
+  for (int k = m.cell_face_offsets[c]; k < m.cell_face_offsets[c + 1]; ++k) {
+    const auto [a, b] = face_extent(m, m.cell_faces[k], dir, origin);
+    lo = std::min(lo, a), hi = std::max(hi, b);
+  }
+  return {lo, hi};
+}
+}  // namespace
+
 TripWire::TripWire(const Mesh& mesh, const TripWireGeometry& g, const std::string& source) : g_(g) {
   Diagnostics d;
   if (!(g.diameter > 0)) d.add(source, "/trip_wire/diameter_m", "a positive wire diameter", format_number(g.diameter));
@@ -18,70 +39,45 @@ TripWire::TripWire(const Mesh& mesh, const TripWireGeometry& g, const std::strin
   d.throw_if_any();
   g_.normal = g.normal.normalized();
   const Patch& wall = mesh.patches[g.patch];
-  const double s_w = g_.point.dot(g_.normal);
-  // the wall faces the plane cuts: a cell near the wire takes its wall normal from one of them
+  const Vec3& e = g_.normal;
+  // the wall faces the plane cuts (distances along e from the plane): a cell near the wire
+  // takes its wall normal from the nearest of them
   std::vector<int> cut_faces;
   for (int f = wall.start; f < wall.start + wall.size; ++f) {
-    double lo = 1e300, hi = -1e300;
-    for (const int* p = mesh.face_begin(f); p != mesh.face_begin(f) + mesh.face_size(f); ++p) {
-      const double s = mesh.points[*p].dot(g_.normal);
-      lo = std::min(lo, s), hi = std::max(hi, s);
-    }
-    if (lo <= s_w && s_w <= hi) cut_faces.push_back(f);
+    const auto [lo, hi] = face_extent(mesh, f, e, g_.point);
+    if (lo <= 0 && 0 <= hi) cut_faces.push_back(f);
   }
   if (cut_faces.empty())
     throw InputError(source, "/trip_wire/position_m", "a plane that crosses patch '" + wall.name + "'",
-                     "a plane at " + format_number(s_w) + " m along the flow, which misses it");
+                     "a plane at " + format_number(g_.point.dot(e)) + " m along the flow, which misses it");
   for (int c = 0; c < mesh.n_cells; ++c) {
-    double lo = 1e300, hi = -1e300;
-    for (int k = mesh.cell_face_offsets[c]; k < mesh.cell_face_offsets[c + 1]; ++k) {
-      const int f = mesh.cell_faces[k];
-      for (const int* p = mesh.face_begin(f); p != mesh.face_begin(f) + mesh.face_size(f); ++p) {
-        const double s = mesh.points[*p].dot(g_.normal);
-        lo = std::min(lo, s), hi = std::max(hi, s);
-      }
-    }
-    if (!(lo <= s_w && s_w < hi)) continue;
-    // nearest face of the wall patch, and the cell's wall-normal range from it
+    const auto [lo, hi] = cell_extent(mesh, c, e, g_.point);
+    if (!(lo <= 0 && 0 < hi)) continue;  // half-open: a plane on a mesh face takes one column
     int best = -1;
     double best_d2 = 1e300;
     for (int f : cut_faces) {
       const double d2 = (mesh.C[c] - mesh.Cf[f]).squaredNorm();
       if (d2 < best_d2) best_d2 = d2, best = f;
     }
-    if (best < 0) continue;
+    // the cell's wall-normal range from that face, and the part of it below d
     const Vec3 n_in = -mesh.Sf[best] / mesh.magSf[best];  // into the fluid
-    double ylo = 1e300, yhi = -1e300;
-    for (int k = mesh.cell_face_offsets[c]; k < mesh.cell_face_offsets[c + 1]; ++k) {
-      const int f = mesh.cell_faces[k];
-      for (const int* p = mesh.face_begin(f); p != mesh.face_begin(f) + mesh.face_size(f); ++p) {
-        const double y = (mesh.points[*p] - mesh.Cf[best]).dot(n_in);
-        ylo = std::min(ylo, y), yhi = std::max(yhi, y);
-      }
-    }
+    auto [ylo, yhi] = cell_extent(mesh, c, n_in, mesh.Cf[best]);
     ylo = std::max(ylo, 0.0);
     if (!(yhi > ylo) || ylo >= g_.diameter) continue;
     const double frac = (std::min(yhi, g_.diameter) - ylo) / (yhi - ylo);
     // the cell's length along the wall in the stream's direction (on a sloping wall, as on
-    // a bow, its extent along the normal e would overstate the frontal area by 1 / cos)
-    Vec3 t = g_.normal - g_.normal.dot(n_in) * n_in;
-    t = t.norm() > 1e-12 ? Vec3(t.normalized()) : g_.normal;
-    double tlo = 1e300, thi = -1e300;
-    for (int k = mesh.cell_face_offsets[c]; k < mesh.cell_face_offsets[c + 1]; ++k) {
-      const int f = mesh.cell_faces[k];
-      for (const int* p = mesh.face_begin(f); p != mesh.face_begin(f) + mesh.face_size(f); ++p) {
-        const double s = mesh.points[*p].dot(t);
-        tlo = std::min(tlo, s), thi = std::max(thi, s);
-      }
-    }
-    // the approach velocity: the neighbour across the cell's upstream face
+    // a bow, its extent along e would overstate the frontal area by 1 / cos)
+    Vec3 t = e - e.dot(n_in) * n_in;
+    t = t.norm() > 1e-12 ? Vec3(t.normalized()) : e;
+    const auto [tlo, thi] = cell_extent(mesh, c, t, mesh.C[c]);
+    // the approach velocity: the neighbour across the cell's most upstream face
     int up = c;
     double most = 0;
     for (int k = mesh.cell_face_offsets[c]; k < mesh.cell_face_offsets[c + 1]; ++k) {
       const int f = mesh.cell_faces[k];
       if (f >= mesh.n_internal_faces()) continue;
       const bool own = mesh.owner[f] == c;
-      const double along = (own ? 1.0 : -1.0) * mesh.Sf[f].dot(g_.normal) / mesh.magSf[f];
+      const double along = (own ? 1.0 : -1.0) * mesh.Sf[f].dot(e) / mesh.magSf[f];
       if (along < most) most = along, up = own ? mesh.neighbour[f] : mesh.owner[f];
     }
     cells_.push_back({c, up, mesh.V[c] * frac / (thi - tlo)});
