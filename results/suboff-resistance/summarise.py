@@ -81,7 +81,8 @@ def gci(cells, f):
         if "=" not in line:
             continue
         k, _, v = line.partition("=")
-        g[k.strip().replace(" ", "_")] = float(v.replace("%", "").strip())
+        x = float(v.replace("%", "").strip())
+        g[k.strip().replace(" ", "_")] = None if math.isnan(x) else x  # no order: null, not NaN
     return g
 
 
@@ -154,7 +155,7 @@ def main():
         for kn in sorted(parts["pressure_N"]):
             p, v = parts["pressure_N"][kn], parts.get("viscous_N", {}).get(kn)
             row = {"speed_kn": kn, "pressure": p, "viscous": v}
-            if v and "extrapolated_f" in p and "extrapolated_f" in v:
+            if v and p.get("extrapolated_f") is not None and v.get("extrapolated_f") is not None:
                 row["extrapolated_total_N"] = round(p["extrapolated_f"] + v["extrapolated_f"], 3)
                 row["extrapolated_total_error_pct"] = round(100 * (row["extrapolated_total_N"] / MEASURED[kn] - 1), 2)
             out.append(row)
@@ -199,33 +200,73 @@ THESIS_SCALED = {1.5: 3.391}  # spec section 8: AMC towing tank, mean of 4 runs,
 
 
 def validation():
+    """results/cfd-validation/summary.json: the first series (y+ 1, `<case>-<level>-<speed>mps`)
+    and the wall-resolved one (session 20, `<case>-wallres-<level>-<speed>mps`) with its GCI.
+    A run without its full history (forces.csv, not committed) keeps its committed row."""
     vdir = os.path.join(HERE, "..", "cfd-validation")
     runs = os.path.join(vdir, "runs")
     if not os.path.isdir(runs):
         return
+    old_path = os.path.join(vdir, "summary.json")
+    old = json.load(open(old_path)) if os.path.exists(old_path) else {}
+    keys = ("scaled_suboff", "spheroid", "scaled_suboff_wallres", "spheroid_wallres")
+    old_rows = {(k, r["level"], r["speed_mps"]): r for k in keys for r in old.get(k, [])}
     out = {"freerun": "cfd_validation_summary", "produced_by": "results/suboff-resistance/summarise.py",
-           "scaled_suboff": [], "spheroid": []}
+           **{k: [] for k in keys}}
+    fresh = False
     for name in sorted(os.listdir(runs)):
-        m = re.fullmatch(r"(suboff-scaled|spheroid)-(coarse|medium|fine)-([0-9.]+)mps", name)
+        m = re.fullmatch(r"(suboff-scaled|spheroid)-(wallres-)?(coarse|medium|fine)-([0-9.]+)mps", name)
+        if not m:
+            continue
         d = os.path.join(runs, name)
-        if not m or not os.path.exists(os.path.join(d, "forces.csv")):
+        key = ("scaled_suboff" if m.group(1) == "suboff-scaled" else "spheroid") + ("_wallres" if m.group(2) else "")
+        v = float(m.group(4))
+        if not os.path.exists(os.path.join(d, "forces.csv")):
+            kept = old_rows.get((key, m.group(3), v))
+            if kept:
+                out[key].append(kept)
             continue
         r = read_run(d)
         if r is None:
             continue
-        v = float(m.group(3))
+        fresh = True
         ref = (THESIS_SCALED if m.group(1) == "suboff-scaled" else THESIS_SPHEROID).get(v)
-        row = {"level": m.group(2), "speed_mps": v, **r, "reference_N": ref}
+        row = {"level": m.group(3), "speed_mps": v, **r, "reference_N": ref}
         if ref and r["resistance_N"] is not None:
             row["difference_pct"] = round(100 * (r["resistance_N"] / ref - 1), 2)
-        out["scaled_suboff" if m.group(1) == "suboff-scaled" else "spheroid"].append(row)
-    if not out["scaled_suboff"] and not out["spheroid"]:
+        out[key].append(row)
+    if not fresh:
         return  # no full histories in this checkout: keep the committed summary
-    out["versions"] = sorted({r["version"] for k in ("scaled_suboff", "spheroid") for r in out[k]})
+    order = {"coarse": 0, "medium": 1, "fine": 2}
+    for k in keys:
+        out[k].sort(key=lambda r: (r["speed_mps"], order[r["level"]]))
+    # GCI of the wall-resolved series per speed, the total and each part
+    for k in ("scaled_suboff_wallres", "spheroid_wallres"):
+        g = []
+        for v in sorted({r["speed_mps"] for r in out[k]}):
+            by = {r["level"]: r for r in out[k] if r["speed_mps"] == v and r["resistance_N"] is not None}
+            if len(by) < 3:
+                continue
+            lv = ("fine", "medium", "coarse")
+            row = {"speed_mps": v}
+            for part in ("resistance_N", "pressure_N", "viscous_N"):
+                row[part] = {"f": [by[l][part] for l in lv], **gci([by[l]["cells"] for l in lv], [by[l][part] for l in lv])}
+            if row["pressure_N"].get("extrapolated_f") is not None and row["viscous_N"].get("extrapolated_f") is not None:
+                row["extrapolated_parts_N"] = round(row["pressure_N"]["extrapolated_f"] + row["viscous_N"]["extrapolated_f"], 4)
+                ref = by["fine"]["reference_N"]
+                if ref:
+                    row["extrapolated_parts_difference_pct"] = round(100 * (row["extrapolated_parts_N"] / ref - 1), 2)
+            g.append(row)
+        out[k + "_gci"] = g
+    out["versions"] = sorted({r["version"] for k in keys for r in out[k]})
     json.dump(out, open(os.path.join(vdir, "summary.json"), "w"), indent=1)
-    for k in ("scaled_suboff", "spheroid"):
+    for k in keys:
         for r in out[k]:
             print(k, r["level"], r["speed_mps"], r["resistance_N"], r["pressure_N"], r["viscous_N"], r.get("difference_pct"), r["status"])
+    for k in ("scaled_suboff_wallres_gci", "spheroid_wallres_gci"):
+        for r in out[k]:
+            print(k, r["speed_mps"], {p: (r[p].get("apparent_order_p"), r[p].get("GCI_fine"), r[p].get("extrapolated_f")) for p in ("resistance_N", "pressure_N", "viscous_N")},
+                  r.get("extrapolated_parts_N"), r.get("extrapolated_parts_difference_pct"))
 
 
 if __name__ == "__main__":

@@ -1,15 +1,23 @@
-// The trip wire's momentum sink (cfd/trip_wire.hpp) gives the wire its frontal area d W
-// exactly on a wall-graded box, on a wall sloping to the stream too, whether the wire's plane cuts a column of cells or runs
-// along a mesh face (one column, not two), and its force in a uniform stream is the
-// bluff-body drag rho C_d U^2 d W / 2 along the stream, equal to minus what the implicit
-// sink does to the fluid, and stays so when the wire's own cells are slowed (the drag
-// refers to the approach velocity, taken one cell upstream). Bad geometry is an InputError naming the key.
+// The trip wire's momentum sink (cfd/trip_wire.hpp):
+//  - gives the wire its frontal area d W exactly on a wall-graded box, on a wall sloping to
+//    the stream too, whether the wire's plane cuts a column of cells or runs along a mesh
+//    face (one column, not two);
+//  - in a uniform stream, its force is the bluff-body drag rho C_d U^2 d W / 2 along the
+//    stream, equal to minus what the implicit sink does to the fluid, and it stays so when
+//    the wire's own cells are slowed (the drag refers to the approach velocity, taken one
+//    cell upstream);
+//  - bad geometry is an InputError naming the key, and the case key `trip_wire` is read
+//    strictly and checked against the mesh.
 #include "cfd/trip_wire.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
+#include "cfd/cfd_case.hpp"
 #include "cfd/mesh_builder.hpp"
 
 using namespace freerun;
@@ -126,4 +134,52 @@ TEST(TripWire, BadGeometryIsAnInputErrorNamingTheKey) {
   g = wire(m, 0.1);
   g.patch = m.find_patch("top");
   EXPECT_THROW(TripWire(m, g, "case.json"), InputError);
+}
+
+TEST(TripWire, CaseFileKeyIsReadAndChecked) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "freerun-trip-wire-case-test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // the committed SUBOFF trip case, with its mesh path made absolute
+  const std::string src = std::string(FREERUN_SOURCE_DIR) + "/results/suboff-resistance/cases/trip-medium-5.92kn-cd1.2.json";
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(src));
+  j["mesh"]["path"] = std::string(FREERUN_SOURCE_DIR) + "/cases/suboff/cfd-mesh-wall-top-speed.json";
+  const fs::path file = dir / "case.json";
+  std::ofstream(file) << j.dump(2);
+  const CfdCase c = read_cfd_case(file.string());
+  ASSERT_TRUE(c.trip_wire.has_value());
+  EXPECT_EQ(c.trip_wire->patch, "hull");
+  EXPECT_DOUBLE_EQ(c.trip_wire->position.x(), 0.2159);
+  EXPECT_DOUBLE_EQ(c.trip_wire->diameter, 0.000635);
+  EXPECT_DOUBLE_EQ(c.trip_wire->drag_coefficient, 1.2);
+  // an unknown key, a missing one
+  auto expect_error = [&](nlohmann::json bad, const std::string& key) {
+    std::ofstream(file) << bad.dump(2);
+    try {
+      read_cfd_case(file.string());
+      ADD_FAILURE() << "no error for " << key;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  };
+  nlohmann::json bad = j;
+  bad["trip_wire"]["colour"] = "red";
+  expect_error(bad, "/trip_wire/colour");
+  bad = j;
+  bad["trip_wire"].erase("drag_coefficient");
+  expect_error(bad, "/trip_wire/drag_coefficient");
+  // a patch that is not a wall of the mesh
+  Mesh m = plate(4);
+  CfdCase pc = c;
+  pc.boundaries = {{"inlet", PhysicalBc::velocity_inlet}, {"outlet", PhysicalBc::pressure_outlet}, {"wall", PhysicalBc::no_slip_wall},
+                   {"top", PhysicalBc::slip}, {"side", PhysicalBc::symmetry}};
+  pc.force_patches = {"wall"};
+  pc.trip_wire->patch = "top";
+  try {
+    check_case_against_mesh(pc, m);
+    ADD_FAILURE() << "no error for a trip wire on a non-wall patch";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/trip_wire/patch"), std::string::npos) << e.what();
+  }
 }
