@@ -11,7 +11,9 @@ GciResult grid_convergence_index(double h1, double h2, double h3, double f1, dou
   const double e21 = f2 - f1, e32 = f3 - f2;
   if (e21 == 0 || e32 == 0) {
     g.note = "solutions equal on two meshes: no order can be computed";
+    g.equal = true;
     g.converged = false;
+    g.e_a21 = f1 != 0 ? std::abs((f1 - f2) / f1) : 0.0;
     return g;
   }
   const double s = (e32 / e21) >= 0 ? 1.0 : -1.0;

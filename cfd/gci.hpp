@@ -25,6 +25,7 @@ struct GciResult {
   double gci_medium = 0; ///< GCI of the medium solution (fraction), 1.25 e_a32 / (r32^p - 1)
   bool oscillatory = false;
   bool diverging = false; ///< monotonic divergence: no order, no GCI
+  bool equal = false;     ///< two successive solutions equal: no order, no GCI
   bool converged = true;  ///< fixed-point iteration converged
   std::string note;
 };

@@ -16,7 +16,8 @@ MEASURED = {5.92: 87.40, 10.0: 242.2, 11.84: 332.9, 13.92: 451.5, 16.0: 576.9, 1
 WINDOW = 500
 
 
-def read_run(d):
+def read_run(d, digits=3):
+    """digits: decimals of the forces (N); the small validation bodies need more for their GCI."""
     meta = json.load(open(os.path.join(d, "forces.json")))
     log = open(os.path.join(d, "log.txt")).read() if os.path.exists(os.path.join(d, "log.txt")) else ""
     if "Exit status" not in log:  # still running (or not run by run_cases.sh)
@@ -59,10 +60,10 @@ def read_run(d):
         "speed_mps": meta["reference"]["speed_mps"],
         "cells": meta["mesh"]["cells"],
         "version": meta["version"],
-        "resistance_N": round(mean(tot), 3),
-        "pressure_N": round(mean(pre), 3),
-        "viscous_N": round(mean(vis), 3),
-        "band_N": [round(min(tot), 3), round(max(tot), 3)],
+        "resistance_N": round(mean(tot), digits),
+        "pressure_N": round(mean(pre), digits),
+        "viscous_N": round(mean(vis), digits),
+        "band_N": [round(min(tot), digits), round(max(tot), digits)],
         "iterations": int(rows[-1]["iteration"]),
         "status": status,
         "wall_yplus": yplus,
@@ -226,7 +227,7 @@ def validation():
             if kept:
                 out[key].append(kept)
             continue
-        r = read_run(d)
+        r = read_run(d, digits=5)
         if r is None:
             continue
         fresh = True

@@ -161,7 +161,7 @@ void add_cfd_commands(CLI::App& app) {
       if (!(hh[0] < hh[1] && hh[1] < hh[2]))
         throw InputError("", "--h", "h1 < h2 < h3 (fine to coarse)", "");
       const auto g = grid_convergence_index(hh[0], hh[1], hh[2], (*f)[0], (*f)[1], (*f)[2]);
-      if (g.diverging) {
+      if (g.diverging || g.equal) {
         std::printf("e_a21 = %.4f %%\n%s\n", 100 * g.e_a21, g.note.c_str());
         return;
       }

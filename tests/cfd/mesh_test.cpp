@@ -141,6 +141,14 @@ TEST(Gci, MonotonicDivergenceHasNoOrder) {
   EXPECT_NE(g.note.find("divergence"), std::string::npos);
   const auto c = grid_convergence_index(h1, h2, h3, 6.063, 5.972, 5.863);
   EXPECT_FALSE(c.diverging);
+  EXPECT_FALSE(c.equal);
+  // equal fine and medium solutions (as values rounded to a few digits can be): no order,
+  // and no extrapolated value of 0 to be read as one
+  const auto e = grid_convergence_index(h1, h2, h3, 0.31, 0.31, 0.316);
+  EXPECT_TRUE(e.equal);
+  EXPECT_FALSE(e.converged);
+  EXPECT_EQ(e.e_a21, 0.0);
+  EXPECT_NE(e.note.find("equal"), std::string::npos);
 }
 
 // The grid uncertainty of the metrics of three runs: Celik's example as a monotone metric
