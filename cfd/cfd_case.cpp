@@ -197,7 +197,20 @@ Eigen::Matrix3d mesh_to_body(const CfdCase& c) {
 
 Mesh load_case_mesh(const CfdCase& c) {
   if (c.mesh_kind == "polymesh") return read_polymesh(c.mesh_path);
-  if (c.mesh_kind == "gmsh") return read_gmsh(c.mesh_path);
+  if (c.mesh_kind == "gmsh") {
+    // a .msh file has physical names but no patch kinds: the case's conditions give them
+    // (no_slip_wall a wall, for the wall distance and the wall treatment; slip and symmetry
+    // a symmetry plane; wedge a wedge)
+    Mesh m = read_gmsh(c.mesh_path);
+    for (auto& p : m.patches)
+      for (const auto& [name, bc] : c.boundaries)
+        if (name == p.name) {
+          if (bc == PhysicalBc::no_slip_wall) p.kind = PatchKind::wall;
+          else if (bc == PhysicalBc::slip || bc == PhysicalBc::symmetry) p.kind = PatchKind::symmetry;
+          else if (bc == PhysicalBc::wedge) p.kind = PatchKind::wedge;
+        }
+    return m;
+  }
   const auto spec = read_revolution_mesh_spec(c.mesh_path);
   Mesh m = make_revolution_mesh(at_level(spec, mesh_level_from_string(c.mesh_level, c.file)));
   validate_mesh(m, c.mesh_path);
@@ -219,6 +232,11 @@ void check_case_against_mesh(const CfdCase& c, const Mesh& m) {
     }
     if (bc == PhysicalBc::wedge && m.patches[pi].kind != PatchKind::wedge)
       d.add(c.file, "/boundaries/" + name + "/type", "wedge only on wedge patches", "patch kind " + to_string(m.patches[pi].kind));
+    // the wall distance and the wall treatment take the mesh's wall patches: a wall
+    // condition on another kind would leave the turbulence model without its wall
+    if (bc == PhysicalBc::no_slip_wall && m.patches[pi].kind != PatchKind::wall)
+      d.add(c.file, "/boundaries/" + name + "/type", "no_slip_wall only on a wall patch (polyMesh boundary type wall)",
+            "patch kind " + to_string(m.patches[pi].kind));
   }
   for (const auto& f : c.force_patches)
     if (m.find_patch(f) < 0) d.add(c.file, "/forces/patches", "patch names of the mesh", "'" + f + "'");
