@@ -163,7 +163,6 @@ double patch_area(const Mesh& m, const std::string& name) {
 // 0.25), Gamma 0.1, phi fixed on the boundary: the volume-weighted RMS error
 double mms_error(const Mesh& m) {
   constexpr double pi = 3.14159265358979323846;
-  FvMesh fm(m);
   const Vec3 u(1.0, 0.5, 0.25);
   const double G = 0.1;
   auto exact = [&](const Vec3& x) {
@@ -175,29 +174,7 @@ double mms_error(const Mesh& m) {
     const Vec3 g(pi * cx * sy * sz + x.y() * x.z(), pi * sx * cy * sz + x.x() * x.z(), pi * sx * sy * cz + x.x() * x.y());
     return u.dot(g) + G * 3 * pi * pi * sx * sy * sz;
   };
-  ScalarField phi("phi", m, 0.0);
-  for (std::size_t p = 0; p < m.patches.size(); ++p) phi.patch_bc[p] = BcKind::fixed_value;
-  const int ni = m.n_internal_faces();
-  for (int f = ni; f < m.n_faces(); ++f) phi.fixed[f - ni] = exact(m.Cf[f]);
-  std::vector<double> flux(m.n_faces());
-  for (int f = 0; f < m.n_faces(); ++f) flux[f] = u.dot(m.Sf[f]);
-  std::vector<double> gamma(m.n_faces(), G);
-  GradientSettings gs{GradScheme::least_squares, false};
-  auto solver = make_linear_solver(test::solver("pbicgstab", 1e-14, 0, 1000));
-  for (int it = 0; it < 200; ++it) {
-    update_boundary(m, fm.face_patch(), phi, flux);
-    const auto g = fvc::grad(fm, phi, gs);
-    FvMatrix<double> eq = fvm::div(fm, flux, phi, ConvectionScheme::linear_upwind, g) - fvm::laplacian(fm, gamma, phi, g, true);
-    for (int c = 0; c < m.n_cells; ++c) eq.source[c] += source(m.C[c]) * m.V[c];
-    if (eq.solve(fm, phi.c, *solver).initial_residual < 1e-11) break;
-  }
-  double e2 = 0, vol = 0;
-  for (int c = 0; c < m.n_cells; ++c) {
-    const double e = phi.c[c] - exact(m.C[c]);
-    e2 += e * e * m.V[c];
-    vol += m.V[c];
-  }
-  return std::sqrt(e2 / vol);
+  return test::scalar_mms_error(m, u, G, exact, source, ConvectionScheme::linear_upwind, 200, 1e-11, 1000);
 }
 }  // namespace
 

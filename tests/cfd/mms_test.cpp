@@ -21,7 +21,6 @@ constexpr double pi = 3.14159265358979323846;
 
 double solve_scalar_mms(int n, double warp, ConvectionScheme scheme) {
   Mesh m = test::square_mesh(n, n, warp);
-  FvMesh fm(m);
   const Vec3 u(1.0, 0.5, 0.0);
   const double G = 0.05;
   auto exact = [](const Vec3& x) { return std::sin(pi * x.x()) * std::sin(pi * x.y()) + x.x() * x.y(); };
@@ -31,31 +30,7 @@ double solve_scalar_mms(int n, double warp, ConvectionScheme scheme) {
     const double lap = -2 * pi * pi * s * sy;
     return u.x() * dx + u.y() * dy - G * lap;
   };
-  ScalarField phi("phi", m, 0.0);
-  for (std::size_t p = 0; p < m.patches.size(); ++p)
-    phi.patch_bc[p] = m.patches[p].kind == PatchKind::symmetry ? BcKind::symmetry : BcKind::fixed_value;
-  const int ni = m.n_internal_faces();
-  for (int f = ni; f < m.n_faces(); ++f) phi.fixed[f - ni] = exact(m.Cf[f]);
-  std::vector<double> flux(m.n_faces());
-  for (int f = 0; f < m.n_faces(); ++f) flux[f] = u.dot(m.Sf[f]);
-  std::vector<double> gamma(m.n_faces(), G);
-  GradientSettings gs{GradScheme::least_squares, false};
-  auto solver = make_linear_solver(test::solver("pbicgstab", 1e-14, 0, 500));
-  for (int it = 0; it < 60; ++it) {
-    update_boundary(m, fm.face_patch(), phi, flux);
-    const auto g = fvc::grad(fm, phi, gs);
-    FvMatrix<double> eq = fvm::div(fm, flux, phi, scheme, g) - fvm::laplacian(fm, gamma, phi, g, true);
-    for (int c = 0; c < m.n_cells; ++c) eq.source[c] += source(m.C[c]) * m.V[c];
-    const auto perf = eq.solve(fm, phi.c, *solver);
-    if (perf.initial_residual < 1e-12) break;
-  }
-  double e2 = 0, vol = 0;
-  for (int c = 0; c < m.n_cells; ++c) {
-    const double e = phi.c[c] - exact(m.C[c]);
-    e2 += e * e * m.V[c];
-    vol += m.V[c];
-  }
-  return std::sqrt(e2 / vol);
+  return test::scalar_mms_error(m, u, G, exact, source, scheme, 60, 1e-12, 500);
 }
 
 struct NsForcing final : MomentumSource {

@@ -1,9 +1,11 @@
 #pragma once
 // Shared helpers for the CFD tests: 2-D unit-square meshes (one cell thick, symmetry
-// front and back) and a steady SIMPLE driver.
+// front and back), linear-solver settings and a manufactured-solution driver for steady
+// convection-diffusion.
 #include <cmath>
 #include <functional>
 
+#include "cfd/fv_operators.hpp"
 #include "cfd/incompressible_flow.hpp"
 #include "cfd/mesh_builder.hpp"
 
@@ -37,6 +39,40 @@ inline LinearSolverSettings solver(const std::string& type, double tol, double r
   s.rel_tol = rel;
   s.max_iter = maxit;
   return s;
+}
+
+/// Steady div(u phi) - Gamma lap(phi) = source on `m`, phi = exact on every patch but the
+/// symmetry ones, least squares gradients, over-relaxed non-orthogonal correction, up to
+/// `iterations` deferred-correction passes (stopping once the initial residual is below
+/// `tolerance`): the volume-weighted RMS error against `exact` at the cell centres.
+inline double scalar_mms_error(const Mesh& m, const Vec3& u, double Gamma, const std::function<double(const Vec3&)>& exact,
+                               const std::function<double(const Vec3&)>& source, ConvectionScheme scheme, int iterations,
+                               double tolerance, int solver_iterations) {
+  FvMesh fm(m);
+  ScalarField phi("phi", m, 0.0);
+  for (std::size_t p = 0; p < m.patches.size(); ++p)
+    phi.patch_bc[p] = m.patches[p].kind == PatchKind::symmetry ? BcKind::symmetry : BcKind::fixed_value;
+  const int ni = m.n_internal_faces();
+  for (int f = ni; f < m.n_faces(); ++f) phi.fixed[f - ni] = exact(m.Cf[f]);
+  std::vector<double> flux(m.n_faces());
+  for (int f = 0; f < m.n_faces(); ++f) flux[f] = u.dot(m.Sf[f]);
+  std::vector<double> gamma(m.n_faces(), Gamma);
+  GradientSettings gs{GradScheme::least_squares, false};
+  auto lin = make_linear_solver(solver("pbicgstab", 1e-14, 0, solver_iterations));
+  for (int it = 0; it < iterations; ++it) {
+    update_boundary(m, fm.face_patch(), phi, flux);
+    const auto g = fvc::grad(fm, phi, gs);
+    FvMatrix<double> eq = fvm::div(fm, flux, phi, scheme, g) - fvm::laplacian(fm, gamma, phi, g, true);
+    for (int c = 0; c < m.n_cells; ++c) eq.source[c] += source(m.C[c]) * m.V[c];
+    if (eq.solve(fm, phi.c, *lin).initial_residual < tolerance) break;
+  }
+  double e2 = 0, vol = 0;
+  for (int c = 0; c < m.n_cells; ++c) {
+    const double e = phi.c[c] - exact(m.C[c]);
+    e2 += e * e * m.V[c];
+    vol += m.V[c];
+  }
+  return std::sqrt(e2 / vol);
 }
 
 }  // namespace freerun::cfd::test
