@@ -686,6 +686,8 @@ CaptiveCfdSettings read_captive_cfd_settings(const std::string& file) {
   r.finish();
   d.throw_if_any();
   s.flow_case = read_cfd_case(case_path);
+  if (s.flow_case.trip_wire)
+    throw InputError(case_path, "/trip_wire", "no trip wire (only `freerun cfd run` models one)", "a trip_wire object");
   if (s.flow_case.transient)
     throw InputError(case_path, "/schemes/ddt", "\"steady\" (the static runs are steady; PMM time stepping is set in " + file + ")",
                      "a transient scheme");

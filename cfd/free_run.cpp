@@ -121,6 +121,8 @@ CfdFreeRunSettings read_cfd_free_run_settings(const std::string& file) {
   d.throw_if_any();
   const std::string case_path = resolve_relative(file, case_rel);
   s.flow_case = read_cfd_case(case_path);
+  if (s.flow_case.trip_wire)
+    throw InputError(case_path, "/trip_wire", "no trip wire (only `freerun cfd run` models one)", "a trip_wire object");
   if (!s.flow_case.transient)
     throw InputError(case_path, "/schemes/ddt", "a transient scheme (euler or bdf2) for a free run", "\"steady\"");
   s.coupling.dt = s.flow_case.flow.dt;
@@ -128,6 +130,8 @@ CfdFreeRunSettings read_cfd_free_run_settings(const std::string& file) {
   if (!steady_rel.empty()) {
     const std::string sp = resolve_relative(file, steady_rel);
     s.steady_case = read_cfd_case(sp);
+    if (s.steady_case.trip_wire)
+      throw InputError(sp, "/trip_wire", "no trip wire (only `freerun cfd run` models one)", "a trip_wire object");
     s.have_steady_start = true;
     if (s.steady_case.transient)
       throw InputError(sp, "/schemes/ddt", "\"steady\" for the steady start of a free run", "a transient scheme");

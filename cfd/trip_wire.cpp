@@ -35,7 +35,8 @@ TripWire::TripWire(const Mesh& mesh, const TripWireGeometry& g, const std::strin
   if (!(g.drag_coefficient > 0))
     d.add(source, "/trip_wire/drag_coefficient", "a positive drag coefficient", format_number(g.drag_coefficient));
   if (g.patch < 0 || g.patch >= static_cast<int>(mesh.patches.size()) || mesh.patches[g.patch].kind != PatchKind::wall)
-    d.add(source, "/trip_wire/patch", "a wall patch of the mesh", g.patch < 0 ? "none" : mesh.patches[g.patch].name);
+    d.add(source, "/trip_wire/patch", "a wall patch of the mesh",
+          g.patch < 0 || g.patch >= static_cast<int>(mesh.patches.size()) ? "none" : mesh.patches[g.patch].name);
   d.throw_if_any();
   g_.normal = g.normal.normalized();
   const Patch& wall = mesh.patches[g.patch];
@@ -51,8 +52,10 @@ TripWire::TripWire(const Mesh& mesh, const TripWireGeometry& g, const std::strin
     throw InputError(source, "/trip_wire/position_m", "a plane that crosses patch '" + wall.name + "'",
                      "a plane at " + format_number(g_.point.dot(e)) + " m along the flow, which misses it");
   for (int c = 0; c < mesh.n_cells; ++c) {
+    // a first cut with the plane, widened by d: on a sloping wall the plane leans across
+    // the wall-normal columns, and the column is chosen along the wall below
     const auto [lo, hi] = cell_extent(mesh, c, e, g_.point);
-    if (!(lo <= 0 && 0 < hi)) continue;  // half-open: a plane on a mesh face takes one column
+    if (!(lo <= g_.diameter && -g_.diameter < hi)) continue;
     int best = -1;
     double best_d2 = 1e300;
     for (int f : cut_faces) {
@@ -65,21 +68,31 @@ TripWire::TripWire(const Mesh& mesh, const TripWireGeometry& g, const std::strin
     ylo = std::max(ylo, 0.0);
     if (!(yhi > ylo) || ylo >= g_.diameter) continue;
     const double frac = (std::min(yhi, g_.diameter) - ylo) / (yhi - ylo);
-    // the cell's length along the wall in the stream's direction (on a sloping wall, as on
-    // a bow, its extent along e would overstate the frontal area by 1 / cos)
+    // the direction along the wall in the stream's sense; the wire's foot on that face,
+    // where the plane meets it; the cell belongs to the wire if its extent along the wall
+    // holds the foot (half-open: a foot on a mesh line takes one column). Its length along
+    // the wall gives the frontal area (its extent along e would overstate it by 1 / cos on
+    // a sloping wall, as on a bow)
     Vec3 t = e - e.dot(n_in) * n_in;
     t = t.norm() > 1e-12 ? Vec3(t.normalized()) : e;
-    const auto [tlo, thi] = cell_extent(mesh, c, t, mesh.C[c]);
-    // the approach velocity: the neighbour across the cell's most upstream face
-    int up = c;
+    const Vec3 foot = mesh.Cf[best] + t * ((g_.point - mesh.Cf[best]).dot(e) / t.dot(e));
+    const auto [tlo, thi] = cell_extent(mesh, c, t, foot);
+    if (!(tlo <= 0 && 0 < thi)) continue;
+    // the approach velocity: the neighbour across the cell's most upstream face (along the
+    // wall)
+    int up = -1;
     double most = 0;
     for (int k = mesh.cell_face_offsets[c]; k < mesh.cell_face_offsets[c + 1]; ++k) {
       const int f = mesh.cell_faces[k];
-      if (f >= mesh.n_internal_faces()) continue;
       const bool own = mesh.owner[f] == c;
-      const double along = (own ? 1.0 : -1.0) * mesh.Sf[f].dot(e) / mesh.magSf[f];
-      if (along < most) most = along, up = own ? mesh.neighbour[f] : mesh.owner[f];
+      const double along = (own ? 1.0 : -1.0) * mesh.Sf[f].dot(t) / mesh.magSf[f];
+      if (along < most) most = along, up = f < mesh.n_internal_faces() ? (own ? mesh.neighbour[f] : mesh.owner[f]) : -1;
     }
+    if (up < 0)
+      throw InputError(source, "/trip_wire/position_m",
+                       "a wire with a cell upstream of it (its approach velocity is taken there)",
+                       "a wire cell whose upstream face is on the boundary, at " + format_number(mesh.C[c].dot(e)) +
+                           " m along the flow");
     cells_.push_back({c, up, mesh.V[c] * frac / (thi - tlo)});
   }
   if (cells_.empty())

@@ -12,10 +12,11 @@
 // C_d times the approach dynamic pressure (results/suboff-resistance/README.md, session 20,
 // has both on SUBOFF).
 //
-// A cell belongs to the wire if the plane cuts it (its points' projections on e straddle
-// x_w, half-open so that a plane through a mesh face takes one column of cells) and the
-// wall-normal range of its points, measured from the nearest face of the patch, overlaps
-// [0, d]. Its frontal area is A_c = V_c f_c / L_c: L_c the cell's extent along the wall in
+// A cell belongs to the wire if the wall-normal range of its points, measured from the
+// nearest wall face that the plane cuts, overlaps [0, d], and its extent along that wall
+// (in the stream's direction t) holds the wire's foot, where the plane meets the face
+// (half-open, so that a foot on a mesh line takes one column of cells; on a sloping wall
+// the plane itself leans across two columns). Its frontal area is A_c = V_c f_c / L_c: L_c the cell's extent along the wall in
 // the stream's direction (e with its wall-normal part removed), f_c the fraction of its
 // wall-normal extent below d. For a column of stacked cells sum A_c is d times the wire's
 // length (a test checks). The sink is implicit, sp_c = -C_d A_c |u_a|^2 / (2 V_c |u_c|), so
@@ -39,13 +40,14 @@ struct TripWireGeometry {
   Vec3 point = Vec3::Zero();     ///< a point of the wire's plane, mesh axes, m
   Vec3 normal = Vec3::UnitX();   ///< the plane's normal (the flow direction), unit
   double diameter = 0;           ///< d, m
-  double drag_coefficient = 0;   ///< C_d on the local velocity
+  double drag_coefficient = 0;   ///< C_d on the approach velocity
 };
 
 class TripWire final : public MomentumSource {
  public:
   /// Throws InputError (naming `source`, the case file) when the diameter or C_d is not
-  /// positive or no cell of the patch's boundary layer is cut by the plane.
+  /// positive, no cell of the patch's boundary layer is cut by the plane, or a wire cell
+  /// has no cell upstream.
   TripWire(const Mesh& mesh, const TripWireGeometry& g, const std::string& source);
 
   void add(const Mesh& mesh, const FlowState& state, std::vector<Vec3>& su, std::vector<double>& sp) const override;

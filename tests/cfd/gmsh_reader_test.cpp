@@ -21,6 +21,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <unistd.h>
 
 #include "cfd/cfd_case.hpp"
 #include "cfd/fv_operators.hpp"
@@ -146,7 +147,7 @@ std::string gmsh_box(int n, Cells kind, const Vec3& lo, const Vec3& hi) {
 }
 
 fs::path write(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "freerun-gmsh-test";
+  const fs::path dir = fs::temp_directory_path() / ("freerun-gmsh-test-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / name) << text;
   return dir / name;

@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <unistd.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -61,11 +62,17 @@ TEST(TripWire, FrontalAreaIsDiameterTimesLength) {
   }
   const TripWire a(m, wire(m, 0.1), "case.json"), b(m, wire(m, 0.11), "case.json");
   EXPECT_EQ(a.cells(), b.cells());
-  // a wall sloping at 20 deg to the stream, as a bow is near the wire: the frontal area is
-  // still d W (the cells' extent along the stream would give it 1 / cos 20 = 6 % larger)
-  const Mesh sloped = plate(20, 20.0);
-  const TripWire t(sloped, wire(sloped, 0.1517), "case.json");
-  EXPECT_NEAR(t.frontal_area() / (6.35e-4 * 0.1), 1.0, 1e-9);
+  // walls sloping to the stream, as a bow is near the wire: the frontal area is still d W
+  // (the cells' extent along the stream would give it 1 / cos larger), also where the
+  // plane, leaning across the wall-normal columns, cuts two of them within d of the wall
+  // (its foot 0.1 mm from a column boundary)
+  for (double slope : {20.0, 45.0, 60.0})
+    for (double x : {0.1517, 0.1001}) {
+      const Mesh sloped = plate(20, slope);
+      const double c = std::cos(slope * 3.14159265358979323846 / 180);
+      const TripWire t(sloped, wire(sloped, x * c), "case.json");
+      EXPECT_NEAR(t.frontal_area() / (6.35e-4 * 0.1), 1.0, 1e-9) << slope << " deg, foot at " << x;
+    }
 }
 
 TEST(TripWire, UniformStreamDragIsTheBluffBodyDragAndOpposesTheSink) {
@@ -133,12 +140,33 @@ TEST(TripWire, BadGeometryIsAnInputErrorNamingTheKey) {
   }
   g = wire(m, 0.1);
   g.patch = m.find_patch("top");
-  EXPECT_THROW(TripWire(m, g, "case.json"), InputError);
+  try {
+    TripWire t(m, g, "case.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/trip_wire/patch"), std::string::npos) << e.what();
+  }
+  g = wire(m, 0.1);
+  g.drag_coefficient = -1;
+  try {
+    TripWire t(m, g, "case.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/trip_wire/drag_coefficient"), std::string::npos) << e.what();
+  }
+  // a wire in the first column of cells has no approach velocity
+  g = wire(m, 0.01);
+  try {
+    TripWire t(m, g, "case.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("upstream"), std::string::npos) << e.what();
+  }
 }
 
 TEST(TripWire, CaseFileKeyIsReadAndChecked) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "freerun-trip-wire-case-test";
+  const fs::path dir = fs::temp_directory_path() / ("freerun-trip-wire-case-test-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   // the committed SUBOFF trip case, with its mesh path made absolute
