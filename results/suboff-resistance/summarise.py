@@ -210,17 +210,18 @@ def validation():
         return
     old_path = os.path.join(vdir, "summary.json")
     old = json.load(open(old_path)) if os.path.exists(old_path) else {}
-    keys = ("scaled_suboff", "spheroid", "scaled_suboff_wallres", "spheroid_wallres")
+    keys = ("scaled_suboff", "spheroid", "scaled_suboff_wallres", "spheroid_wallres", "spheroid_wallres_relaxed")
     old_rows = {(k, r["level"], r["speed_mps"]): r for k in keys for r in old.get(k, [])}
     out = {"freerun": "cfd_validation_summary", "produced_by": "results/suboff-resistance/summarise.py",
            **{k: [] for k in keys}}
     fresh = False
     for name in sorted(os.listdir(runs)):
-        m = re.fullmatch(r"(suboff-scaled|spheroid)-(wallres-)?(coarse|medium|fine)-([0-9.]+)mps", name)
+        m = re.fullmatch(r"(suboff-scaled|spheroid)-(wallres-)?(coarse|medium|fine)-([0-9.]+)mps(-relax)?", name)
         if not m:
             continue
         d = os.path.join(runs, name)
-        key = ("scaled_suboff" if m.group(1) == "suboff-scaled" else "spheroid") + ("_wallres" if m.group(2) else "")
+        key = ("scaled_suboff" if m.group(1) == "suboff-scaled" else "spheroid") + ("_wallres" if m.group(2) else "") + \
+              ("_relaxed" if m.group(5) else "")
         v = float(m.group(4))
         if not os.path.exists(os.path.join(d, "forces.csv")):
             kept = old_rows.get((key, m.group(3), v))
@@ -228,7 +229,10 @@ def validation():
                 out[key].append(kept)
             continue
         r = read_run(d, digits=5)
-        if r is None:
+        if r is None:  # still running: keep its committed row
+            kept = old_rows.get((key, m.group(3), v))
+            if kept:
+                out[key].append(kept)
             continue
         fresh = True
         ref = (THESIS_SCALED if m.group(1) == "suboff-scaled" else THESIS_SPHEROID).get(v)

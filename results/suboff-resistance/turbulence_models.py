@@ -91,7 +91,7 @@ def main():
     for kn, model, case in cases:
         r = collect(case)
         r.update({"speed_kn": kn, "model": model, "measured_N": MEASURED[kn],
-                  "error_pct": round(100 * (r["resistance_N"] / MEASURED[kn] - 1), 2)})
+                  "error_pct": round(100 * (r["resistance_N"] / MEASURED[kn] - 1), 3)})
         rows.append(r)
     out = {"freerun": "suboff_turbulence_models", "produced_by": "results/suboff-resistance/turbulence_models.py",
            "case_writer": version, "openfoam": "v1912 (Debian), simpleFoam, serial",

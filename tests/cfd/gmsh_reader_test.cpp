@@ -223,6 +223,8 @@ TEST(Gmsh, ManufacturedSolutionOrderOnHexahedraAndTetrahedra) {
     return p2;
   };
   EXPECT_GT(orders(Cells::hex, "hexahedra"), 1.8);
+  orders(Cells::hex_pyramid, "hexahedra with pyramids");  // printed for cfd/README.md
+  orders(Cells::prism, "prisms");
   // first order only: the face gradient is taken where the line between the cell centres
   // crosses the face, not at the face centre, and there is no skewness correction
   // (cfd/README.md, "Meshes from gmsh")
