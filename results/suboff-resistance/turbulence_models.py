@@ -18,7 +18,8 @@ import json, os, re, shutil, subprocess, sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
-MEASURED = {5.92: 87.40, 10.0: 242.2, 11.84: 332.9, 13.92: 451.5, 16.0: 576.9, 17.78: 697.0}  # reference.md 2.1
+sys.path.insert(0, HERE)
+from summarise import MEASURED  # the tank's resistance, reference.md 2.1
 KN = 1852.0 / 3600.0
 
 
