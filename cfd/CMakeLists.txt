@@ -1,5 +1,13 @@
-# freerun::cfd: the URANS finite-volume solver (issue 4).
-file(GLOB cfd_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# freerun::cfd: the URANS finite-volume solver, in floors that include only downwards:
+#   mesh/      the mesh, its builders, readers and quality checks, surface generators
+#   numerics/  fields, finite-volume operators and matrices, linear solvers, the
+#              incompressible flow (SIMPLE/PISO, moving frame), force integration
+#   models/    turbulence (SST), actuator disk and surfaces, trip wire
+#   drivers/   the case file, steady/unsteady runs, the captive runner, free runs, GCI
+# openfoam/ (its own library, freerun::openfoam) stands on all four.
+file(GLOB cfd_sources CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/mesh/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/numerics/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/models/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/drivers/*.cpp)
 add_library(freerun_cfd STATIC ${cfd_sources})
 add_library(freerun::cfd ALIAS freerun_cfd)
 target_include_directories(freerun_cfd PUBLIC ${PROJECT_SOURCE_DIR})

@@ -17,10 +17,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "cfd/captive_runner.hpp"
-#include "cfd/forces.hpp"
-#include "cfd/incompressible_flow.hpp"
-#include "cfd/revolution_mesher.hpp"
+#include "cfd/drivers/captive_runner.hpp"
+#include "cfd/numerics/forces.hpp"
+#include "cfd/numerics/incompressible_flow.hpp"
+#include "cfd/mesh/revolution_mesher.hpp"
 
 namespace {
 

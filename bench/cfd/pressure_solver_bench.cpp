@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "cfd/cfd_case.hpp"
-#include "cfd/cfd_run.hpp"
+#include "cfd/drivers/cfd_case.hpp"
+#include "cfd/drivers/cfd_run.hpp"
 
 using namespace freerun::cfd;
 

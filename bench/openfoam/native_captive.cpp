@@ -1,12 +1,12 @@
 // native_captive PROGRAMME SETTINGS OUT: a captive programme on freerun's native engine
-// (cfd/captive_runner.hpp, settings "cfd_captive"), for the cross-code comparison with the
+// (cfd/drivers/captive_runner.hpp, settings "cfd_captive"), for the cross-code comparison with the
 // OpenFOAM backend (written before `freerun cfd captive --engine native` was wired; kept
 // so that bench/openfoam/crosscheck.sh runs as it did). Prints one
 // line per run: name, status, wall time, message.
 #include <cstdio>
 #include <exception>
 
-#include "cfd/captive_runner.hpp"
+#include "cfd/drivers/captive_runner.hpp"
 #include "freerun/input_error.hpp"
 
 int main(int argc, char** argv) {

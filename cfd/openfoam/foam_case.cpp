@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "cfd/appended_surface.hpp"
+#include "cfd/mesh/appended_surface.hpp"
 #include "cfd/openfoam/captive_path.hpp"
 #include "freerun/content_hash.hpp"
 #include "freerun/json_input.hpp"
@@ -457,7 +457,7 @@ std::string write_foam_case(const FoamCase& c, const std::string& polymesh_dir, 
     j["plane_deflection_deg"] = d;
     j["plane_stock_x_m"] = c.snappy->stern_planes ? default_stock_x_ft(c.snappy->stern_te_ft()) * 0.3048 : 0.0;
     j["plane_stock_note"] = "radial stock at the quarter chord of the mid-exposed-span chord: a freerun assumption, "
-                            "no stock position is published (cfd/appended_surface.hpp)";
+                            "no stock position is published (cfd/mesh/appended_surface.hpp)";
   }
   j["density_kgpm3"] = c.density;
   j["reference_point_mesh_m"] = {c.reference_point_mesh.x(), c.reference_point_mesh.y(), c.reference_point_mesh.z()};

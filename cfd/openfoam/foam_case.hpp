@@ -31,7 +31,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "cfd/mesh.hpp"
+#include "cfd/mesh/mesh.hpp"
 #include "cfd/openfoam/snappy_mesh.hpp"
 #include "identification/captive_test.hpp"
 

@@ -8,13 +8,13 @@
 #include <map>
 #include <sstream>
 
-#include "cfd/appended_surface.hpp"
-#include "cfd/mesh_io.hpp"
+#include "cfd/mesh/appended_surface.hpp"
+#include "cfd/mesh/mesh_io.hpp"
 #include "cfd/openfoam/captive_path.hpp"
 #include "cfd/openfoam/foam_environment.hpp"
 #include "cfd/openfoam/foam_forces.hpp"
 #include "cfd/openfoam/snappy_mesh.hpp"
-#include "cfd/revolution_mesher.hpp"
+#include "cfd/mesh/revolution_mesher.hpp"
 #include "freerun/json_input.hpp"
 #include "freerun/trajectory.hpp"
 #include "freerun/units.hpp"

@@ -29,7 +29,7 @@
 #include <string>
 #include <vector>
 
-#include "cfd/captive_options.hpp"
+#include "cfd/drivers/captive_options.hpp"
 #include "cfd/openfoam/foam_case.hpp"
 #include "identification/captive_programme.hpp"
 #include "identification/captive_record.hpp"

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "cfd/appended_surface.hpp"
+#include "cfd/mesh/appended_surface.hpp"
 #include "freerun/content_hash.hpp"
 #include "freerun/hull_geometry.hpp"
 #include "freerun/trajectory.hpp"

@@ -3,7 +3,7 @@
 // the mesh spec file ("freerun": "openfoam_snappy_mesh", given with --mesh) names the
 // appendages explicitly and the background box, refinement and layers; the case gets
 //
-//   constant/triSurface/<part>.stl  one closed solid per part (cfd/appended_surface.hpp),
+//   constant/triSurface/<part>.stl  one closed solid per part (cfd/mesh/appended_surface.hpp),
 //                                   the stern planes turned by the run's deflections
 //   system/blockMeshDict            the background box: patches inlet (x min), outlet
 //                                   (x max), farfield (the four sides); odd cell counts

@@ -32,7 +32,7 @@ struct HullReference {
 /// A fixed (undeflected) vertical lifting surface on top of the hull: the sail (fairwater)
 /// of a submarine, a section of chord c and height h standing on the deck. Geometry only:
 /// the fast model does not use it (its effect is in the coefficients); the CFD free run and
-/// captive runs carry it as an actuator surface (cfd/actuator_surface.hpp) with deflection 0.
+/// captive runs carry it as an actuator surface (cfd/models/actuator_surface.hpp) with deflection 0.
 struct Sail {
   Vec3 leading_edge_root = Vec3::Zero();  ///< leading edge at the root (deck), body axes, m
   double height = 0.0;           ///< root to tip, upwards (-z body), m

@@ -15,7 +15,7 @@ writes results/openfoam-appended/actuator-vs-resolved.json (means and bands over
 iterations after --from of each OpenFOAM case; the native records' converged values) and
 prints the tables of the README. A lifting-line estimate of one isolated exposed rudder on a
 reflection plane in the undisturbed stream is given beside them (Helmbold's slope at twice the
-exposed aspect ratio, the section model's own formula, cfd/actuator_surface.hpp).
+exposed aspect ratio, the section model's own formula, cfd/models/actuator_surface.hpp).
 """
 import argparse
 import csv

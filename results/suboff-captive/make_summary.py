@@ -210,7 +210,7 @@ APPENDED = {
                 "'ahead' point lies on the forebody, farther from the wall than the strips)",
                 "settings/cfd-captive-sail-wf.json"),
 }
-REPRESENTATION = ("The appendages are fixed actuator surfaces (cfd/actuator_surface.hpp), not meshed: a lifting line per "
+REPRESENTATION = ("The appendages are fixed actuator surfaces (cfd/models/actuator_surface.hpp), not meshed: a lifting line per "
                   "strip with the inflow sampled from the flow one chord ahead, Helmbold lift slope at A_eff = 2 A (hull as "
                   "reflection plane), Oswald 0.9, stall blend at 18 deg, zero-lift drag from Hoerner's section formula; no "
                   "added mass, no junction or tip vortex resolved. The hull, mesh and numerics are those of the bare-hull "
@@ -426,7 +426,7 @@ def main():
                          "fine_minus_medium_pct": {c: (round(100 * (f["prime"][c] - m["prime"][c]) / m["prime"][c], 2)
                                                        if abs(m["prime"][c]) > 1e-6 else None) for c in CH}})
 
-    # three levels where coarse, medium and fine exist: Celik et al. (2008), the formula of cfd/gci.cpp
+    # three levels where coarse, medium and fine exist: Celik et al. (2008), the formula of cfd/drivers/gci.cpp
     # (`freerun cfd gci --cells --dim 3`), with the convergence type R = e21/e32 checked first
     gci = []
     coarse = load_records(os.path.join(HERE, "records", "coarse"))

@@ -1,11 +1,11 @@
 // The actuator disk's discrete volume integrals give exactly T and Q on any mesh, and
 // its amplitudes converge to the analytic Hough-Ordway normalisation of physics.md
 // section 5 as the mesh is refined (the printed formula is checked, not trusted).
-#include "cfd/actuator_disk.hpp"
+#include "cfd/models/actuator_disk.hpp"
 
 #include <gtest/gtest.h>
 
-#include "cfd/mesh_builder.hpp"
+#include "cfd/mesh/mesh_builder.hpp"
 
 using namespace freerun;
 using namespace freerun::cfd;

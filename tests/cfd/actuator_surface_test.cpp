@@ -2,11 +2,11 @@
 // value (Helmbold slope for the effective aspect ratio), the sign follows freerun's plane
 // convention, the section model stalls, and the force applied to the fluid integrates
 // exactly to minus the force on the plane.
-#include "cfd/actuator_surface.hpp"
+#include "cfd/models/actuator_surface.hpp"
 
 #include <gtest/gtest.h>
 
-#include "cfd/mesh_builder.hpp"
+#include "cfd/mesh/mesh_builder.hpp"
 
 using namespace freerun;
 using namespace freerun::cfd;
@@ -91,7 +91,7 @@ TEST(ActuatorSurface, DeflectedPlaneOccupiesItsOwnSlab) {
 // reflection plane), acting at the quarter chord and mid-height, so that
 // N = x_qc Y and K = -z_mid Y about the body origin; deflection stays 0, and the fluid
 // receives exactly -F.
-#include "cfd/free_running_flow.hpp"
+#include "cfd/drivers/free_running_flow.hpp"
 #include "freerun/vehicle.hpp"
 
 TEST(ActuatorSurface, Bb2SailAtSmallDriftGivesTheLowAspectRatioLiftingSurfaceSideForce) {

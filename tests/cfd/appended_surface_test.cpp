@@ -1,9 +1,9 @@
-// The appended SUBOFF surface (cfd/appended_surface.hpp): every solid closed and
+// The appended SUBOFF surface (cfd/mesh/appended_surface.hpp): every solid closed and
 // consistently oriented (each edge in exactly two triangles, traversed once each way),
 // outward normals (positive volume), volumes close to the analytic ones of
 // reference.md 1.1-1.3, the planes' deflection a rigid rotation about the stock with the
 // sign of control_planes.hpp, and the STL readable as named solids.
-#include "cfd/appended_surface.hpp"
+#include "cfd/mesh/appended_surface.hpp"
 
 #include <gtest/gtest.h>
 

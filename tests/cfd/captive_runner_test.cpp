@@ -1,4 +1,4 @@
-// Captive CFD campaign runner (cfd/captive_runner.hpp) on a small laminar 6:1 spheroid
+// Captive CFD campaign runner (cfd/drivers/captive_runner.hpp) on a small laminar 6:1 spheroid
 // (full revolution, 1,792 cells, Re_L = 300): records that read back as captive records,
 // mirror symmetry of drift and rotating-arm runs (Y, N, K odd in beta and r', X even), the
 // horizontal and vertical planes the same turned by 90 deg (incidence = drift, q' = r'),
@@ -12,8 +12,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "cfd/captive_runner.hpp"
-#include "cfd/gci.hpp"
+#include "cfd/drivers/captive_runner.hpp"
+#include "cfd/drivers/gci.hpp"
 #include "identification/captive_record.hpp"
 
 using namespace freerun;

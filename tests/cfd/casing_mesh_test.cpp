@@ -8,8 +8,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "cfd/mesh_quality.hpp"
-#include "cfd/revolution_mesher.hpp"
+#include "cfd/mesh/mesh_quality.hpp"
+#include "cfd/mesh/revolution_mesher.hpp"
 #include "freerun/input_error.hpp"
 
 using namespace freerun;

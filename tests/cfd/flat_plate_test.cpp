@@ -22,9 +22,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "cfd/mesh_builder.hpp"
-#include "cfd/revolution_mesher.hpp"
-#include "cfd/sst_model.hpp"
+#include "cfd/mesh/mesh_builder.hpp"
+#include "cfd/mesh/revolution_mesher.hpp"
+#include "cfd/models/sst_model.hpp"
 #include "test_util.hpp"
 
 using namespace freerun::cfd;

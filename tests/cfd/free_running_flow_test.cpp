@@ -5,7 +5,7 @@
 // same mesh with the same numerics, so the free run must settle at 1 m/s; it starts at
 // 0.8 m/s. Nothing but the rigid-body equations, the shared manoeuvre logic and the flow
 // decides where it settles.
-#include "cfd/free_running_flow.hpp"
+#include "cfd/drivers/free_running_flow.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,8 +14,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "cfd/cfd_run.hpp"
-#include "cfd/free_run.hpp"
+#include "cfd/drivers/cfd_run.hpp"
+#include "cfd/drivers/free_run.hpp"
 #include "freerun/json_input.hpp"
 
 using namespace freerun;

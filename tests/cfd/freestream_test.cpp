@@ -18,7 +18,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "cfd/cfd_run.hpp"
+#include "cfd/drivers/cfd_run.hpp"
 
 using namespace freerun::cfd;
 namespace fs = std::filesystem;

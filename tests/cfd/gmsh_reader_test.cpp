@@ -1,4 +1,4 @@
-// The gmsh .msh 4.1 ASCII reader (cfd/mesh_io.hpp) on meshes written here in gmsh's own
+// The gmsh .msh 4.1 ASCII reader (cfd/mesh/mesh_io.hpp) on meshes written here in gmsh's own
 // layout ($MeshFormat, $PhysicalNames, $Entities, $Nodes, $Elements with entity blocks):
 // a box cut into hexahedra, prisms (two per brick), tetrahedra (the Kuhn split, six per
 // brick, conforming) and a mix of hexahedra with bricks of six pyramids about a centre node.
@@ -23,9 +23,9 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "cfd/cfd_case.hpp"
-#include "cfd/fv_operators.hpp"
-#include "cfd/mesh_io.hpp"
+#include "cfd/drivers/cfd_case.hpp"
+#include "cfd/numerics/fv_operators.hpp"
+#include "cfd/mesh/mesh_io.hpp"
 #include "test_util.hpp"
 
 using namespace freerun;

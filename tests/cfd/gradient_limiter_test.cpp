@@ -25,7 +25,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "cfd/cfd_run.hpp"
+#include "cfd/drivers/cfd_run.hpp"
 
 using namespace freerun::cfd;
 namespace fs = std::filesystem;

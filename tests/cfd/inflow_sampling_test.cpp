@@ -13,9 +13,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "cfd/actuator_surface.hpp"
-#include "cfd/revolution_mesher.hpp"
-#include "cfd/sst_model.hpp"
+#include "cfd/models/actuator_surface.hpp"
+#include "cfd/mesh/revolution_mesher.hpp"
+#include "cfd/models/sst_model.hpp"
 #include "freerun/json_input.hpp"
 
 using namespace freerun;

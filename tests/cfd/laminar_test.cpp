@@ -6,7 +6,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "cfd/incompressible_flow.hpp"
+#include "cfd/numerics/incompressible_flow.hpp"
 #include "test_util.hpp"
 
 using namespace freerun::cfd;

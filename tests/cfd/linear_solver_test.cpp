@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cfd/fv_matrix.hpp"
-#include "cfd/fv_operators.hpp"
-#include "cfd/linear_solver.hpp"
-#include "cfd/mesh_builder.hpp"
+#include "cfd/numerics/fv_matrix.hpp"
+#include "cfd/numerics/fv_operators.hpp"
+#include "cfd/numerics/linear_solver.hpp"
+#include "cfd/mesh/mesh_builder.hpp"
 #include "test_util.hpp"
 
 using namespace freerun::cfd;

@@ -7,11 +7,11 @@
 #include <filesystem>
 #include <map>
 
-#include "cfd/gci.hpp"
-#include "cfd/mesh_builder.hpp"
-#include "cfd/mesh_io.hpp"
-#include "cfd/mesh_quality.hpp"
-#include "cfd/revolution_mesher.hpp"
+#include "cfd/drivers/gci.hpp"
+#include "cfd/mesh/mesh_builder.hpp"
+#include "cfd/mesh/mesh_io.hpp"
+#include "cfd/mesh/mesh_quality.hpp"
+#include "cfd/mesh/revolution_mesher.hpp"
 #include "test_util.hpp"
 
 using namespace freerun::cfd;

@@ -11,8 +11,8 @@
 
 #include <cmath>
 
-#include "cfd/fv_operators.hpp"
-#include "cfd/incompressible_flow.hpp"
+#include "cfd/numerics/fv_operators.hpp"
+#include "cfd/numerics/incompressible_flow.hpp"
 #include "test_util.hpp"
 
 using namespace freerun::cfd;

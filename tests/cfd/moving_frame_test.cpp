@@ -1,4 +1,4 @@
-// The vehicle in prescribed motion (cfd/moving_frame.hpp): the grid flux is exactly
+// The vehicle in prescribed motion (cfd/numerics/moving_frame.hpp): the grid flux is exactly
 // divergence-free on warped cells; an empty domain in uniform, rotating and PMM motion
 // stays at rest; a static drift solved as a moving body gives the forces of the same drift
 // solved as an inclined inflow; Taylor-Couette flow solved in a rotating frame (two frame
@@ -11,10 +11,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "cfd/forces.hpp"
-#include "cfd/incompressible_flow.hpp"
-#include "cfd/moving_frame.hpp"
-#include "cfd/revolution_mesher.hpp"
+#include "cfd/numerics/forces.hpp"
+#include "cfd/numerics/incompressible_flow.hpp"
+#include "cfd/numerics/moving_frame.hpp"
+#include "cfd/mesh/revolution_mesher.hpp"
 #include "test_util.hpp"
 
 using namespace freerun::cfd;

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <functional>
 
-#include "cfd/fv_operators.hpp"
-#include "cfd/incompressible_flow.hpp"
-#include "cfd/mesh_builder.hpp"
+#include "cfd/numerics/fv_operators.hpp"
+#include "cfd/numerics/incompressible_flow.hpp"
+#include "cfd/mesh/mesh_builder.hpp"
 
 namespace freerun::cfd::test {
 

@@ -1,4 +1,4 @@
-// The trip wire's momentum sink (cfd/trip_wire.hpp):
+// The trip wire's momentum sink (cfd/models/trip_wire.hpp):
 //  - gives the wire its frontal area d W exactly on a wall-graded box, on a wall sloping to
 //    the stream too, whether the wire's plane cuts a column of cells or runs along a mesh
 //    face (one column, not two);
@@ -8,7 +8,7 @@
 //    cell upstream);
 //  - bad geometry is an InputError naming the key, and the case key `trip_wire` is read
 //    strictly and checked against the mesh.
-#include "cfd/trip_wire.hpp"
+#include "cfd/models/trip_wire.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,8 +18,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "cfd/cfd_case.hpp"
-#include "cfd/mesh_builder.hpp"
+#include "cfd/drivers/cfd_case.hpp"
+#include "cfd/mesh/mesh_builder.hpp"
 
 using namespace freerun;
 using namespace freerun::cfd;

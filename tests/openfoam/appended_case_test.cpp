@@ -7,7 +7,7 @@
 #include <regex>
 #include <sstream>
 
-#include "cfd/appended_surface.hpp"
+#include "cfd/mesh/appended_surface.hpp"
 #include "cfd/openfoam/foam_environment.hpp"
 #include "cfd/openfoam/openfoam_captive.hpp"
 #include "cfd/openfoam/snappy_mesh.hpp"

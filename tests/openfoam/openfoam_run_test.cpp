@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "cfd/captive_runner.hpp"
+#include "cfd/drivers/captive_runner.hpp"
 #include "cfd/openfoam/foam_environment.hpp"
 #include "cfd/openfoam/openfoam_captive.hpp"
 #include "freerun/vehicle.hpp"

@@ -10,7 +10,7 @@
 #include <fstream>
 #include <string>
 
-#include "cfd/captive_options.hpp"
+#include "cfd/drivers/captive_options.hpp"
 #include "freerun/json_input.hpp"
 
 namespace freerun::cfd::openfoam::testing {

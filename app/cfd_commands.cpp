@@ -1,0 +1,177 @@
+// `freerun mesh` and `freerun cfd ...`: owned by the cfd/ work (issue 4 onwards).
+//   freerun mesh MESH_SPEC --level L -o DIR      body-of-revolution mesh -> polyMesh + VTK + quality
+//   freerun cfd run CASE [--restart]             SIMPLE/PIMPLE run (exit 3 if it diverged)
+//   freerun cfd gci --h H1 H2 H3 --f F1 F2 F3     grid convergence index (Celik et al. 2008)
+//   freerun cfd gci --runs FINE MEDIUM COARSE [-o uncertainty.json]
+//                                                the grid uncertainty of every metric of three
+//                                                runs (metrics.json, mesh_cells of trajectory.json)
+//   freerun cfd captive ... / cfd simulate ...    captive programmes, free runs (own files)
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "app/commands.hpp"
+#include "freerun/input_error.hpp"
+#include "freerun/json_input.hpp"
+#include "freerun/trajectory.hpp"
+#include "freerun/version.hpp"
+
+#ifdef FREERUN_HAVE_CFD
+#include "cfd/drivers/cfd_run.hpp"
+#include "cfd/drivers/gci.hpp"
+#include "cfd/mesh/mesh_io.hpp"
+#include "cfd/mesh/mesh_quality.hpp"
+#include "cfd/mesh/revolution_mesher.hpp"
+#endif
+
+namespace freerun::cli {
+
+void add_cfd_commands(CLI::App& app) {
+#ifdef FREERUN_HAVE_CFD
+  {
+    auto* cmd = app.add_subcommand("mesh", "Generate a body-of-revolution mesh (polyMesh, VTK, quality report)");
+    auto spec = std::make_shared<std::string>();
+    auto level = std::make_shared<std::string>("medium");
+    auto out = std::make_shared<std::string>();
+    cmd->add_option("VEHICLE", *spec, "mesh specification file (\"freerun\": \"cfd_mesh\")")->required();
+    cmd->add_option("--level", *level, "coarse | medium | fine")->required();
+    cmd->add_option("-o,--output", *out, "output case directory (polyMesh in DIR/constant/polyMesh)")->required();
+    set_action(cmd, [spec, level, out] {
+      using namespace freerun::cfd;
+      const auto s = at_level(read_revolution_mesh_spec(*spec), mesh_level_from_string(*level, *spec));
+      Mesh m = make_revolution_mesh(s);
+      validate_mesh(m, *spec);
+      write_polymesh(m, *out + "/constant/polyMesh");
+      write_vtk(m, *out + "/mesh.vtk", {});
+      const auto q = mesh_quality(m);
+      std::ofstream(*out + "/mesh_quality.txt") << "freerun " << version() << "\n" << q.text();
+      std::cout << "mesh " << *spec << " level " << *level << ": first cell height " << s.first_cell_height
+                << " m\n" << q.text();
+    });
+  }
+  auto* cfd = app.add_subcommand("cfd", "URANS finite-volume solver");
+  cfd->require_subcommand(1);
+  add_cfd_captive_command(*cfd);
+  add_cfd_freerun_command(*cfd);
+  {
+    auto* cmd = cfd->add_subcommand("run", "Run a CFD case (steady SIMPLE or transient PIMPLE)");
+    auto file = std::make_shared<std::string>();
+    auto restart = std::make_shared<bool>(false);
+    cmd->add_option("CASE", *file, "case file (\"freerun\": \"cfd_case\")")->required();
+    cmd->add_flag("--restart", *restart, "continue from OUTPUT/checkpoint.bin");
+    set_action(cmd, [file, restart] {
+      using namespace freerun::cfd;
+      const CfdCase c = read_cfd_case(*file);
+      RunOptions o;
+      o.restart = *restart;
+      const RunSummary s = run_case(c, o);
+      for (const auto& f : s.forces)
+        std::printf("%s: X %.6g N (pressure %.6g, viscous %.6g), body axes\n", f.patch.c_str(), f.total_N().x(),
+                    f.pressure_N.x(), f.viscous_N.x());
+      if (s.trip_wire_N) std::printf("trip wire: X %.6g N, body axes\n", s.trip_wire_N->x());
+      std::printf("%s after %d iterations, %.1f s, %d cells\n", s.message.c_str(), s.iterations, s.wall_time_s, s.n_cells);
+      if (s.status == RunStatus::diverged) throw RunFailure(s.message);
+    });
+  }
+  {
+    auto* cmd = cfd->add_subcommand("gci", "Grid convergence index from coarse-medium-fine solutions");
+    auto h = std::make_shared<std::vector<double>>();
+    auto f = std::make_shared<std::vector<double>>();
+    auto runs = std::make_shared<std::vector<std::string>>();
+    auto out = std::make_shared<std::string>();
+    cmd->add_option("--h", *h, "representative cell sizes h1 (fine) h2 h3 (coarse), or cell counts with --cells")
+        ->expected(3);
+    cmd->add_option("--f", *f, "solutions f1 (fine) f2 f3 (coarse)")->expected(3);
+    cmd->add_option("--runs", *runs,
+                    "instead of --h/--f: three run directories, fine medium coarse (free runs of `freerun cfd simulate` or "
+                    "fast-model runs: metrics.json, and mesh_cells in trajectory.json)")
+        ->expected(3);
+    cmd->add_option("-o,--output", *out,
+                    "with --runs: write the intervals as uncertainty.json (metric_intervals, which `freerun compare` "
+                    "shows for a run whose directory holds it)");
+    auto cells = std::make_shared<bool>(false);
+    auto dim = std::make_shared<int>(3);
+    cmd->add_flag("--cells", *cells, "--h gives cell counts N; h = N^(-1/dim)");
+    cmd->add_option("--dim", *dim, "dimension for --cells and --runs (2 for a wedge, 3)");
+    set_action(cmd, [h, f, runs, out, cells, dim] {
+      using namespace freerun::cfd;
+      if (!runs->empty()) {
+        if (!h->empty() || !f->empty()) throw InputError("", "--runs", "either --runs or --h and --f", "both");
+        std::array<nlohmann::json, 3> m;
+        std::array<double, 3> hh{};
+        std::array<long, 3> n{};
+        for (int k = 0; k < 3; ++k) {
+          const std::string dir = (*runs)[k];
+          for (const char* file : {"metrics.json", "trajectory.json"})
+            if (!std::filesystem::exists(dir + "/" + file))
+              throw InputError(dir, "", std::string("a run directory with ") + file, "none");
+          m[k] = load_json_file(dir + "/metrics.json");
+          const auto side = load_json_file(dir + "/trajectory.json");
+          if (!side.contains("mesh_cells") || !side["mesh_cells"].is_number_integer())
+            throw InputError(dir + "/trajectory.json", "/mesh_cells", "the mesh's cell count (a CFD run)", "none");
+          n[k] = side["mesh_cells"].get<long>();
+          hh[k] = std::pow(static_cast<double>(n[k]), -1.0 / *dim);
+        }
+        if (!(n[0] > n[1] && n[1] > n[2]))
+          throw InputError("", "--runs", "fine, medium, coarse: decreasing cell counts",
+                           std::to_string(n[0]) + ", " + std::to_string(n[1]) + ", " + std::to_string(n[2]));
+        const auto us = metric_grid_uncertainty(m, hh);
+        nlohmann::json metrics = nlohmann::json::object(), intervals = nlohmann::json::object();
+        std::printf("%-28s %12s %12s %12s  %-11s %7s %10s  %s\n", "metric", "fine", "medium", "coarse", "kind", "p", "GCI_fine",
+                    "interval");
+        for (const auto& u : us) {
+          const bool ordered = u.kind == "monotone" || u.kind == "oscillatory";
+          char p[32] = "-", gci[32] = "-";
+          if (ordered) {
+            std::snprintf(p, sizeof p, "%.3g", u.gci.p);
+            std::snprintf(gci, sizeof gci, "%.3g%%", 100 * u.gci.gci_fine);
+          }
+          std::printf("%-28s %12.6g %12.6g %12.6g  %-11s %7s %10s  [%.6g, %.6g]\n", u.name.c_str(), u.f[0], u.f[1], u.f[2],
+                      u.kind.c_str(), p, gci, u.low, u.high);
+          nlohmann::json e = {{"fine", u.f[0]}, {"medium", u.f[1]}, {"coarse", u.f[2]}, {"kind", u.kind},
+                              {"interval", {u.low, u.high}}};
+          if (ordered)
+            e.update({{"p", u.gci.p}, {"f_extrapolated", u.gci.f_ext}, {"gci_fine", u.gci.gci_fine},
+                      {"gci_medium", u.gci.gci_medium}});
+          metrics[u.name] = e;
+          intervals[u.name] = {u.low, u.high};
+        }
+        if (!out->empty()) {
+          write_json_atomic(*out, {{"freerun", "grid_uncertainty"},
+                                   {"freerun_version", version()},
+                                   {"method", "Celik et al. (2008) GCI about the fine run; oscillatory: half the range of "
+                                              "the three (Stern et al. 2001); diverging or no order: the range of the three"},
+                                   {"runs", *runs},
+                                   {"cells", n},
+                                   {"dim", *dim},
+                                   {"metrics", metrics},
+                                   {"metric_intervals", intervals}});
+          std::printf("written to %s\n", out->c_str());
+        }
+        return;
+      }
+      if (h->size() != 3 || f->size() != 3)
+        throw InputError("", "--h, --f", "three cell sizes and three solutions (or --runs)", "");
+      std::vector<double> hh = *h;
+      if (*cells)
+        for (auto& x : hh) x = std::pow(x, -1.0 / *dim);
+      if (!(hh[0] < hh[1] && hh[1] < hh[2]))
+        throw InputError("", "--h", "h1 < h2 < h3 (fine to coarse)", "");
+      const auto g = grid_convergence_index(hh[0], hh[1], hh[2], (*f)[0], (*f)[1], (*f)[2]);
+      if (g.diverging || g.equal) {
+        std::printf("e_a21 = %.4f %%\n%s\n", 100 * g.e_a21, g.note.c_str());
+        return;
+      }
+      std::printf("apparent order p = %.4f\nextrapolated f = %.6g\ne_a21 = %.4f %%\ne_ext21 = %.4f %%\nGCI_fine = %.4f %%\nGCI_medium = %.4f %%\n%s\n",
+                  g.p, g.f_ext, 100 * g.e_a21, 100 * g.e_ext21, 100 * g.gci_fine, 100 * g.gci_medium, g.note.c_str());
+    });
+  }
+#else
+  (void)app;
+#endif
+}
+
+}  // namespace freerun::cli

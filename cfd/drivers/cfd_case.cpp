@@ -1,0 +1,252 @@
+#include "cfd/drivers/cfd_case.hpp"
+
+#include "freerun/vehicle.hpp"
+
+#include <filesystem>
+
+#include "cfd/mesh/mesh_io.hpp"
+#include "cfd/mesh/revolution_mesher.hpp"
+#include "freerun/json_input.hpp"
+
+namespace freerun::cfd {
+
+namespace fs = std::filesystem;
+
+namespace {
+LinearSolverSettings read_solver(JsonObjectReader r) {
+  LinearSolverSettings s;
+  s.type = r.choice("type", linear_solver_types());
+  s.tolerance = r.number("tolerance");
+  s.rel_tol = r.number("rel_tol");
+  s.max_iter = r.integer("max_iter");
+  r.finish();
+  return s;
+}
+ConvectionScheme read_conv(JsonObjectReader& r, const char* key) {
+  const std::string v = r.choice(key, {"upwind", "linear", "linear_upwind", "van_leer", "minmod"});
+  bool ok = true;
+  return convection_scheme_from_string(v, &ok);
+}
+GradientSettings read_grad(JsonObjectReader& r, const char* key, const char* lim) {
+  GradientSettings g;
+  bool ok = true;
+  g.scheme = grad_scheme_from_string(r.choice(key, {"gauss_linear", "least_squares"}), &ok);
+  g.limited = r.boolean(lim);
+  return g;
+}
+}  // namespace
+
+CfdCase read_cfd_case(const std::string& file) {
+  CfdCase c;
+  c.file = file;
+  const nlohmann::json j = load_json_file(file);
+  c.resolved = j;
+  Diagnostics d;
+  JsonObjectReader r(j, file, "", d);
+  const std::string tag = r.string("freerun");
+  r.require(tag == "cfd_case", "freerun", "the file type \"cfd_case\"", "\"" + tag + "\"");
+  auto resolve = [&](const std::string& p) { return resolve_relative(file, p); };
+  {
+    auto m = r.object("mesh");
+    c.mesh_kind = m.choice("kind", {"generate", "polymesh", "gmsh"});
+    c.mesh_path = resolve(m.string("path"));
+    if (c.mesh_kind == "generate") c.mesh_level = m.choice("level", {"coarse", "medium", "fine"});
+    m.finish();
+  }
+  {
+    auto f = r.object("fluid");
+    c.rho = f.quantity("density", Dimension::density);
+    c.nu = f.number("kinematic_viscosity_m2ps");
+    f.require(c.nu > 0, "kinematic_viscosity_m2ps", "a positive viscosity", format_number(c.nu));
+    f.finish();
+  }
+  {
+    auto f = r.object("flow");
+    c.speed = f.quantity("speed", Dimension::velocity);
+    const auto dir = f.number_array("direction");
+    if (dir.size() == 3) c.flow_direction = Vec3(dir[0], dir[1], dir[2]).normalized();
+    else f.error("direction", "3 components", std::to_string(dir.size()));
+    c.initial_field = f.choice("initial_field", {"uniform", "potential"});
+    f.finish();
+  }
+  {
+    auto t = r.object("turbulence");
+    c.turbulence = t.choice("model", {"laminar", "kOmegaSST"});
+    if (c.turbulence != "laminar") {
+      c.turbulence_intensity = t.number("intensity");
+      c.viscosity_ratio = t.number("viscosity_ratio");
+    }
+    t.finish();
+  }
+  {
+    auto b = r.object("boundaries");
+    for (const auto& key : b.keys()) {
+      auto p = b.object(key);
+      const std::string ty =
+          p.choice("type", {"velocity_inlet", "pressure_outlet", "far_field", "freestream", "no_slip_wall", "slip", "symmetry",
+                            "wedge"});
+      const PhysicalBc bc = ty == "velocity_inlet"    ? PhysicalBc::velocity_inlet
+                            : ty == "pressure_outlet" ? PhysicalBc::pressure_outlet
+                            : ty == "far_field"       ? PhysicalBc::far_field
+                            : ty == "freestream"      ? PhysicalBc::freestream
+                            : ty == "no_slip_wall"    ? PhysicalBc::no_slip_wall
+                            : ty == "slip"            ? PhysicalBc::slip
+                            : ty == "symmetry"        ? PhysicalBc::symmetry
+                                                      : PhysicalBc::wedge;
+      c.boundaries.push_back({key, bc});
+      p.finish();
+    }
+    b.finish();
+  }
+  {
+    auto s = r.object("schemes");
+    c.flow.grad_U = read_grad(s, "grad_U", "grad_U_limited");
+    c.flow.grad_p = read_grad(s, "grad_p", "grad_p_limited");
+    c.flow.div_U = read_conv(s, "div_U");
+    c.flow.bounded_convection = s.boolean("div_U_bounded");
+    if (c.turbulence != "laminar") {
+      c.div_turbulence = read_conv(s, "div_turbulence");
+      c.grad_turbulence = read_grad(s, "grad_turbulence", "grad_turbulence_limited");
+    }
+    // optional, "all" when absent (the scope of every case made before the key existed, so
+    // their resolved configurations and results stay as they were): where the limited
+    // gradients of U and of the turbulence fields are used
+    const bool any_limited = c.flow.grad_U.limited || c.grad_turbulence.limited;
+    if (s.has("gradient_limiter_scope")) {
+      const std::string scope = s.choice("gradient_limiter_scope", {"all", "convection"});
+      const bool conv = scope == "convection";
+      c.flow.grad_U.limit_convection_only = conv;
+      c.grad_turbulence.limit_convection_only = conv;
+      if (conv && !any_limited)
+        s.error("gradient_limiter_scope", "no scope without a limited gradient (grad_U_limited or grad_turbulence_limited true)",
+                "\"convection\"");
+    }
+    c.flow.nonorthogonal_correction = s.boolean("nonorthogonal_correction");
+    c.flow.nonorthogonal_correctors = s.integer("nonorthogonal_correctors");
+    const std::string ddt = s.choice("ddt", {"steady", "euler", "bdf2"});
+    bool ok = true;
+    c.flow.ddt = ddt_scheme_from_string(ddt, &ok);
+    c.transient = c.flow.ddt != DdtScheme::steady;
+    s.finish();
+  }
+  {
+    auto s = r.object("solvers");
+    c.flow.U_solver = read_solver(s.object("U"));
+    c.flow.p_solver = read_solver(s.object("p"));
+    if (c.turbulence != "laminar") c.turbulence_solver = read_solver(s.object("turbulence"));
+    s.finish();
+  }
+  {
+    auto s = r.object(c.transient ? "pimple" : "simple");
+    c.flow.alpha_U = s.number("relaxation_U");
+    c.flow.alpha_p = s.number("relaxation_p");
+    if (c.turbulence != "laminar") c.alpha_turbulence = s.number("relaxation_turbulence");
+    c.residual_tolerance = s.number("residual_tolerance");
+    c.force_tolerance = s.number("force_tolerance");
+    c.force_window = s.integer("force_window");
+    if (c.transient) {
+      c.flow.dt = s.quantity("time_step", Dimension::time);
+      c.iterations = s.integer("time_steps");
+      c.flow.outer_correctors = s.integer("outer_correctors");
+      c.flow.pressure_correctors = s.integer("pressure_correctors");
+    } else {
+      c.iterations = s.integer("iterations");
+    }
+    s.finish();
+  }
+  {
+    auto f = r.object("forces");
+    if (const auto* p = f.raw("patches"); p && p->is_array())
+      for (const auto& x : *p) c.force_patches.push_back(x.get<std::string>());
+    else
+      f.error("patches", "an array of patch names", "none");
+    c.reference_point = f.quantity3("reference_point", Dimension::length);
+    c.reference_area = f.quantity("reference_area", Dimension::area);
+    c.reference_length = f.quantity("reference_length", Dimension::length);
+    c.mesh_axes = f.choice("mesh_axes", {"body", "x_aft"});
+    f.finish();
+  }
+  if (r.has("trip_wire")) {
+    auto t = r.object("trip_wire");
+    CfdCase::TripWireInput w;
+    w.patch = t.string("patch");
+    w.position = t.quantity3("position", Dimension::length);
+    w.diameter = t.quantity("diameter", Dimension::length);
+    w.drag_coefficient = t.number("drag_coefficient");
+    if (t.has("source")) t.string("source");
+    t.finish();
+    c.trip_wire = w;
+  }
+  {
+    auto o = r.object("output");
+    c.output_dir = resolve(o.string("directory"));
+    c.checkpoint_interval = o.integer("checkpoint_interval");
+    c.progress_interval = o.integer("progress_interval");
+    c.write_vtk = o.boolean("vtk");
+    o.finish();
+  }
+  r.finish();
+  d.throw_if_any();
+  return c;
+}
+
+Eigen::Matrix3d mesh_to_body(const CfdCase& c) {
+  if (c.mesh_axes == "x_aft") return Eigen::Vector3d(-1, 1, -1).asDiagonal();
+  return Eigen::Matrix3d::Identity();
+}
+
+Mesh load_case_mesh(const CfdCase& c) {
+  if (c.mesh_kind == "polymesh") return read_polymesh(c.mesh_path);
+  if (c.mesh_kind == "gmsh") {
+    // a .msh file has physical names but no patch kinds: the case's conditions give them
+    // (no_slip_wall a wall, for the wall distance and the wall treatment; slip and symmetry
+    // a symmetry plane; wedge a wedge)
+    Mesh m = read_gmsh(c.mesh_path);
+    for (auto& p : m.patches)
+      for (const auto& [name, bc] : c.boundaries)
+        if (name == p.name) {
+          if (bc == PhysicalBc::no_slip_wall) p.kind = PatchKind::wall;
+          else if (bc == PhysicalBc::slip || bc == PhysicalBc::symmetry) p.kind = PatchKind::symmetry;
+          else if (bc == PhysicalBc::wedge) p.kind = PatchKind::wedge;
+        }
+    return m;
+  }
+  const auto spec = read_revolution_mesh_spec(c.mesh_path);
+  Mesh m = make_revolution_mesh(at_level(spec, mesh_level_from_string(c.mesh_level, c.file)));
+  validate_mesh(m, c.mesh_path);
+  return m;
+}
+
+void check_case_against_mesh(const CfdCase& c, const Mesh& m) {
+  Diagnostics d;
+  for (const auto& p : m.patches) {
+    bool found = false;
+    for (const auto& [name, bc] : c.boundaries) found = found || name == p.name;
+    if (!found) d.add(c.file, "/boundaries/" + p.name, "a boundary condition for mesh patch '" + p.name + "'", "none");
+  }
+  for (const auto& [name, bc] : c.boundaries) {
+    const int pi = m.find_patch(name);
+    if (pi < 0) {
+      d.add(c.file, "/boundaries/" + name, "a patch of the mesh", "no patch '" + name + "'");
+      continue;
+    }
+    if (bc == PhysicalBc::wedge && m.patches[pi].kind != PatchKind::wedge)
+      d.add(c.file, "/boundaries/" + name + "/type", "wedge only on wedge patches", "patch kind " + to_string(m.patches[pi].kind));
+    // the wall distance and the wall treatment take the mesh's wall patches: a wall
+    // condition on another kind would leave the turbulence model without its wall
+    if (bc == PhysicalBc::no_slip_wall && m.patches[pi].kind != PatchKind::wall)
+      d.add(c.file, "/boundaries/" + name + "/type", "no_slip_wall only on a wall patch (polyMesh boundary type wall)",
+            "patch kind " + to_string(m.patches[pi].kind));
+  }
+  for (const auto& f : c.force_patches)
+    if (m.find_patch(f) < 0) d.add(c.file, "/forces/patches", "patch names of the mesh", "'" + f + "'");
+  if (c.trip_wire) {
+    const int pi = m.find_patch(c.trip_wire->patch);
+    if (pi < 0 || m.patches[pi].kind != PatchKind::wall)
+      d.add(c.file, "/trip_wire/patch", "a wall patch of the mesh",
+            pi < 0 ? "no patch '" + c.trip_wire->patch + "'" : "patch kind " + to_string(m.patches[pi].kind));
+  }
+  d.throw_if_any();
+}
+
+}  // namespace freerun::cfd

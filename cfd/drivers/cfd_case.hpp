@@ -1,0 +1,83 @@
+#pragma once
+// A CFD case file ("freerun": "cfd_case"; cases/suboff/cfd-*.json): mesh, fluid, speed,
+// turbulence model, boundary conditions per patch, schemes, linear solvers, SIMPLE or
+// PIMPLE controls, force reference and outputs. Numerically important choices have no
+// default: a missing scheme, tolerance, relaxation factor, iteration count or time step is
+// an InputError naming the file and JSON path, as is an unknown scheme or a mesh patch
+// without a boundary condition. Physical boundary types and what they set:
+//   velocity_inlet   U = U_inf, k, omega from intensity and viscosity ratio; p zero gradient
+//   pressure_outlet  p = 0; U, k, omega inlet-outlet (zero gradient on outflow)
+//   far_field        as pressure_outlet with U_inf on inflow faces
+//   freestream       OpenFOAM's freestreamVelocity / freestreamPressure: where the free
+//                    stream (relative to the mesh) enters, U = U_inf and p zero gradient;
+//                    elsewhere, tangent faces included, U zero gradient and p = 0; k and
+//                    omega inlet-outlet. The switch follows the free stream, not the face
+//                    flux, so it does not flip on a far-field cylinder (field.hpp)
+//   no_slip_wall     U = 0; p, k zero gradient; omega by the automatic wall treatment
+//   slip / symmetry / wedge   symmetry condition for every field
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cfd/numerics/fv_operators.hpp"
+#include "cfd/numerics/incompressible_flow.hpp"
+#include "cfd/mesh/mesh.hpp"
+#include "nlohmann/json.hpp"
+
+namespace freerun::cfd {
+
+enum class PhysicalBc { velocity_inlet, pressure_outlet, far_field, freestream, no_slip_wall, slip, symmetry, wedge };
+
+struct CfdCase {
+  std::string file;
+  nlohmann::json resolved;  ///< the case as read, with paths resolved (for sidecars)
+  // mesh
+  std::string mesh_kind;    ///< generate | polymesh | gmsh
+  std::string mesh_path;    ///< resolved path
+  std::string mesh_level;   ///< generate only
+  // fluid and flow
+  double rho = 0, nu = 0, speed = 0;
+  Vec3 flow_direction = Vec3::UnitX();  ///< mesh axes
+  std::string turbulence;               ///< laminar | kOmegaSST
+  double turbulence_intensity = 0, viscosity_ratio = 0;
+  std::string initial_field;  ///< uniform | potential (potentialFoam-like, see IncompressibleFlow)
+  std::vector<std::pair<std::string, PhysicalBc>> boundaries;
+  // numerics
+  FlowSettings flow;
+  ConvectionScheme div_turbulence = ConvectionScheme::upwind;
+  GradientSettings grad_turbulence;
+  LinearSolverSettings turbulence_solver;
+  double alpha_turbulence = 0;
+  bool transient = false;
+  int iterations = 0;          ///< SIMPLE iterations (steady) or time steps (transient)
+  double residual_tolerance = 0, force_tolerance = 0;
+  int force_window = 0;
+  // forces
+  std::vector<std::string> force_patches;
+  Vec3 reference_point = Vec3::Zero();
+  double reference_area = 0, reference_length = 0;
+  std::string mesh_axes;  ///< body (identity) | x_aft (x from the nose aft, body x forward)
+  // boundary-layer trip wire (optional; trip_wire.hpp): the model's wire, as a momentum sink
+  struct TripWireInput {
+    std::string patch;
+    Vec3 position = Vec3::Zero();  ///< a point of the wire's plane (normal: the flow direction), mesh axes
+    double diameter = 0, drag_coefficient = 0;
+  };
+  std::optional<TripWireInput> trip_wire;
+  // output
+  std::string output_dir;
+  int checkpoint_interval = 0, progress_interval = 0;
+  bool write_vtk = false;
+};
+
+CfdCase read_cfd_case(const std::string& file);
+/// Check the case against its mesh: every patch has a boundary condition, every named
+/// boundary exists, force patches exist. Throws InputError.
+void check_case_against_mesh(const CfdCase& c, const Mesh& m);
+/// Load or generate the case's mesh.
+Mesh load_case_mesh(const CfdCase& c);
+/// Rotation from mesh axes to body axes for the case's mesh_axes (x_aft: x from the nose
+/// aft, so body x = -mesh x, y = y, z = -z; body: identity).
+Eigen::Matrix3d mesh_to_body(const CfdCase& c);
+
+}  // namespace freerun::cfd

@@ -1,0 +1,220 @@
+#include "cfd/models/sst_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace freerun::cfd {
+
+namespace {
+constexpr double betaStar = 0.09, a1 = 0.31, kappa = 0.41, E = 9.8;
+constexpr double sk1 = 0.85, sw1 = 0.5, b1 = 0.075, g1 = 5.0 / 9.0;
+constexpr double sk2 = 1.0, sw2 = 0.856, b2 = 0.0828, g2 = 0.44;
+inline double blend(double F1, double a, double b) { return F1 * a + (1 - F1) * b; }
+}  // namespace
+
+std::vector<double> wall_distance(const Mesh& m) {
+  std::vector<int> wall_faces;
+  for (const auto& p : m.patches)
+    if (p.kind == PatchKind::wall)
+      for (int f = p.start; f < p.start + p.size; ++f) wall_faces.push_back(f);
+  std::vector<double> y(m.n_cells, 1e30);
+  if (wall_faces.empty()) return y;
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int c = 0; c < m.n_cells; ++c) {
+    double best = 1e300;
+    int bf = -1;
+    for (int f : wall_faces) {
+      const double d2 = (m.C[c] - m.Cf[f]).squaredNorm();
+      if (d2 < best) best = d2, bf = f;
+    }
+    const Vec3 n = m.Sf[bf] / m.magSf[bf];
+    const double dn = std::abs(n.dot(m.C[c] - m.Cf[bf]));
+    // on curved walls the normal distance to the nearest face is a good estimate; never
+    // let it exceed the straight distance
+    y[c] = std::max(std::min(dn, std::sqrt(best)), 1e-300);
+  }
+  return y;
+}
+
+SstModel::SstModel(const FvMesh& fm, SstSettings s, ScalarField k, ScalarField omega)
+    : fm_(fm), s_(std::move(s)), k_(std::move(k)), omega_(std::move(omega)) {
+  const Mesh& m = fm.mesh();
+  y_ = cfd::wall_distance(m);
+  nut_.assign(m.n_cells, 0.0);
+  for (int c = 0; c < m.n_cells; ++c) nut_[c] = k_.c[c] / std::max(omega_.c[c], 1e-300);
+  F1_.assign(m.n_cells, 1.0);
+  const int ni = m.n_internal_faces();
+  is_wall_face_.assign(m.n_faces() - ni, 0);
+  for (int f = ni; f < m.n_faces(); ++f)
+    is_wall_face_[f - ni] = m.patches[fm.face_patch()[f - ni]].kind == PatchKind::wall;
+  nut_wall_.assign(m.n_faces() - ni, 0.0);
+  solver_ = make_linear_solver(s_.solver);
+  update_boundary(m, fm.face_patch(), k_, {});
+  update_boundary(m, fm.face_patch(), omega_, {});
+}
+
+std::vector<double> SstModel::nu_eff_cells() const {
+  std::vector<double> v(nut_.size());
+  for (std::size_t c = 0; c < v.size(); ++c) v[c] = s_.nu + nut_[c];
+  return v;
+}
+
+std::vector<double> SstModel::nu_eff_faces() const {
+  const Mesh& m = fm_.mesh();
+  const int ni = m.n_internal_faces();
+  std::vector<double> v(m.n_faces());
+  for (int f = 0; f < ni; ++f) {
+    const double w = m.weight[f];
+    v[f] = s_.nu + w * nut_[m.owner[f]] + (1 - w) * nut_[m.neighbour[f]];
+  }
+  for (int f = ni; f < m.n_faces(); ++f)
+    v[f] = s_.nu + (is_wall_face_[f - ni] ? nut_wall_[f - ni] : nut_[m.owner[f]]);
+  return v;
+}
+
+std::vector<double> SstModel::wall_yplus() const {
+  const Mesh& m = fm_.mesh();
+  const int ni = m.n_internal_faces();
+  std::vector<double> yp(m.n_faces() - ni, 0.0);
+  const double cmu25 = std::pow(betaStar, 0.25);
+  for (int f = ni; f < m.n_faces(); ++f) {
+    if (!is_wall_face_[f - ni]) continue;
+    const int P = m.owner[f];
+    yp[f - ni] = cmu25 * std::sqrt(std::max(k_.c[P], 0.0)) * fm_.boundary_distance()[f - ni] / s_.nu;
+  }
+  return yp;
+}
+
+void SstModel::update_wall_nut() {
+  const auto yp = wall_yplus();
+  for (std::size_t k = 0; k < yp.size(); ++k) {
+    if (!is_wall_face_[k]) continue;
+    nut_wall_[k] = yp[k] > 11.53 ? s_.nu * (kappa * yp[k] / std::log(E * yp[k]) - 1.0) : 0.0;
+  }
+}
+
+void SstModel::update_nut(const std::vector<Mat3>& gradU) {
+  const Mesh& m = fm_.mesh();
+#pragma omp parallel for schedule(static)
+  for (int c = 0; c < m.n_cells; ++c) {
+    const Mat3 Sij = 0.5 * (gradU[c] + gradU[c].transpose());
+    const double S = std::sqrt(2.0 * Sij.squaredNorm());
+    const double k = std::max(k_.c[c], 0.0), w = std::max(omega_.c[c], 1e-300), d = y_[c];
+    const double arg2 = std::max(2 * std::sqrt(k) / (betaStar * w * d), 500 * s_.nu / (d * d * w));
+    const double F2 = std::tanh(arg2 * arg2);
+    nut_[c] = a1 * k / std::max(a1 * w, S * F2);
+  }
+  update_wall_nut();
+}
+
+void SstModel::correct(const FlowState& st, const std::vector<Mat3>& gradU) {
+  const Mesh& m = fm_.mesh();
+  const int ni = m.n_internal_faces();
+  const int n = m.n_cells;
+  update_boundary(m, fm_.face_patch(), k_, st.phi);
+  update_boundary(m, fm_.face_patch(), omega_, st.phi);
+  // the limited gradients only for the convection reconstruction when the limiter's
+  // scope is "convection"; cross-diffusion and non-orthogonal correction take gk, gw
+  const GradientSettings gd = s_.grad.for_diffusion();
+  const auto gk = fvc::grad(fm_, k_, gd);
+  const auto gw = fvc::grad(fm_, omega_, gd);
+  std::vector<Vec3> gk_limited, gw_limited;
+  if (s_.grad.separate_diffusion_gradient() && uses_gradient(s_.div_scheme)) {
+    gk_limited = fvc::grad(fm_, k_, s_.grad);
+    gw_limited = fvc::grad(fm_, omega_, s_.grad);
+  }
+  const auto& gk_conv = gk_limited.empty() ? gk : gk_limited;
+  const auto& gw_conv = gw_limited.empty() ? gw : gw_limited;
+  std::vector<double> S2(n), CD(n), Pk(n), divphi = fvc::div(m, st.phi);
+#pragma omp parallel for schedule(static)
+  for (int c = 0; c < n; ++c) {
+    const Mat3 Sij = 0.5 * (gradU[c] + gradU[c].transpose());
+    S2[c] = 2.0 * Sij.squaredNorm();
+    const double k = std::max(k_.c[c], 0.0), w = std::max(omega_.c[c], 1e-300), d = y_[c];
+    const double gkgw = gk[c].dot(gw[c]);
+    CD[c] = 2.0 * sw2 * gkgw / w;
+    const double CDkw = std::max(CD[c], 1e-10);
+    const double arg1 = std::min(std::max(std::sqrt(k) / (betaStar * w * d), 500 * s_.nu / (d * d * w)),
+                                 4 * sw2 * k / (CDkw * d * d));
+    F1_[c] = std::tanh(std::pow(arg1, 4));
+    Pk[c] = std::min(nut_[c] * S2[c], 10 * betaStar * k * w);
+    divphi[c] /= m.V[c];
+  }
+  auto face_diffusivity = [&](double s1, double s2) {
+    std::vector<double> g(m.n_faces());
+    for (int f = 0; f < m.n_faces(); ++f) {
+      if (f < ni) {
+        const double w = m.weight[f];
+        const int P = m.owner[f], N = m.neighbour[f];
+        g[f] = s_.nu + w * blend(F1_[P], s1, s2) * nut_[P] + (1 - w) * blend(F1_[N], s1, s2) * nut_[N];
+      } else {
+        const int P = m.owner[f];
+        g[f] = s_.nu + (is_wall_face_[f - ni] ? 0.0 : blend(F1_[P], s1, s2) * nut_[P]);
+      }
+    }
+    return g;
+  };
+  res_.clear();
+  // omega equation
+  {
+    std::vector<double> sp(n);
+    for (int c = 0; c < n; ++c) {
+      const double w = std::max(omega_.c[c], 1e-300);
+      sp[c] = blend(F1_[c], b1, b2) * w - divphi[c] + (CD[c] < 0 ? -(1 - F1_[c]) * CD[c] / w : 0.0);
+    }
+    FvMatrix<double> wEqn = fvm::div(fm_, st.phi, omega_, s_.div_scheme, gw_conv) -
+                            fvm::laplacian(fm_, face_diffusivity(sw1, sw2), omega_, gw, s_.nonorthogonal_correction) +
+                            fvm::Sp<double>(m, sp);
+    for (int c = 0; c < n; ++c) {
+      const double src = blend(F1_[c], g1, g2) * std::min(S2[c], Pk[c] / std::max(nut_[c], 1e-300));
+      wEqn.source[c] += (std::max(src, 0.0) + (CD[c] > 0 ? (1 - F1_[c]) * CD[c] : 0.0)) * m.V[c];
+    }
+    wEqn.relax(m, s_.alpha, omega_.c);
+    // automatic wall treatment: omega fixed in wall-adjacent cells
+    const double cmu25 = std::pow(betaStar, 0.25);
+    std::vector<double> wsum(n, 0.0);
+    std::vector<int> wcount(n, 0);
+    for (int f = ni; f < m.n_faces(); ++f) {
+      if (!is_wall_face_[f - ni]) continue;
+      const int P = m.owner[f];
+      const double y = fm_.boundary_distance()[f - ni];
+      const double wv = 6 * s_.nu / (b1 * y * y);
+      const double wl = std::sqrt(std::max(k_.c[P], 0.0)) / (cmu25 * kappa * y);
+      wsum[P] += std::sqrt(wv * wv + wl * wl);
+      ++wcount[P];
+    }
+    // Fixed by elimination (fvMatrix::setValues), not by a large-diagonal penalty: a
+    // penalty of 1e10 diag made the normalised omega residual ~1e-13, below the solver
+    // tolerance, so that omega was no longer solved once the start transient had passed.
+    std::vector<int> wall_cells;
+    std::vector<double> wall_values;
+    for (int c = 0; c < n; ++c) {
+      if (!wcount[c]) continue;
+      wall_cells.push_back(c);
+      wall_values.push_back(wsum[c] / wcount[c]);
+      omega_.c[c] = wall_values.back();
+    }
+    wEqn.set_values(m, wall_cells, wall_values);
+    const auto perf = wEqn.solve(fm_, omega_.c, *solver_);
+    res_.push_back({"omega", perf.initial_residual});
+    for (auto& w : omega_.c) w = std::max(w, 1e-10);
+    update_boundary(m, fm_.face_patch(), omega_, st.phi);
+  }
+  // k equation
+  {
+    std::vector<double> sp(n);
+    for (int c = 0; c < n; ++c) sp[c] = betaStar * std::max(omega_.c[c], 1e-300) - divphi[c];
+    FvMatrix<double> kEqn = fvm::div(fm_, st.phi, k_, s_.div_scheme, gk_conv) -
+                            fvm::laplacian(fm_, face_diffusivity(sk1, sk2), k_, gk, s_.nonorthogonal_correction) +
+                            fvm::Sp<double>(m, sp);
+    for (int c = 0; c < n; ++c) kEqn.source[c] += Pk[c] * m.V[c];
+    kEqn.relax(m, s_.alpha, k_.c);
+    const auto perf = kEqn.solve(fm_, k_.c, *solver_);
+    res_.push_back({"k", perf.initial_residual});
+    for (auto& k : k_.c) k = std::max(k, 1e-16);
+    update_boundary(m, fm_.face_patch(), k_, st.phi);
+  }
+  update_nut(gradU);
+}
+
+}  // namespace freerun::cfd

@@ -1,0 +1,439 @@
+#include "cfd/numerics/fv_operators.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+
+namespace freerun::cfd {
+
+std::vector<int> boundary_face_patches(const Mesh& m) {
+  std::vector<int> fp(m.n_faces() - m.n_internal_faces(), -1);
+  for (std::size_t p = 0; p < m.patches.size(); ++p)
+    for (int f = m.patches[p].start; f < m.patches[p].start + m.patches[p].size; ++f)
+      fp[f - m.n_internal_faces()] = static_cast<int>(p);
+  return fp;
+}
+
+GradScheme grad_scheme_from_string(const std::string& s, bool* ok) {
+  *ok = true;
+  if (s == "gauss_linear") return GradScheme::gauss_linear;
+  if (s == "least_squares") return GradScheme::least_squares;
+  *ok = false;
+  return GradScheme::least_squares;
+}
+ConvectionScheme convection_scheme_from_string(const std::string& s, bool* ok) {
+  *ok = true;
+  if (s == "upwind") return ConvectionScheme::upwind;
+  if (s == "linear") return ConvectionScheme::linear;
+  if (s == "linear_upwind") return ConvectionScheme::linear_upwind;
+  if (s == "van_leer") return ConvectionScheme::van_leer;
+  if (s == "minmod") return ConvectionScheme::minmod;
+  *ok = false;
+  return ConvectionScheme::upwind;
+}
+DdtScheme ddt_scheme_from_string(const std::string& s, bool* ok) {
+  *ok = true;
+  if (s == "steady") return DdtScheme::steady;
+  if (s == "euler") return DdtScheme::euler;
+  if (s == "bdf2") return DdtScheme::bdf2;
+  *ok = false;
+  return DdtScheme::steady;
+}
+std::string to_string(ConvectionScheme s) {
+  switch (s) {
+    case ConvectionScheme::upwind: return "upwind";
+    case ConvectionScheme::linear: return "linear";
+    case ConvectionScheme::linear_upwind: return "linear_upwind";
+    case ConvectionScheme::van_leer: return "van_leer";
+    case ConvectionScheme::minmod: return "minmod";
+  }
+  return "?";
+}
+
+FvMesh::FvMesh(const Mesh& m) : m_(&m), face_patch_(boundary_face_patches(m)), csr_(m) { update_geometry(); }
+
+void FvMesh::update_geometry() {
+  const Mesh& m = *m_;
+  lsq_inv_.assign(m.n_cells, Mat3::Zero());
+  const int ni = m.n_internal_faces();
+  bdist_.resize(m.n_faces() - ni);
+  for (int f = ni; f < m.n_faces(); ++f) {
+    const Vec3 n = m.Sf[f] / m.magSf[f];
+    bdist_[f - ni] = std::max(std::abs(n.dot(m.Cf[f] - m.C[m.owner[f]])), 1e-300);
+  }
+#pragma omp parallel for schedule(static)
+  for (int c = 0; c < m.n_cells; ++c) {
+    Mat3 M = Mat3::Zero();
+    for (int k = m.cell_face_offsets[c]; k < m.cell_face_offsets[c + 1]; ++k) {
+      const int f = m.cell_faces[k];
+      Vec3 d;
+      if (f < ni) {
+        d = m.C[m.owner[f] == c ? m.neighbour[f] : m.owner[f]] - m.C[c];
+      } else {
+        d = m.Cf[f] - m.C[c];
+      }
+      M += d * d.transpose() / d.squaredNorm();
+    }
+    Eigen::FullPivLU<Mat3> lu(M);
+    lsq_inv_[c] = lu.isInvertible() ? Mat3(lu.inverse()) : Mat3::Zero();
+  }
+}
+
+namespace {
+template <class T>
+inline Grad<T> outer(const T& v, const Vec3& d) {
+  if constexpr (std::is_same_v<T, double>) {
+    return v * d;
+  } else {
+    return v * d.transpose();
+  }
+}
+template <class T>
+inline Grad<T> apply_lsq(const Grad<T>& g, const Mat3& Minv) {
+  if constexpr (std::is_same_v<T, double>) {
+    return Minv * g;
+  } else {
+    return g * Minv;
+  }
+}
+}  // namespace
+
+namespace fvc {
+
+template <class T>
+std::vector<Grad<T>> grad(const FvMesh& fm, const Field<T>& fld, const GradientSettings& s) {
+  const Mesh& m = fm.mesh();
+  const int ni = m.n_internal_faces();
+  std::vector<Grad<T>> g(m.n_cells, GradOf<T>::zero());
+  const bool lsq = s.scheme == GradScheme::least_squares;
+#pragma omp parallel for schedule(static)
+  for (int c = 0; c < m.n_cells; ++c) {
+    Grad<T> acc = GradOf<T>::zero();
+    const T& pc = fld.c[c];
+    for (int k = m.cell_face_offsets[c]; k < m.cell_face_offsets[c + 1]; ++k) {
+      const int f = m.cell_faces[k];
+      const bool own = m.owner[f] == c;
+      if (lsq) {
+        Vec3 d;
+        T dv;
+        if (f < ni) {
+          const int o = own ? m.neighbour[f] : m.owner[f];
+          d = m.C[o] - m.C[c];
+          dv = fld.c[o] - pc;
+        } else {
+          d = m.Cf[f] - m.C[c];
+          dv = fld.b[f - ni] - pc;
+        }
+        acc += outer<T>(dv, d / d.squaredNorm());
+      } else {
+        T vf;
+        if (f < ni) {
+          const double w = m.weight[f];
+          vf = w * fld.c[m.owner[f]] + (1 - w) * fld.c[m.neighbour[f]];
+        } else {
+          vf = fld.b[f - ni];
+        }
+        acc += outer<T>(vf, own ? Vec3(m.Sf[f]) : Vec3(-m.Sf[f]));
+      }
+    }
+    g[c] = lsq ? apply_lsq<T>(acc, fm.lsq_inverse()[c]) : Grad<T>(acc / m.V[c]);
+  }
+  if (s.limited) {
+    constexpr int nc = n_components<T>();
+#pragma omp parallel for schedule(static)
+    for (int c = 0; c < m.n_cells; ++c) {
+      for (int i = 0; i < nc; ++i) {
+        const double pc = component(fld.c[c], i);
+        double mx = pc, mn = pc;
+        for (int k = m.cell_face_offsets[c]; k < m.cell_face_offsets[c + 1]; ++k) {
+          const int f = m.cell_faces[k];
+          const double v = f < ni ? component(fld.c[m.owner[f] == c ? m.neighbour[f] : m.owner[f]], i)
+                                  : component(fld.b[f - ni], i);
+          mx = std::max(mx, v);
+          mn = std::min(mn, v);
+        }
+        Vec3 gi;
+        if constexpr (std::is_same_v<T, double>) {
+          gi = g[c];
+        } else {
+          gi = g[c].row(i).transpose();
+        }
+        double lim = 1.0;
+        for (int k = m.cell_face_offsets[c]; k < m.cell_face_offsets[c + 1]; ++k) {
+          const int f = m.cell_faces[k];
+          const double dlt = gi.dot(m.Cf[f] - m.C[c]);
+          if (dlt > 1e-300) lim = std::min(lim, (mx - pc) / dlt);
+          else if (dlt < -1e-300) lim = std::min(lim, (mn - pc) / dlt);
+        }
+        lim = std::max(lim, 0.0);
+        if constexpr (std::is_same_v<T, double>) {
+          g[c] *= lim;
+        } else {
+          g[c].row(i) *= lim;
+        }
+      }
+    }
+  }
+  return g;
+}
+
+std::vector<double> div(const Mesh& m, const std::vector<double>& phi) {
+  std::vector<double> d(m.n_cells, 0.0);
+#pragma omp parallel for schedule(static)
+  for (int c = 0; c < m.n_cells; ++c) {
+    double s = 0;
+    for (int k = m.cell_face_offsets[c]; k < m.cell_face_offsets[c + 1]; ++k) {
+      const int f = m.cell_faces[k];
+      s += m.owner[f] == c ? phi[f] : -phi[f];
+    }
+    d[c] = s;
+  }
+  return d;
+}
+
+template <class T>
+std::vector<T> interpolate(const Mesh& m, const Field<T>& fld) {
+  std::vector<T> out(m.n_faces());
+  const int ni = m.n_internal_faces();
+#pragma omp parallel for schedule(static)
+  for (int f = 0; f < m.n_faces(); ++f) {
+    if (f < ni) {
+      const double w = m.weight[f];
+      out[f] = w * fld.c[m.owner[f]] + (1 - w) * fld.c[m.neighbour[f]];
+    } else {
+      out[f] = fld.b[f - ni];
+    }
+  }
+  return out;
+}
+
+std::vector<double> interpolate(const Mesh& m, const std::vector<double>& cell, const std::vector<double>& boundary) {
+  std::vector<double> out(m.n_faces());
+  const int ni = m.n_internal_faces();
+  for (int f = 0; f < m.n_faces(); ++f) {
+    if (f < ni) {
+      const double w = m.weight[f];
+      out[f] = w * cell[m.owner[f]] + (1 - w) * cell[m.neighbour[f]];
+    } else {
+      out[f] = boundary[f - ni];
+    }
+  }
+  return out;
+}
+
+template std::vector<Grad<double>> grad(const FvMesh&, const Field<double>&, const GradientSettings&);
+template std::vector<Grad<Vec3>> grad(const FvMesh&, const Field<Vec3>&, const GradientSettings&);
+template std::vector<double> interpolate(const Mesh&, const Field<double>&);
+template std::vector<Vec3> interpolate(const Mesh&, const Field<Vec3>&);
+
+}  // namespace fvc
+
+namespace {
+/// Gather per-face diagonal contributions into cells.
+template <class T>
+void gather(const Mesh& m, const std::vector<double>& dP, const std::vector<double>& dN, const std::vector<T>& sP,
+            FvMatrix<T>& M) {
+  const int ni = m.n_internal_faces();
+#pragma omp parallel for schedule(static)
+  for (int c = 0; c < m.n_cells; ++c) {
+    double d = 0;
+    T s = zero<T>();
+    for (int k = m.cell_face_offsets[c]; k < m.cell_face_offsets[c + 1]; ++k) {
+      const int f = m.cell_faces[k];
+      if (f >= ni) continue;
+      if (m.owner[f] == c) {
+        d += dP[f];
+        s += sP[f];
+      } else {
+        d += dN[f];
+        s -= sP[f];
+      }
+    }
+    M.diag[c] += d;
+    M.source[c] += s;
+  }
+}
+
+inline double psi_limiter(ConvectionScheme s, double r) {
+  switch (s) {
+    case ConvectionScheme::van_leer: return r > 0 ? 2 * r / (1 + r) : 0.0;
+    case ConvectionScheme::minmod: return std::max(0.0, std::min(1.0, r));
+    default: return 1.0;
+  }
+}
+}  // namespace
+
+namespace fvm {
+
+template <class T>
+FvMatrix<T> ddt(const Mesh& m, DdtScheme s, double dt, const std::vector<T>& old, const std::vector<T>& old_old) {
+  FvMatrix<T> M(m);
+  if (s == DdtScheme::steady) return M;
+  for (int c = 0; c < m.n_cells; ++c) {
+    const double r = m.V[c] / dt;
+    if (s == DdtScheme::euler || old_old.empty()) {
+      M.diag[c] = r;
+      M.source[c] = r * old[c];
+    } else {
+      M.diag[c] = 1.5 * r;
+      M.source[c] = r * (2.0 * old[c] - 0.5 * old_old[c]);
+    }
+  }
+  return M;
+}
+
+template <class T>
+FvMatrix<T> div(const FvMesh& fm, const std::vector<double>& phi, const Field<T>& fld, ConvectionScheme s,
+                const std::vector<Grad<T>>& grad) {
+  const Mesh& m = fm.mesh();
+  FvMatrix<T> M(m);
+  const int ni = m.n_internal_faces();
+  std::vector<double> dP(ni), dN(ni);
+  std::vector<T> corr(ni);
+  constexpr int nc = n_components<T>();
+#pragma omp parallel for schedule(static)
+  for (int f = 0; f < ni; ++f) {
+    const double F = phi[f];
+    const int P = m.owner[f], N = m.neighbour[f];
+    dP[f] = std::max(F, 0.0);
+    M.upper[f] = std::min(F, 0.0);
+    dN[f] = -std::min(F, 0.0);
+    M.lower[f] = -std::max(F, 0.0);
+    const int U = F >= 0 ? P : N, D = F >= 0 ? N : P;
+    const T& phU = fld.c[U];
+    T ho = phU;
+    const double w = m.weight[f];
+    switch (s) {
+      case ConvectionScheme::upwind: break;
+      case ConvectionScheme::linear: ho = w * fld.c[P] + (1 - w) * fld.c[N]; break;
+      case ConvectionScheme::linear_upwind: ho = phU + extrapolate(grad[U], m.Cf[f] - m.C[U]); break;
+      case ConvectionScheme::van_leer:
+      case ConvectionScheme::minmod: {
+        const T lin = w * fld.c[P] + (1 - w) * fld.c[N];
+        const Vec3 dUD = m.C[D] - m.C[U];
+        const T gd = extrapolate(grad[U], dUD);
+        for (int i = 0; i < nc; ++i) {
+          const double dd = component(fld.c[D], i) - component(phU, i);
+          const double r = std::abs(dd) > 1e-300 ? 2.0 * component(gd, i) / dd - 1.0 : 1.0;
+          component(ho, i) = component(phU, i) + psi_limiter(s, r) * (component(lin, i) - component(phU, i));
+        }
+        break;
+      }
+    }
+    corr[f] = -F * (ho - phU);  // moved to the source of the owner
+  }
+  gather(m, dP, dN, corr, M);
+  // boundary faces
+  for (int f = ni; f < m.n_faces(); ++f) {
+    const int k = f - ni, P = m.owner[f];
+    const double F = phi[f];
+    switch (fld.patch_bc[fm.face_patch()[k]]) {
+      case BcKind::fixed_value: M.source[P] -= F * fld.fixed[k]; break;
+      case BcKind::inlet_outlet:
+        if (F < 0) M.source[P] -= F * fld.fixed[k];
+        else M.diag[P] += F;
+        break;
+      case BcKind::freestream_velocity:  // backflow where the free stream leaves takes its value
+        if (F < 0 || fld.free_stream_enters(k)) M.source[P] -= F * fld.fixed[k];
+        else M.diag[P] += F;
+        break;
+      case BcKind::freestream_pressure:
+        if (fld.free_stream_enters(k)) M.diag[P] += F;
+        else M.source[P] -= F * fld.fixed[k];
+        break;
+      case BcKind::zero_gradient: M.diag[P] += F; break;
+      case BcKind::symmetry:
+      case BcKind::empty: break;
+    }
+  }
+  return M;
+}
+
+template <class T>
+FvMatrix<T> laplacian(const FvMesh& fm, const std::vector<double>& gamma, const Field<T>& fld,
+                      const std::vector<Grad<T>>& grad, bool nonorth) {
+  const Mesh& m = fm.mesh();
+  FvMatrix<T> M(m);
+  const int ni = m.n_internal_faces();
+  std::vector<double> dP(ni), dN(ni);
+  std::vector<T> corr(ni);
+#pragma omp parallel for schedule(static)
+  for (int f = 0; f < ni; ++f) {
+    const int P = m.owner[f], N = m.neighbour[f];
+    const Vec3 d = m.C[N] - m.C[P];
+    const Vec3& S = m.Sf[f];
+    const double dS = d.dot(S);
+    const double D = gamma[f] * S.squaredNorm() / dS;
+    M.upper[f] = D;
+    M.lower[f] = D;
+    dP[f] = -D;
+    dN[f] = -D;
+    if (nonorth) {
+      const Vec3 kvec = S - d * (S.squaredNorm() / dS);
+      const double w = m.weight[f];
+      const Grad<T> gf = w * grad[P] + (1 - w) * grad[N];
+      corr[f] = -gamma[f] * extrapolate(gf, kvec);  // value += corr => source -= corr
+    } else {
+      corr[f] = zero<T>();
+    }
+  }
+  gather(m, dP, dN, corr, M);
+  for (int f = ni; f < m.n_faces(); ++f) {
+    const int k = f - ni, P = m.owner[f];
+    const double D = gamma[f] * m.magSf[f] / fm.boundary_distance()[k];
+    const BcKind bc = fld.patch_bc[fm.face_patch()[k]];
+    if (fld.dirichlet(bc, k)) {  // inlet_outlet, freestream_velocity: zero diffusive flux either way
+      M.diag[P] -= D;
+      M.source[P] -= D * fld.fixed[k];
+    } else if (bc == BcKind::symmetry) {
+      if constexpr (std::is_same_v<T, Vec3>) {
+        const Vec3 n = m.Sf[f] / m.magSf[f];
+        const Vec3& u = fld.c[P];
+        for (int i = 0; i < 3; ++i) {
+          M.bdiag[P][i] -= D * n[i] * n[i];
+          M.source[P][i] += D * n[i] * (n.dot(u) - n[i] * u[i]);
+        }
+      }
+    }
+  }
+  return M;
+}
+
+template <class T>
+FvMatrix<T> Sp(const Mesh& m, const std::vector<double>& sp) {
+  FvMatrix<T> M(m);
+  for (int c = 0; c < m.n_cells; ++c) M.diag[c] = sp[c] * m.V[c];
+  return M;
+}
+
+template FvMatrix<double> ddt(const Mesh&, DdtScheme, double, const std::vector<double>&, const std::vector<double>&);
+template FvMatrix<Vec3> ddt(const Mesh&, DdtScheme, double, const std::vector<Vec3>&, const std::vector<Vec3>&);
+template FvMatrix<double> div(const FvMesh&, const std::vector<double>&, const Field<double>&, ConvectionScheme,
+                              const std::vector<Grad<double>>&);
+template FvMatrix<Vec3> div(const FvMesh&, const std::vector<double>&, const Field<Vec3>&, ConvectionScheme,
+                            const std::vector<Grad<Vec3>>&);
+template FvMatrix<double> laplacian(const FvMesh&, const std::vector<double>&, const Field<double>&,
+                                    const std::vector<Grad<double>>&, bool);
+template FvMatrix<Vec3> laplacian(const FvMesh&, const std::vector<double>&, const Field<Vec3>&,
+                                  const std::vector<Grad<Vec3>>&, bool);
+template FvMatrix<double> Sp(const Mesh&, const std::vector<double>&);
+template FvMatrix<Vec3> Sp(const Mesh&, const std::vector<double>&);
+
+}  // namespace fvm
+
+template <class T>
+void to_csr(const FvMesh& fm, const FvMatrix<T>& M, int ci, CsrMatrix& A) {
+  const CsrPattern& p = fm.csr();
+  A.pattern = &p;
+  A.values.assign(p.cols.size(), 0.0);
+  const Mesh& m = fm.mesh();
+  for (int c = 0; c < m.n_cells; ++c) A.values[p.diag_pos[c]] = M.diag[c] + component(M.bdiag[c], ci);
+  for (int f = 0; f < m.n_internal_faces(); ++f) {
+    A.values[p.upper_pos[f]] = M.upper[f];
+    A.values[p.lower_pos[f]] = M.lower[f];
+  }
+}
+template void to_csr(const FvMesh&, const FvMatrix<double>&, int, CsrMatrix&);
+template void to_csr(const FvMesh&, const FvMatrix<Vec3>&, int, CsrMatrix&);
+
+}  // namespace freerun::cfd
