@@ -24,6 +24,8 @@
 #include <iomanip>
 #include <iostream>
 #include <optional>
+#include <sstream>
+#include <cstdio>
 
 #include "app/commands.hpp"
 #include "freerun/coefficients.hpp"
@@ -31,6 +33,7 @@
 #include "freerun/manoeuvre.hpp"
 #include "freerun/metrics.hpp"
 #include "freerun/report.hpp"
+#include "freerun/stage_progress.hpp"
 #include "freerun/stages.hpp"
 #include "freerun/trajectory.hpp"
 #include "freerun/vehicle.hpp"
@@ -325,6 +328,47 @@ void prune_campaign(const std::string& dir, const std::vector<std::string>& runs
   }
 }
 
+/// The closing comparison with the reference data: per manoeuvre the reference has, its
+/// first turning metric (tactical diameter, else advance, else the first overshoot) for
+/// the reference and every run of that manoeuvre, with the difference in percent.
+std::string headline_against_reference(const ReferenceData& ref, const std::vector<std::string>& names,
+                                       const std::vector<nlohmann::json>& metrics) {
+  std::ostringstream o;
+  auto num = [](double x) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3g", x);
+    return std::string(b);
+  };
+  bool any = false;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const auto it = ref.metrics.find(names[i]);  // a run of the fast model: the manoeuvre's own name
+    if (it == ref.metrics.end()) continue;
+    std::string key;
+    for (const char* k : {"tactical_diameter_L", "advance_L", "overshoot1_deg"})
+      if (it->second.contains(k) && it->second[k].is_number()) {
+        key = k;
+        break;
+      }
+    if (key.empty()) continue;
+    const double r = it->second[key].get<double>();
+    if (!any) o << "against " << ref.name << ":\n";
+    any = true;
+    o << "  " << names[i] << " " << key << ": " << ref.name << " " << num(r);
+    // the manoeuvre's columns: "name", "name (refined, ...)", "name (CFD)"
+    for (std::size_t j = i; j < names.size() && names[j].rfind(names[i], 0) == 0; ++j) {
+      if (j > i && names[j].size() > names[i].size() && names[j][names[i].size()] != ' ') break;
+      if (!metrics[j].contains(key) || !metrics[j][key].is_number()) continue;
+      const double x = metrics[j][key].get<double>();
+      const std::string label = j == i ? "fast model" : names[j].substr(names[i].size() + 2, names[j].size() - names[i].size() - 3);
+      char pct[32];
+      std::snprintf(pct, sizeof pct, "%+.1f %%", 100 * (x - r) / r);
+      o << ", " << label << " " << num(x) << " (" << pct << ")";
+    }
+    o << "\n";
+  }
+  return o.str();
+}
+
 void pipeline_action(const std::string& file, const std::string& level_name, const std::string& out_opt,
                      const std::vector<std::string>& force) {
   const PipelineCase pc = load_pipeline(file);
@@ -420,8 +464,32 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
   auto forced = [&](const std::string& s) {
     return std::find(force.begin(), force.end(), s) != force.end() || std::find(force.begin(), force.end(), "all") != force.end();
   };
-  auto report = [&](const std::string& name, StageOutcome o) {
-    std::cout << std::left << std::setw(34) << name << (o == StageOutcome::ran ? "ran" : "up to date, skipped") << "\n";
+  // the stages this level plans, in the order they run, for the progress lines
+  std::vector<std::string> plan = {"captive", "identify"};
+  for (std::size_t i = 0; i < ms.size(); ++i) {
+    plan.push_back("fast-" + ms[i].name);
+    if (L->mc_samples > 0) plan.push_back("montecarlo-" + ms[i].name);
+    if (has_cfd_free_run(i)) plan.push_back("cfd-" + ms[i].name);
+  }
+  if (L->refine) plan.push_back("refine");
+  for (const auto& m : ms) {
+    if (L->refine) plan.push_back("refined-" + m.name);
+    plan.push_back("compare-" + m.name);
+  }
+  StageProgress progress(std::cout, plan, work + "/stage-times.json");
+  // runs a stage (unless up to date) between its progress lines
+  auto run_stage = [&](StageSpec& s) {
+    auto body = std::move(s.run);
+    s.run = [&progress, &s, body] {
+      progress.started(s.name);
+      try {
+        body();
+      } catch (...) {
+        progress.failed(s.name);
+        throw;
+      }
+    };
+    progress.finished(s.name, runner.run(s, forced(s.name)));
   };
 
   // 1. captive campaign
@@ -492,7 +560,7 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
       };
 #endif
     }
-    report(s.name, runner.run(s, forced(s.name)));
+    run_stage(s);
   }
   // 2. identification
   const std::string coeff = work + "/coefficients.json", id_report = work + "/identification/report.md";
@@ -525,7 +593,7 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
         throw RunFailure(msg + "\nsee " + id_report);
       }
     };
-    report(s.name, runner.run(s, forced(s.name)));
+    run_stage(s);
   }
   // 3. fast-model manoeuvres (and their uncertainty), 4. CFD free runs, 5. comparison per manoeuvre
   auto fast_dir = [&](const Manoeuvre& m) { return work + "/fast/" + m.name; };
@@ -552,7 +620,7 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
         }
         rom::write_simulation(fast, r, c);
       };
-      report(s.name, runner.run(s, forced(s.name)));
+      run_stage(s);
     }
     if (L->mc_samples > 0) {
       StageSpec s;
@@ -583,7 +651,7 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
                                                      {"metric_intervals", r.metric_intervals},
                                                      {"metric_statistics", r.metric_statistics}});
       };
-      report(s.name, runner.run(s, forced(s.name)));
+      run_stage(s);
     }
     const bool cfd_run = has_cfd_free_run(i);
 #ifdef FREERUN_HAVE_CFD
@@ -607,7 +675,7 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
           throw RunFailure("cfd free run " + m.name + " stopped after " + std::to_string(r.steps) + " steps: " +
                            r.last.message + " (last good state checkpointed in " + cfd_dir + ")");
       };
-      report(s.name, runner.run(s, forced(s.name)));
+      run_stage(s);
     }
 #endif
   }
@@ -667,7 +735,7 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
       out.provenance["refinement"]["prior"] = coeff;
       write_json_atomic(refined_coeff, to_json(out));
     };
-    report(s.name, runner.run(s, forced(s.name)));
+    run_stage(s);
     refine_failure = failure_of(refine_dir);
   }
   auto refined_dir = [&](const Manoeuvre& m) { return work + "/refined/" + m.name; };
@@ -701,7 +769,9 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
         }
         rom::write_simulation(refined_dir(m), r, c);
       };
-      report(s.name, runner.run(s, forced(s.name)));
+      run_stage(s);
+    } else if (L->refine) {
+      progress.not_run("refined-" + m.name, "the refinement did not converge");
     }
     {
       StageSpec s;
@@ -729,7 +799,7 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
         fs::remove_all(work + "/report/" + m.name);
         write_report(rep, work + "/report/" + m.name);
       };
-      report(s.name, runner.run(s, forced(s.name)));
+      run_stage(s);
     }
     names_done.push_back(m.name);
     if (const auto f = failure_of(runs.front())) {
@@ -754,6 +824,8 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
   }
   std::cout << "\n" << pc.name << ", level " << L->name << " (" << L->note << "), freerun " << version() << "\n\n"
             << metrics_table(names_done, metrics) << "\nwork directory: " << work << "\n";
+  if (!ms.empty()) std::cout << "report to open: " << work << "/report/" << ms.front().name << "/report.html\n";
+  if (!pc.reference.empty()) std::cout << headline_against_reference(load_reference_data(pc.reference), names_done, metrics);
   if (!failures.empty()) {
     std::string msg = std::to_string(failures.size()) + " run(s) did not complete (their columns are empty; the reports say why):";
     for (const auto& f : failures) msg += "\n  " + f;

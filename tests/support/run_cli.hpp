@@ -28,8 +28,8 @@ inline CliResult run_cli(const std::string& args) {
   return r;
 }
 
-/// The stage lines of `freerun pipeline` ("<stage>   ran" or "<stage>   up to date,
-/// skipped"): stage -> whether it ran.
+/// The stage lines of `freerun pipeline` ("[k/N] <stage> ran in ..." or "[k/N] <stage>
+/// up to date, skipped; ..."): stage -> whether it ran.
 inline std::map<std::string, bool> pipeline_stages(const std::string& output) {
   std::map<std::string, bool> ran;
   std::istringstream in(output);
@@ -37,7 +37,9 @@ inline std::map<std::string, bool> pipeline_stages(const std::string& output) {
   while (std::getline(in, line)) {
     std::istringstream l(line);
     std::string name, what;
-    l >> name >> what;
+    l >> name;
+    if (!name.empty() && name.front() == '[') l >> name;  // the "[k/N]" of the progress line
+    l >> what;
     if (what == "ran" || what == "up") ran[name] = what == "ran";
   }
   return ran;
