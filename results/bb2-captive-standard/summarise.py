@@ -10,9 +10,9 @@ alone (110 runs, without the turn arms), whose fit goes beside as "standard_cfd_
 Writes, beside this script:
   summary.json            the fitted derivatives beside the provisional set, the quick
                           level's fit and the previous standard fits (summary-bare-hull.json:
-                          the bare hull, far_field, the limiter everywhere, session 14;
+                          the bare hull, far_field, the limiter everywhere;
                           summary-ahead-sampling.json: the casing mesh, the planes sampling
-                          "ahead", 110 runs, session 15), the fast model's
+                          "ahead", 110 runs), the fast model's
                           metrics with the fitted set beside MARIN and the CFD free run, and
                           the campaign's size
   identification-report.md, report-<manoeuvre>.md   copies of the pipeline's reports

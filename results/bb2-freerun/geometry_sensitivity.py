@@ -30,7 +30,7 @@ can reach 0.37 m, a span of 0.22 m, which is the span x 1.25 variant):
                         ratio planes stall late; the planes' and the sail's, one setting)
   span080               stern-plane span x 0.8 (0.1408 m; area x 0.8): weaker planes, the
                         direction in which resolved planes differ from the actuator surfaces
-                        on SUBOFF (results/openfoam-appended, session 19)
+                        on SUBOFF (results/openfoam-appended)
   stall12               the section model's stall angle 12 deg instead of 18 deg (the resolved
                         SUBOFF rudder's lift stops growing between 10 and 20 deg; the planes'
                         and the sail's, one setting)

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The stern planes as the native solver models them (lifting-line actuator surfaces) against
 the same planes meshed and resolved by OpenFOAM (snappyHexMesh AFF-8), at delta_r = +10 deg
-and at 4 deg drift, 3.05 m/s (session 19, issue 6: the planes' model form).
+and at 4 deg drift, 3.05 m/s (issue 6: the planes' model form).
 
     python3 results/openfoam-appended/actuator_vs_resolved.py \
         --foam rudder_L4=/tmp/of-rudder-p4/cases/rudder_dr10 --foam rudder_L5=... --foam rudder_L6=... \

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The axial flow where the SUBOFF stern planes take their inflow, on the snapped hull of
-the OpenFOAM AFF-8 runs and on the native solver's body-fitted hull (session 19).
+the OpenFOAM AFF-8 runs and on the native solver's body-fitted hull.
 
 The actuator surfaces sample each strip's inflow one and a quarter chords ahead of the
 hinge, at the strip's own distance from the wall (cfd/README.md "Inflow sampling"). This

@@ -481,7 +481,7 @@ def main():
                           "tight_minus_standard_pct": {c: round(100 * (t["prime"][c] - m["prime"][c]) / m["prime"][c], 3)
                                                        for c in ("X", "Y", "N")}})
 
-    missing = "not obtained in this session (issue 5 helper, branch suboff-captive): no CFD run of this configuration"
+    missing = "not obtained: no CFD run of this configuration"
     s = {
         "freerun": "suboff_captive_summary",
         "note": ("Blind CFD captive predictions for DARPA SUBOFF at 6.5 kn (3.344 m/s), freerun's native URANS engine "

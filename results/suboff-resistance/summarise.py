@@ -202,7 +202,7 @@ THESIS_SCALED = {1.5: 3.391}  # spec section 8: AMC towing tank, mean of 4 runs,
 
 def validation():
     """results/cfd-validation/summary.json: the first series (y+ 1, `<case>-<level>-<speed>mps`)
-    and the wall-resolved one (session 20, `<case>-wallres-<level>-<speed>mps`) with its GCI.
+    and the wall-resolved one (`<case>-wallres-<level>-<speed>mps`) with its GCI.
     A run without its full history (forces.csv, not committed) keeps its committed row."""
     vdir = os.path.join(HERE, "..", "cfd-validation")
     runs = os.path.join(vdir, "runs")

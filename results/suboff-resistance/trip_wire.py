@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The towing-tank model's trip wire in the computed resistance (session 20).
+"""The towing-tank model's trip wire in the computed resistance.
 
 Reads the `trip-medium-<speed>kn-cd<C_d>` runs (cases/, the `wallres` medium cases with the
 case key `trip_wire`: 0.025 in at 8.5 in from the nose) and the same cases without the wire

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Model form: k-omega SST against Spalart-Allmaras in OpenFOAM's simpleFoam on freerun's
-wall-resolved SUBOFF mesh (session 20).
+wall-resolved SUBOFF mesh.
 
 For each speed, `freerun cfd captive --engine openfoam --write-only` writes the straight tow
 of bench/openfoam (the mesh `cases/suboff/cfd-mesh-wall-top-speed.json`, medium, the same
