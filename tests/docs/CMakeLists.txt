@@ -1,6 +1,7 @@
 # The documentation's numbers and figures agree with the committed result files:
 # every number marked on a page (docs/sync_numbers.py) is its result file's value, and
-# the figures of the validation pages are what docs/make_figures.py makes from them.
+# the figures of the validation pages are what docs/make_figures.py makes from them; and no
+# page narrates how the work went.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME docs_numbers_match_results COMMAND ${Python3_EXECUTABLE} docs/sync_numbers.py --check
@@ -10,6 +11,10 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME docs_numbers_checker_fails_on_a_wrong_number
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sync_numbers_selftest.py
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME docs_pages_do_not_narrate_the_work
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/history_markers_test.py
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(docs_numbers_match_results docs_figures_match_results
-                       docs_numbers_checker_fails_on_a_wrong_number PROPERTIES LABELS docs)
+                       docs_numbers_checker_fails_on_a_wrong_number docs_pages_do_not_narrate_the_work
+                       PROPERTIES LABELS docs)
 endif()
