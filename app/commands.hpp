@@ -27,11 +27,14 @@ void add_cfd_captive_command(CLI::App& cfd_group);  // cfd captive (cfd_captive_
 void add_cfd_freerun_command(CLI::App& cfd_group);  // cfd simulate (cfd_freerun_command.cpp)
 void add_compare_commands(CLI::App& app);   // compare
 void add_pipeline_commands(CLI::App& app);  // pipeline
+void add_propeller_commands(CLI::App& app);  // propeller geometry (propeller_command.cpp)
 
 /// `freerun check` for the CFD and pipeline file types ("cfd_case", "cfd_mesh",
 /// "cfd_freerun", "cfd_captive", "openfoam_settings", "openfoam_snappy_mesh", "pipeline"):
 /// false for another type; throws InputError naming every error it finds.
 bool check_cfd_file(const std::string& tag, const std::string& file);
 bool check_pipeline_file(const std::string& tag, const std::string& file);
+/// `freerun check` for "propeller" case files.
+bool check_propeller_file(const std::string& tag, const std::string& file);
 
 }  // namespace freerun::cli

@@ -302,12 +302,12 @@ void check_action(const std::vector<std::string>& files) {
         identification::read_record(f);
       } else if (tag == "reference_metrics") {
         load_reference_data(f);
-      } else if (check_cfd_file(tag, f) || check_pipeline_file(tag, f)) {
+      } else if (check_cfd_file(tag, f) || check_pipeline_file(tag, f) || check_propeller_file(tag, f)) {
       } else {
         d.add(f, "/freerun",
               "a file type: \"vehicle\", \"manoeuvre\", \"coefficients\", \"sweep\", \"captive_programme\", "
               "\"captive_record\", \"reference_metrics\", \"pipeline\", \"cfd_case\", \"cfd_mesh\", "
-              "\"cfd_freerun\", \"cfd_captive\", \"openfoam_settings\" or \"openfoam_snappy_mesh\"",
+              "\"cfd_freerun\", \"cfd_captive\", \"openfoam_settings\", \"openfoam_snappy_mesh\" or \"propeller\"",
               tag.empty() ? "no 'freerun' key" : "\"" + tag + "\"");
       }
       if (d.empty()) std::cout << "ok      " << f << " (" << tag << ")\n";

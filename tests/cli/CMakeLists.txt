@@ -9,7 +9,7 @@ gtest_discover_tests(cli_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIE
 
 # The pipeline's CFD stages end to end (needs the CFD solver in the freerun binary).
 if(TARGET freerun::cfd)
-  freerun_add_test(NAME cli_cfd_tests SOURCES pipeline_cfd_test.cpp LIBS freerun::core LABELS "cli;cfd")
+  freerun_add_test(NAME cli_cfd_tests SOURCES pipeline_cfd_test.cpp propeller_cli_test.cpp LIBS freerun::core LABELS "cli;cfd")
   target_compile_definitions(cli_cfd_tests PRIVATE FREERUN_BINARY="$<TARGET_FILE:freerun>")
   add_dependencies(cli_cfd_tests freerun)
 endif()

@@ -1,0 +1,134 @@
+// `freerun propeller ...`: propellers from a radial blade table.
+//   freerun propeller geometry CASE -o DIR [--chordwise N] [--spanwise M]
+//       closed named blade and hub surfaces (DIR/propeller.stl, one ASCII STL solid per
+//       blade and one for the hub) and DIR/propeller.json: the resolved definition, the
+//       resolution, the freerun version, each solid's triangles, closure and volume, the
+//       sections measured back from the surface against the table, and the area ratios.
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "app/commands.hpp"
+#include "freerun/input_error.hpp"
+#include "freerun/json_input.hpp"
+#include "freerun/trajectory.hpp"
+#include "freerun/version.hpp"
+
+#ifdef FREERUN_HAVE_CFD
+#include "cfd/mesh/propeller_geometry.hpp"
+#endif
+
+namespace freerun::cli {
+
+bool check_propeller_file(const std::string& tag, const std::string& file) {
+#ifdef FREERUN_HAVE_CFD
+  if (tag == "propeller") return (void)cfd::read_propeller_definition(file), true;
+#endif
+  (void)tag, (void)file;
+  return false;
+}
+
+#ifdef FREERUN_HAVE_CFD
+namespace {
+
+void geometry_action(const std::string& file, const std::string& out, int chordwise, int spanwise) {
+  if (chordwise < 8 || chordwise > 400)
+    throw InputError("", "--chordwise", "8 to 400 points per section side", std::to_string(chordwise));
+  if (spanwise < 5 || spanwise > 400)
+    throw InputError("", "--spanwise", "5 to 400 sections", std::to_string(spanwise));
+  const auto p = cfd::read_propeller_definition(file);
+  const cfd::PropellerResolution res{chordwise, spanwise};
+  const auto solids = cfd::make_propeller_surface(p, res);  // InputError when the hub is too short
+
+  nlohmann::json report;
+  report["freerun_version"] = version();
+  report["case"] = file;
+  report["propeller"] = cfd::to_json(p);
+  report["resolution"] = {{"chordwise", chordwise}, {"spanwise", spanwise}};
+  std::ostringstream text;
+  text << std::fixed;
+  for (const auto& s : solids) {
+    const auto e = cfd::check_edges(s);
+    if (e.open_or_nonmanifold || e.misoriented)
+      throw std::runtime_error(s.name + ": " + std::to_string(e.open_or_nonmanifold) + " open and " +
+                               std::to_string(e.misoriented) + " misoriented edges");
+    report["solids"].push_back({{"name", s.name},
+                                {"triangles", s.triangles.size()},
+                                {"open_edges", e.open_or_nonmanifold},
+                                {"misoriented_edges", e.misoriented},
+                                {"volume_m3", cfd::enclosed_volume(s)}});
+    text << "  " << std::left << std::setw(9) << s.name << std::right << std::setw(7) << s.triangles.size()
+         << " triangles, closed, outward, volume " << std::setprecision(4) << std::scientific
+         << cfd::enclosed_volume(s) << " m^3\n"
+         << std::fixed;
+  }
+  const auto rows = cfd::check_sections(p, solids);
+  double worst = 0;
+  text << "  sections measured back from " << solids.front().name << " (errors in % of D):\n"
+       << "     r/R   chord  c dphi   pitch  thickn  camber    skew    rake\n";
+  for (const auto& r : rows) {
+    report["sections"].push_back({{"r_over_R", r.r_over_R},
+                                  {"chord_over_D", r.measured.chord / p.diameter},
+                                  {"pitch_over_D", r.measured.pitch / p.diameter},
+                                  {"thickness_over_D", r.measured.thickness / p.diameter},
+                                  {"camber_over_D", r.measured.camber / p.diameter},
+                                  {"skew_deg", r.measured.skew * 180 / 3.14159265358979323846},
+                                  {"rake_over_D", r.measured.rake / p.diameter},
+                                  {"errors_percent_of_D",
+                                   {{"chord", r.chord_error},
+                                    {"pitch_angle_c_dphi", r.pitch_angle_error},
+                                    {"pitch", r.pitch_error},
+                                    {"thickness", r.thickness_error},
+                                    {"camber", r.camber_error},
+                                    {"skew_r_dtheta", r.skew_error},
+                                    {"rake", r.rake_error}}}});
+    worst = std::max(worst, r.max_error());
+    text << "   " << std::setprecision(3) << r.r_over_R << std::setprecision(4);
+    for (double v : {r.chord_error, r.pitch_angle_error, r.pitch_error, r.thickness_error, r.camber_error,
+                     r.skew_error, r.rake_error})
+      text << std::setw(8) << v;
+    text << "\n";
+  }
+  report["max_section_error_percent_of_D"] = worst;
+  const auto surf = cfd::area_ratios_from_surface(solids.front(), p);
+  const auto table = cfd::area_ratios_from_table(p);
+  report["area_ratios"] = {{"expanded", {{"surface", surf.expanded}, {"table", table.expanded}}},
+                           {"projected", {{"surface", surf.projected}, {"table_chord_cos_phi", table.projected}}}};
+  text << std::setprecision(4) << "  A_E/A_0 " << surf.expanded << " from the surface, " << table.expanded
+       << " from the table's c/D\n"
+       << "  A_P/A_0 " << surf.projected << " from the surface, " << table.projected
+       << " from the table's c cos(phi)\n";
+
+  std::filesystem::create_directories(out);
+  cfd::write_stl_ascii(solids, out + "/propeller.stl");
+  write_json_atomic(out + "/propeller.json", report);
+  std::cout << "propeller " << p.name << " (" << file << "): " << p.blades << " blades, D = " << p.diameter
+            << " m, " << chordwise << " x " << spanwise << "\n"
+            << text.str() << "  largest section error " << std::setprecision(4) << worst << " % of D\n"
+            << "written " << out << "/propeller.stl and " << out << "/propeller.json\n";
+}
+
+}  // namespace
+#endif
+
+void add_propeller_commands(CLI::App& app) {
+#ifdef FREERUN_HAVE_CFD
+  auto* group = app.add_subcommand("propeller", "Propellers from a radial blade table");
+  group->require_subcommand(1);
+  auto* cmd = group->add_subcommand("geometry", "Closed blade and hub surfaces (ASCII STL) from a propeller case");
+  auto file = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  auto chordwise = std::make_shared<int>(40);
+  auto spanwise = std::make_shared<int>(30);
+  cmd->add_option("CASE", *file, "propeller case file (\"freerun\": \"propeller\")")->required();
+  cmd->add_option("-o,--output", *out, "output directory")->required();
+  cmd->add_option("--chordwise", *chordwise, "points per section side (default 40)");
+  cmd->add_option("--spanwise", *spanwise, "sections from root to tip, the table's radii added (default 30)");
+  set_action(cmd, [file, out, chordwise, spanwise] { geometry_action(*file, *out, *chordwise, *spanwise); });
+#else
+  (void)app;
+#endif
+}
+
+}  // namespace freerun::cli
