@@ -27,6 +27,7 @@ void add_cfd_captive_command(CLI::App& cfd_group);  // cfd captive (cfd_captive_
 void add_cfd_freerun_command(CLI::App& cfd_group);  // cfd simulate (cfd_freerun_command.cpp)
 void add_compare_commands(CLI::App& app);   // compare
 void add_pipeline_commands(CLI::App& app);  // pipeline
+void add_geometry_command(CLI::App& app);   // geometry (geometry_command.cpp)
 
 /// `freerun check` for the CFD and pipeline file types ("cfd_case", "cfd_mesh",
 /// "cfd_freerun", "cfd_captive", "openfoam_settings", "openfoam_snappy_mesh", "pipeline"):

@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include <optional>
+
+#include "cfd/mesh/body_geometry.hpp"
 #include "cfd/mesh/mesh_builder.hpp"
+#include "freerun/vehicle.hpp"
 
 namespace freerun::cfd {
 
@@ -103,7 +107,8 @@ class StretchedHull final : public HullForm {
 }  // namespace
 
 std::unique_ptr<HullForm> make_mesh_hull(const RevolutionMeshSpec& s) {
-  auto h = make_hull(s.hull);
+  std::unique_ptr<HullForm> h = s.hull == "geometry" ? std::make_unique<TabulatedHull>(s.offsets_x, s.offsets_r, s.geometry_file)
+                                                     : make_hull(s.hull);
   if (s.hull_length <= 0 && s.hull_diameter <= 0) return h;
   return std::make_unique<StretchedHull>(std::move(h), s.hull_length, s.hull_diameter);
 }
@@ -158,8 +163,9 @@ std::vector<double> vinokur_distribution(int n, double ds0, double ds1) {
   return t;
 }
 
-double CasingSpec::height_at(double x, double y) const {
+double CasingSpec::height_at(double x, double y, double r) const {
   if (!present()) return 0;
+  if (shape) return shape->height(x, std::asin(std::min(1.0, std::abs(y) / std::max(r, 1e-300))));
   auto blend = [](double t) { return t <= 0 ? 1.0 : t >= 1 ? 0.0 : 0.5 * (1 + std::cos(3.14159265358979 * t)); };
   const double ax = x < full_from ? blend((full_from - x) / taper_fore) : x > full_to ? blend((x - full_to) / taper_aft) : 1.0;
   const double ay = blend((std::abs(y) - deck_half_width) / (foot_half_width - deck_half_width));
@@ -193,6 +199,11 @@ void RevolutionMeshSpec::validate(Diagnostics& d, const std::string& f) const {
   if (casing.present()) {
     const CasingSpec& c = casing;
     if (topology != "full") d.add(f, "/casing", "a full topology (a casing breaks the axial symmetry)", topology);
+    if (!(c.fade_length > c.height)) d.add(f, "/casing/fade_length_m", "a length above height_m (" + format_number(c.height) + ")",
+                                             format_number(c.fade_length));
+  }
+  if (casing.present() && !casing.shape) {
+    const CasingSpec& c = casing;
     if (!(c.deck_half_width > 0)) d.add(f, "/casing/deck_half_width_m", "a positive value", format_number(c.deck_half_width));
     if (!(c.foot_half_width > c.deck_half_width))
       d.add(f, "/casing/foot_half_width_m", "a value above deck_half_width_m (" + format_number(c.deck_half_width) + ")",
@@ -202,8 +213,6 @@ void RevolutionMeshSpec::validate(Diagnostics& d, const std::string& f) const {
             format_number(c.full_to));
     if (!(c.taper_fore > 0)) d.add(f, "/casing/taper_fore_m", "a positive length", format_number(c.taper_fore));
     if (!(c.taper_aft > 0)) d.add(f, "/casing/taper_aft_m", "a positive length", format_number(c.taper_aft));
-    if (!(c.fade_length > c.height)) d.add(f, "/casing/fade_length_m", "a length above height_m (" + format_number(c.height) + ")",
-                                             format_number(c.fade_length));
   }
 }
 
@@ -250,7 +259,28 @@ RevolutionMeshSpec read_revolution_mesh_spec(const std::string& file) {
   RevolutionMeshSpec s;
   const std::string tag = r.string("freerun");
   r.require(tag == "cfd_mesh", "freerun", "the file type \"cfd_mesh\"", "\"" + tag + "\"");
-  s.hull = r.choice("hull", {"suboff", "spheroid6", "bb2"});
+  s.hull = r.choice("hull", {"suboff", "spheroid6", "bb2", "geometry"});
+  std::optional<BodyGeometry> geometry;
+  double casing_fade = 0;
+  if (s.hull == "geometry") {
+    auto gr = r.object("geometry");
+    s.geometry_file = resolve_relative(file, gr.string("file"));
+    const int stations = gr.optional_integer("offsets").value_or(600);
+    gr.require(stations >= 20, "offsets", "at least 20 offsets", std::to_string(stations));
+    const bool with_casing = gr.optional_boolean("casing").value_or(false);
+    if (with_casing) casing_fade = gr.quantity("casing_fade_length", Dimension::length);
+    gr.finish();
+    if (d.empty()) {
+      geometry = read_body_geometry(s.geometry_file);
+      const auto t = revolution_offset_table(*geometry, stations);
+      s.offsets_x = t.x;
+      s.offsets_r = t.r;
+      if (with_casing) {
+        if (!geometry->casing.present) gr.error("casing", "a geometry with a casing", "none in " + s.geometry_file);
+        else s.casing = revolution_casing(*geometry, casing_fade);
+      }
+    }
+  }
   if (r.has_quantity("hull_length")) s.hull_length = r.quantity("hull_length", Dimension::length);
   if (r.has_quantity("hull_diameter")) s.hull_diameter = r.quantity("hull_diameter", Dimension::length);
   s.topology = r.choice("topology", {"wedge", "full"});
@@ -286,7 +316,8 @@ RevolutionMeshSpec read_revolution_mesh_spec(const std::string& file) {
   s.cells_theta_even = r.optional_boolean("cells_theta_even").value_or(false);
   if (s.cells_theta_even && s.topology == "full" && s.cells_theta % 2 != 0)
     d.add(file, "/medium/cells_theta", "an even sector count (cells_theta_even is true)", std::to_string(s.cells_theta));
-  if (r.has("casing")) {
+  if (r.has("casing") && s.hull == "geometry") r.error("casing", "no casing key (the geometry's casing: geometry.casing)", "a casing object");
+  if (r.has("casing") && s.hull != "geometry") {
     auto c = r.object("casing");
     s.casing.height = c.quantity("height", Dimension::length);
     s.casing.deck_half_width = c.quantity("deck_half_width", Dimension::length);
@@ -569,7 +600,7 @@ Mesh make_revolution_mesh(const RevolutionMeshSpec& s) {
           // out (smoothstep) over fade_length from the wall, so the wall layer keeps its spacing
           double rc = r;
           if (casing && i >= i_nose && i <= i_tail && std::sin(th) > 0) {
-            const double h = s.casing.height_at(px[i], pr[i] * std::cos(th));
+            const double h = s.casing.height_at(px[i], pr[i] * std::cos(th), pr[i]);
             const double t = std::min(1.0, wall_dist[g(i, j)] / s.casing.fade_length);
             rc += h * (1 - t * t * (3 - 2 * t));
           }
@@ -585,7 +616,7 @@ Mesh make_revolution_mesh(const RevolutionMeshSpec& s) {
     const double th = 2 * 3.14159265358979323846 * (k + 0.5) / NK;
     if (std::sin(th) <= 0) return false;
     const double xc = 0.5 * (px[i] + px[i + 1]), rc = 0.5 * (pr[i] + pr[i + 1]);
-    return s.casing.height_at(xc, rc * std::cos(th)) > 1e-3 * s.casing.height;
+    return s.casing.height_at(xc, rc * std::cos(th), rc) > 1e-3 * s.casing.height;
   };
   for (int k = 0; k < NK; ++k)
     for (int j = 0; j < NJ; ++j)

@@ -26,7 +26,9 @@
 // Levels: level "medium" uses the given counts; "coarse" and "fine" divide and multiply
 // every count (and the nose/tail spacings and first cell height) by the refinement ratio
 // r, rounded, so a coarse/medium/fine series has a constant ratio for the GCI.
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "cfd/mesh/mesh.hpp"
 #include "freerun/hull_geometry.hpp"
@@ -34,7 +36,17 @@
 
 namespace freerun::cfd {
 
-/// A deck casing on top of a full-revolution hull (see the header comment).
+/// A tabulated casing shape: height above the hull at x (from the nose) and phi (rad from
+/// the top); built from a body_geometry file (cfd/mesh/body_geometry.hpp).
+class CasingShape {
+ public:
+  virtual ~CasingShape() = default;
+  virtual double height(double x, double phi) const = 0;
+};
+
+/// A deck casing on top of a full-revolution hull (see the header comment). With a
+/// `shape`, the height is the shape's and the parametric fields other than height
+/// (its maximum) and fade_length are unused.
 struct CasingSpec {
   double height = 0;           ///< m, deck above the hull's top (0: no casing)
   double deck_half_width = 0;  ///< m, lateral half width of the full-height deck, measured on the hull
@@ -42,10 +54,11 @@ struct CasingSpec {
   double full_from = 0, full_to = 0;   ///< m from the nose: full height between these
   double taper_fore = 0, taper_aft = 0;  ///< m, cosine tapers to zero height outside them
   double fade_length = 0;  ///< m, distance from the wall over which the displacement fades to 0
+  std::shared_ptr<const CasingShape> shape;  ///< tabulated shape (optional)
   bool present() const { return height > 0; }
-  /// Height at axial position x (from the nose) and lateral position y = R sin(phi) on
-  /// the hull, phi the angle from the top.
-  double height_at(double x, double y) const;
+  /// Height at axial position x (from the nose) and lateral position y = r sin(phi) on
+  /// the hull of radius r there, phi the angle from the top.
+  double height_at(double x, double y, double r) const;
 };
 
 struct RevolutionMeshSpec {
@@ -54,6 +67,10 @@ struct RevolutionMeshSpec {
   /// optional: stretch the named hull to this length and maximum diameter (x and r
   /// scaled separately; <= 0: the hull's own), keys hull_length_m, hull_diameter_m
   double hull_length = 0, hull_diameter = 0;
+  /// hull "geometry": offsets of a body_geometry file (key "geometry": {"file", "offsets",
+  /// "casing", "casing_fade_length_m"}), x from the nose, m
+  std::vector<double> offsets_x, offsets_r;
+  std::string geometry_file;
   double wedge_angle = 5.0 * 3.14159265358979 / 180.0;  ///< rad
   double upstream = 0, downstream = 0, radius = 0;      ///< m: domain extents from nose/tail/axis
   int cells_upstream = 0, cells_body = 0, cells_downstream = 0, cells_normal = 0, cells_theta = 1;

@@ -29,7 +29,7 @@ double casing_volume(const RevolutionMeshSpec& s) {
     const double x = L * (i + 0.5) / nx, R = hull->radius(x);
     for (int k = 0; k < np; ++k) {
       const double phi = -0.5 * pi + pi * (k + 0.5) / np;
-      const double h = s.casing.height_at(x, R * std::sin(phi));
+      const double h = s.casing.height_at(x, R * std::sin(phi), R);
       v += (R * h + 0.5 * h * h) * (pi / np) * (L / nx);
     }
   }
