@@ -95,7 +95,13 @@ class Grid:
 def main(gen_dir, iowa_dir):
     k = L0 / SCALE
     grids = {}
-    print("file                          vertices   max mm   rms mm   worst at (x, y, z) model m, part")
+    everything = []
+    for parts in {tuple(p) for p in PARTS.values()}:
+        for p in parts: everything += read_stl("%s/%s.stl" % (gen_dir, p))
+    any_part = Grid(everything, 0.01)
+    print("distance of each published vertex to the matching generated part(s), and to any generated part")
+    print("(a vertex where the published part meets another lies on that part's surface), mm at model scale")
+    print("file                          vertices |  max    rms    p95  | any: max    rms    p95  | worst (any) at x, y, z, model m")
     for f, parts in PARTS.items():
         key = tuple(parts)
         if key not in grids:
@@ -103,14 +109,16 @@ def main(gen_dir, iowa_dir):
             for p in parts: tris += read_stl("%s/%s.stl" % (gen_dir, p))
             grids[key] = Grid(tris, 0.01)
         verts = {v for tri in read_stl("%s/%s" % (iowa_dir, f)) for v in tri}
-        worst, worst_at, s2 = 0.0, None, 0.0
+        ds, da, worst, worst_at = [], [], 0.0, None
         for v in verts:
             p = (v[0] * k - NOSE_X / SCALE, v[1] * k, v[2] * k)
-            d = grids[key].distance(p)
-            s2 += d * d
-            if d > worst: worst, worst_at = d, p
-        n = len(verts)
-        print("%-28s %8d %8.2f %8.2f   (%.3f, %.3f, %.3f)" % (f, n, 1e3 * worst, 1e3 * math.sqrt(s2 / n), *worst_at))
+            ds.append(grids[key].distance(p))
+            da.append(min(ds[-1], any_part.distance(p)))
+            if da[-1] > worst: worst, worst_at = da[-1], p
+        n = len(ds)
+        def stats(x):
+            return (1e3 * max(x), 1e3 * math.sqrt(sum(d * d for d in x) / n), 1e3 * sorted(x)[int(0.95 * (n - 1))])
+        print("%-28s %8d | %6.2f %6.2f %6.2f | %6.2f %6.2f %6.2f | (%.3f, %.3f, %.3f)" % (f, n, *stats(ds), *stats(da), *worst_at))
 
 
 if __name__ == "__main__":

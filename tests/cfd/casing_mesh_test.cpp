@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "cfd/mesh/body_geometry.hpp"
 #include "cfd/mesh/mesh_quality.hpp"
 #include "cfd/mesh/revolution_mesher.hpp"
 #include "freerun/input_error.hpp"
@@ -131,3 +132,54 @@ TEST(CasingMesh, CasingOnAWedgeOrWithABadShapeIsAnInputError) {
     EXPECT_NE(std::string(e.what()).find("/casing/foot_half_width_m"), std::string::npos) << e.what();
   }
 }
+
+namespace freerun::cfd {
+namespace {
+
+// The published BB2 (cases/bb2/cfd-mesh-geometry.json: the hull and hub of geometry.json as
+// offsets, its measured casing as a tabulated shape): the offsets' volume and the casing's
+// specified volume are the geometry's quadratures, the coarse mesh is valid with a casing
+// wall patch on top, and its enclosed casing volume converges to the specified one.
+TEST(CasingMesh, PublishedGeometryOffsetsAndCasing) {
+  const std::string file = std::string(FREERUN_SOURCE_DIR) + "/cases/bb2/cfd-mesh-geometry.json";
+  const RevolutionMeshSpec spec = read_revolution_mesh_spec(file);
+  ASSERT_TRUE(spec.casing.present());
+  const BodyGeometry g = read_body_geometry(std::string(FREERUN_SOURCE_DIR) + "/cases/bb2/geometry.json");
+  // the geometry's quadratures, full scale -> model
+  const double k3 = std::pow(g.scale_ratio, -3.0), pi = 3.14159265358979;
+  double v_hull = 0, v_casing = 0;
+  const int nx = 20000, np = 400;
+  const double x0 = g.origin_x(), x1 = g.profile_end_x(), dx = (x1 - x0) / nx;
+  for (int i = 0; i < nx; ++i) {
+    const double x = x0 + (i + 0.5) * dx, R = g.profile_radius(x);
+    v_hull += pi * R * R * dx;
+    for (int j = 0; j < np; ++j) {
+      const double h = g.casing_height(x, -0.5 * pi + pi * (j + 0.5) / np);
+      v_casing += (g.hull_radius(x) * h + 0.5 * h * h) * (pi / np) * dx;
+    }
+  }
+  const double v_offsets = hull_properties(*make_mesh_hull(spec), 20000).volume_m3;
+  EXPECT_NEAR(v_offsets / (v_hull * k3), 1.0, 2e-4) << v_offsets;
+  EXPECT_NEAR(casing_volume(spec) / (v_casing * k3), 1.0, 2e-3);
+  const Mesh m = make_revolution_mesh(at_level(spec, MeshLevel::coarse));
+  EXPECT_TRUE(check_mesh(m, "bb2 published coarse").empty());
+  const int pc = m.find_patch("casing");
+  ASSERT_GE(pc, 0);
+  const auto q = mesh_quality(m);
+  EXPECT_LT(q.max_non_orthogonality_deg, 70.0) << q.text();
+  std::vector<double> err;
+  for (int sectors : {16, 32, 64}) {
+    const double vb = make_revolution_mesh(light(spec, sectors, false)).total_volume();
+    const double vc = make_revolution_mesh(light(spec, sectors, true)).total_volume();
+    err.push_back(std::abs((vb - vc) - casing_volume(spec)) / casing_volume(spec));
+  }
+  std::printf("published BB2: offsets %.6f m^3 (quadrature %.6f), casing %.6f m^3; coarse %d cells, %d casing faces, "
+              "non-orthogonality %.1f deg; casing volume error at 16/32/64 sectors %.3e %.3e %.3e\n",
+              v_offsets, v_hull * k3, casing_volume(spec), q.n_cells, m.patches[pc].size, q.max_non_orthogonality_deg,
+              err[0], err[1], err[2]);
+  EXPECT_LT(err[2], err[1]);
+  EXPECT_LT(err[2], 0.01);
+}
+
+}  // namespace
+}  // namespace freerun::cfd
