@@ -17,6 +17,7 @@
 #include "cfd/drivers/captive_runner.hpp"
 #include "cfd/drivers/cfd_case.hpp"
 #include "cfd/drivers/free_run.hpp"
+#include "cfd/mesh/body_geometry.hpp"
 #include "cfd/mesh/revolution_mesher.hpp"
 #endif
 #ifdef FREERUN_HAVE_OPENFOAM
@@ -34,6 +35,7 @@ bool check_cfd_file(const std::string& tag, const std::string& file) {
   if (tag == "cfd_mesh") return (void)cfd::read_revolution_mesh_spec(file), true;
   if (tag == "cfd_freerun") return (void)cfd::read_cfd_free_run_settings(file), true;
   if (tag == "cfd_captive") return (void)cfd::read_captive_cfd_settings(file), true;
+  if (tag == "body_geometry") return (void)cfd::read_body_geometry(file), true;
 #endif
 #ifdef FREERUN_HAVE_OPENFOAM
   if (tag == "openfoam_settings") return (void)cfd::openfoam::read_foam_numerics(file), true;

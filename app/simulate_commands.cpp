@@ -307,7 +307,7 @@ void check_action(const std::vector<std::string>& files) {
         d.add(f, "/freerun",
               "a file type: \"vehicle\", \"manoeuvre\", \"coefficients\", \"sweep\", \"captive_programme\", "
               "\"captive_record\", \"reference_metrics\", \"pipeline\", \"cfd_case\", \"cfd_mesh\", "
-              "\"cfd_freerun\", \"cfd_captive\", \"openfoam_settings\" or \"openfoam_snappy_mesh\"",
+              "\"cfd_freerun\", \"cfd_captive\", \"body_geometry\", \"openfoam_settings\" or \"openfoam_snappy_mesh\"",
               tag.empty() ? "no 'freerun' key" : "\"" + tag + "\"");
       }
       if (d.empty()) std::cout << "ok      " << f << " (" << tag << ")\n";

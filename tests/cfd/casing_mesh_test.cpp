@@ -133,9 +133,6 @@ TEST(CasingMesh, CasingOnAWedgeOrWithABadShapeIsAnInputError) {
   }
 }
 
-namespace freerun::cfd {
-namespace {
-
 // The published BB2 (cases/bb2/cfd-mesh-geometry.json: the hull and hub of geometry.json as
 // offsets, its measured casing as a tabulated shape): the offsets' volume and the casing's
 // specified volume are the geometry's quadratures, the coarse mesh is valid with a casing
@@ -181,5 +178,3 @@ TEST(CasingMesh, PublishedGeometryOffsetsAndCasing) {
   EXPECT_LT(err[2], 0.01);
 }
 
-}  // namespace
-}  // namespace freerun::cfd
