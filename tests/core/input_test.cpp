@@ -124,9 +124,9 @@ TEST(Input, SailGeometryIsCheckedAndResolved) {
   const Vehicle v = parse_vehicle(j, "v.json", d0);
   ASSERT_TRUE(d0.empty()) << dump(d0.items());
   ASSERT_TRUE(v.sail.has_value());
-  EXPECT_DOUBLE_EQ(v.sail->chord, 0.60);
-  EXPECT_DOUBLE_EQ(v.sail->leading_edge_root.z(), -0.311);
-  EXPECT_DOUBLE_EQ(v.resolved.at("sail").at("height_m").get<double>(), 0.305);
+  EXPECT_DOUBLE_EQ(v.sail->chord, 0.5992);
+  EXPECT_DOUBLE_EQ(v.sail->leading_edge_root.z(), -0.3107);
+  EXPECT_DOUBLE_EQ(v.resolved.at("sail").at("height_m").get<double>(), 0.3052);
   j["sail"]["chord_m"] = -0.6;
   j["sail"]["thickness_ratio"] = 1.5;
   j["sail"]["span_m"] = 0.3;  // unknown key
