@@ -11,7 +11,7 @@ root = pathlib.Path(__file__).resolve().parents[2]
 MARKER = re.compile(r"\bsessions?\b|\bround [0-9]+\b|\bhelpers?\b|this stretch|\b(first|second|third) attempt\b",
                     re.IGNORECASE)
 # pages another change rewrites; remove an entry when its page is rewritten
-PENDING = {"cases/bb2/README.md"}
+PENDING: set[str] = set()
 
 pages = [root / "README.md", root / "CHANGELOG.md"]
 pages += sorted((root / "docs").rglob("*.md"))
