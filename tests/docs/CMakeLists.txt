@@ -14,6 +14,12 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME docs_pages_do_not_narrate_the_work
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/history_markers_test.py
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  if(TARGET freerun)
+    add_test(NAME docs_readme_turning_circle_is_what_freerun_prints
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/readme_example_test.py $<TARGET_FILE:freerun>
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(docs_readme_turning_circle_is_what_freerun_prints PROPERTIES LABELS docs)
+  endif()
   set_tests_properties(docs_numbers_match_results docs_figures_match_results
                        docs_numbers_checker_fails_on_a_wrong_number docs_pages_do_not_narrate_the_work
                        PROPERTIES LABELS docs)
