@@ -755,7 +755,7 @@ CaptiveCampaignSummary run_captive_programme(const CaptiveProgramme& prog, const
   check_case_against_mesh(c, mesh);
   if (wedge_scale(mesh) != 1.0)
     throw InputError(c.mesh_path, "/topology", "a full 3-D mesh for captive runs", "a wedge (axisymmetric) mesh");
-  FvMesh fm(mesh);
+  FvMesh fm(mesh, c.flow.corrections);
   Context ctx;
   ctx.prog = &prog;
   ctx.settings = &settings;

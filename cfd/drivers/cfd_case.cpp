@@ -51,6 +51,16 @@ CfdCase read_cfd_case(const std::string& file) {
     c.mesh_kind = m.choice("kind", {"generate", "polymesh", "gmsh"});
     c.mesh_path = resolve(m.string("path"));
     if (c.mesh_kind == "generate") c.mesh_level = m.choice("level", {"coarse", "medium", "fine"});
+    // optional quality limits (mesh_quality.hpp QualityLimits; checkMesh's when absent)
+    auto limit = [&](const char* key, double& v, double hi) {
+      if (const auto x = m.optional_number(key)) {
+        if (*x > 0 && *x <= hi) v = *x;
+        else m.error(key, "a number in (0, " + format_number(hi) + "]", format_number(*x));
+      }
+    };
+    limit("max_non_orthogonality_deg", c.quality_limits.max_non_orthogonality_deg, 90);
+    limit("max_skewness", c.quality_limits.max_skewness, 1e6);
+    limit("max_boundary_skewness", c.quality_limits.max_boundary_skewness, 1e6);
     m.finish();
   }
   {
@@ -123,6 +133,15 @@ CfdCase read_cfd_case(const std::string& file) {
     }
     c.flow.nonorthogonal_correction = s.boolean("nonorthogonal_correction");
     c.flow.nonorthogonal_correctors = s.integer("nonorthogonal_correctors");
+    // optional, false when absent (fv_operators.hpp FaceCorrections): the skewness
+    // correction and the boundary faces' non-orthogonal correction, which unstructured
+    // meshes (tetrahedra, prisms, split hexahedra) need for second order
+    if (const auto v = s.optional_boolean("skew_correction")) c.flow.corrections.skew = *v;
+    if (const auto v = s.optional_boolean("boundary_nonorthogonal_correction")) {
+      c.flow.corrections.boundary_nonorthogonal = *v;
+      if (*v && !c.flow.nonorthogonal_correction)
+        s.error("boundary_nonorthogonal_correction", "false unless nonorthogonal_correction is true", "true");
+    }
     const std::string ddt = s.choice("ddt", {"steady", "euler", "bdf2"});
     bool ok = true;
     c.flow.ddt = ddt_scheme_from_string(ddt, &ok);
@@ -218,6 +237,7 @@ Mesh load_case_mesh(const CfdCase& c) {
 }
 
 void check_case_against_mesh(const CfdCase& c, const Mesh& m) {
+  require_mesh_quality(m, c.quality_limits, c.file, "/mesh");
   Diagnostics d;
   for (const auto& p : m.patches) {
     bool found = false;

@@ -22,6 +22,7 @@
 #include "cfd/numerics/fv_operators.hpp"
 #include "cfd/numerics/incompressible_flow.hpp"
 #include "cfd/mesh/mesh.hpp"
+#include "cfd/mesh/mesh_quality.hpp"
 #include "nlohmann/json.hpp"
 
 namespace freerun::cfd {
@@ -35,6 +36,7 @@ struct CfdCase {
   std::string mesh_kind;    ///< generate | polymesh | gmsh
   std::string mesh_path;    ///< resolved path
   std::string mesh_level;   ///< generate only
+  QualityLimits quality_limits;  ///< mesh/max_non_orthogonality_deg, max_skewness, max_boundary_skewness
   // fluid and flow
   double rho = 0, nu = 0, speed = 0;
   Vec3 flow_direction = Vec3::UnitX();  ///< mesh axes
@@ -71,8 +73,9 @@ struct CfdCase {
 };
 
 CfdCase read_cfd_case(const std::string& file);
-/// Check the case against its mesh: every patch has a boundary condition, every named
-/// boundary exists, force patches exist. Throws InputError.
+/// Check the case against its mesh: the mesh within the case's quality limits
+/// (require_mesh_quality), every patch has a boundary condition, every named boundary
+/// exists, force patches exist. Throws InputError.
 void check_case_against_mesh(const CfdCase& c, const Mesh& m);
 /// Load or generate the case's mesh.
 Mesh load_case_mesh(const CfdCase& c);

@@ -101,7 +101,7 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   Mesh mesh = load_case_mesh(c);
   check_case_against_mesh(c, mesh);
-  FvMesh fm(mesh);
+  FvMesh fm(mesh, c.flow.corrections);
   CaseFields fields = make_case_fields(c, fm, false);
   FlowState& st = fields.state;
   std::unique_ptr<TurbulenceModel>& turb = fields.turbulence;

@@ -128,7 +128,7 @@ CfdFreeRunningFlow::CfdFreeRunningFlow(const CfdCase& c, const Vec3& body_origin
   I.mesh = load_case_mesh(c);
   check_case_against_mesh(c, I.mesh);
   wedge_scale_ = wedge_scale(I.mesh);
-  I.fm = std::make_unique<FvMesh>(I.mesh);
+  I.fm = std::make_unique<FvMesh>(I.mesh, c.flow.corrections);
   I.fields = make_case_fields(c, *I.fm, true);
   I.flow = std::make_unique<IncompressibleFlow>(*I.fm, c.flow, *I.fields.turbulence);
   I.flow->set_frame(&I.frame, I.fields.walls);

@@ -2,11 +2,42 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <sstream>
 
+#include "freerun/input_error.hpp"
+#include "freerun/json_input.hpp"
 #include "freerun/units.hpp"
 
 namespace freerun::cfd {
+
+namespace {
+double face_non_orthogonality_deg(const Mesh& m, int f) {
+  const Vec3 d = m.C[m.neighbour[f]] - m.C[m.owner[f]];
+  return std::acos(std::clamp(d.dot(m.Sf[f]) / (d.norm() * m.magSf[f]), -1.0, 1.0)) / deg;
+}
+
+// primitiveMeshTools::faceSkewness / boundaryFaceSkewness
+double normalised_skewness(const Mesh& m, int f) {
+  const Vec3 Cpf = m.Cf[f] - m.C[m.owner[f]];
+  const Vec3& S = m.Sf[f];
+  Vec3 d;
+  if (f < m.n_internal_faces()) {
+    d = m.C[m.neighbour[f]] - m.C[m.owner[f]];
+  } else {
+    const Vec3 n = S / m.magSf[f];
+    d = n * n.dot(Cpf);
+  }
+  const double dS = S.dot(d);
+  const Vec3 sv = Cpf - (S.dot(Cpf) / (std::abs(dS) > 1e-300 ? dS : 1e-300)) * d;
+  const double msv = sv.norm();
+  const Vec3 svhat = sv / (msv + 1e-300);
+  double fd = 0.2 * d.norm() + 1e-300;
+  for (int k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k)
+    fd = std::max(fd, std::abs(svhat.dot(m.points[m.face_points[k]] - m.Cf[f])));
+  return msv / fd;
+}
+}  // namespace
 
 MeshQuality mesh_quality(const Mesh& m) {
   MeshQuality q;
@@ -60,6 +91,14 @@ MeshQuality mesh_quality(const Mesh& m) {
       }
     }
   }
+  for (int f = 0; f < m.n_faces(); ++f) {
+    const double sk = normalised_skewness(m, f);
+    if (f < m.n_internal_faces()) {
+      if (sk > q.max_normalised_skewness) q.max_normalised_skewness = sk, q.worst_normalised_skew_face = f;
+    } else if (sk > q.max_boundary_normalised_skewness) {
+      q.max_boundary_normalised_skewness = sk, q.worst_boundary_normalised_skew_face = f;
+    }
+  }
   q.mean_non_orthogonality_deg = m.n_internal_faces() ? sum_no / m.n_internal_faces() : 0;
   if (q.worst_non_orthogonal_face >= 0) q.worst_non_orthogonal_at = m.Cf[q.worst_non_orthogonal_face];
   if (q.worst_skew_face >= 0) q.worst_skew_at = m.Cf[q.worst_skew_face];
@@ -77,8 +116,50 @@ std::string MeshQuality::text() const {
     << worst_non_orthogonal_at.y() << ", " << worst_non_orthogonal_at.z() << ") m\n"
     << "skewness: max " << max_skewness << " at (" << worst_skew_at.x() << ", " << worst_skew_at.y() << ", "
     << worst_skew_at.z() << ") m\n"
+    << "normalised skewness (checkMesh): max " << max_normalised_skewness << " internal, "
+    << max_boundary_normalised_skewness << " boundary\n"
     << "aspect ratio: max " << max_aspect_ratio << "\n";
   return o.str();
+}
+
+void require_mesh_quality(const Mesh& m, const QualityLimits& lim, const std::string& source, const std::string& key_prefix) {
+  Diagnostics d;
+  const int ni = m.n_internal_faces();
+  auto at = [&](int f) {
+    const Vec3& x = m.Cf[f];
+    std::string s = "face " + std::to_string(f) + " of cell " + std::to_string(m.owner[f]);
+    if (f < ni) s += " and cell " + std::to_string(m.neighbour[f]);
+    return s + ", at (" + format_number(x.x()) + ", " + format_number(x.y()) + ", " + format_number(x.z()) + ") m";
+  };
+  // one limit: per face value, the faces it applies to, the key and the wording
+  auto apply = [&](const char* key, const char* what, double limit, int f0, int f1, const std::function<double(int)>& value,
+                   const char* unit) {
+    std::vector<char> bad(m.n_cells, 0);
+    double worst = -1;
+    int worst_face = -1;
+    for (int f = f0; f < f1; ++f) {
+      const double v = value(f);
+      if (!(v <= limit)) {  // NaN counts as beyond
+        bad[m.owner[f]] = 1;
+        if (f < ni) bad[m.neighbour[f]] = 1;
+        if (!(v <= worst)) worst = v, worst_face = f;
+      }
+    }
+    if (worst_face < 0) return;
+    int n = 0;
+    for (char b : bad) n += b;
+    d.add(source, key_prefix + key,
+          std::string(what) + " at most " + format_number(limit) + unit + " (raise it with " + key_prefix + key + ")",
+          std::to_string(n) + " of " + std::to_string(m.n_cells) + " cells beyond it, worst " + format_number(worst) + unit +
+              " on " + at(worst_face));
+  };
+  apply("/max_non_orthogonality_deg", "non-orthogonality of internal faces", lim.max_non_orthogonality_deg, 0, ni,
+        [&](int f) { return face_non_orthogonality_deg(m, f); }, " deg");
+  apply("/max_skewness", "skewness of internal faces (checkMesh's normalised skewness)", lim.max_skewness, 0, ni,
+        [&](int f) { return normalised_skewness(m, f); }, "");
+  apply("/max_boundary_skewness", "skewness of boundary faces (checkMesh's normalised skewness)", lim.max_boundary_skewness, ni,
+        m.n_faces(), [&](int f) { return normalised_skewness(m, f); }, "");
+  d.throw_if_any();
 }
 
 }  // namespace freerun::cfd

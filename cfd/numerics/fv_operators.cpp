@@ -50,12 +50,23 @@ std::string to_string(ConvectionScheme s) {
   return "?";
 }
 
-FvMesh::FvMesh(const Mesh& m) : m_(&m), face_patch_(boundary_face_patches(m)), csr_(m) { update_geometry(); }
+FvMesh::FvMesh(const Mesh& m, FaceCorrections corrections)
+    : m_(&m), corrections_(corrections), face_patch_(boundary_face_patches(m)), csr_(m) {
+  update_geometry();
+}
 
 void FvMesh::update_geometry() {
   const Mesh& m = *m_;
   lsq_inv_.assign(m.n_cells, Mat3::Zero());
   const int ni = m.n_internal_faces();
+  skew_.resize(ni);
+  mid_.resize(ni);
+  for (int f = 0; f < ni; ++f) {
+    const int P = m.owner[f], N = m.neighbour[f];
+    const double w = m.weight[f];
+    skew_[f] = m.Cf[f] - (w * m.C[P] + (1 - w) * m.C[N]);
+    mid_[f] = m.Cf[f] - 0.5 * (m.C[P] + m.C[N]);
+  }
   bdist_.resize(m.n_faces() - ni);
   for (int f = ni; f < m.n_faces(); ++f) {
     const Vec3 n = m.Sf[f] / m.magSf[f];
@@ -137,6 +148,27 @@ std::vector<Grad<T>> grad(const FvMesh& fm, const Field<T>& fld, const GradientS
       }
     }
     g[c] = lsq ? apply_lsq<T>(acc, fm.lsq_inverse()[c]) : Grad<T>(acc / m.V[c]);
+  }
+  if (!lsq && fm.corrections().skew) {
+    // face values moved to the face centres with the previous pass's gradient
+    const std::vector<Grad<T>> g0 = g;
+    for (int pass = 0; pass < 2; ++pass) {
+      std::vector<Grad<T>> gn(m.n_cells);
+#pragma omp parallel for schedule(static)
+      for (int c = 0; c < m.n_cells; ++c) {
+        Grad<T> acc = GradOf<T>::zero();
+        for (int k = m.cell_face_offsets[c]; k < m.cell_face_offsets[c + 1]; ++k) {
+          const int f = m.cell_faces[k];
+          if (f >= ni) continue;
+          const double w = m.weight[f];
+          const Grad<T> gf = w * g[m.owner[f]] + (1 - w) * g[m.neighbour[f]];
+          const T dv = extrapolate(gf, fm.skew_vector()[f]);
+          acc += outer<T>(dv, m.owner[f] == c ? Vec3(m.Sf[f]) : Vec3(-m.Sf[f]));
+        }
+        gn[c] = g0[c] + Grad<T>(acc / m.V[c]);
+      }
+      g = std::move(gn);
+    }
   }
   if (s.limited) {
     constexpr int nc = n_components<T>();
@@ -254,6 +286,15 @@ void gather(const Mesh& m, const std::vector<double>& dP, const std::vector<doub
   }
 }
 
+}  // namespace
+
+Vec3 boundary_nonorthogonal_part(const Mesh& m, int f) {
+  const Vec3 d = m.Cf[f] - m.C[m.owner[f]];
+  const Vec3& S = m.Sf[f];
+  return S - d * (S.squaredNorm() / d.dot(S));
+}
+
+namespace {
 inline double psi_limiter(ConvectionScheme s, double r) {
   switch (s) {
     case ConvectionScheme::van_leer: return r > 0 ? 2 * r / (1 + r) : 0.0;
@@ -291,6 +332,7 @@ FvMatrix<T> div(const FvMesh& fm, const std::vector<double>& phi, const Field<T>
   std::vector<double> dP(ni), dN(ni);
   std::vector<T> corr(ni);
   constexpr int nc = n_components<T>();
+  const bool skew = fm.corrections().skew && static_cast<int>(grad.size()) == m.n_cells;
 #pragma omp parallel for schedule(static)
   for (int f = 0; f < ni; ++f) {
     const double F = phi[f];
@@ -303,13 +345,18 @@ FvMatrix<T> div(const FvMesh& fm, const std::vector<double>& phi, const Field<T>
     const T& phU = fld.c[U];
     T ho = phU;
     const double w = m.weight[f];
+    auto linear = [&]() {
+      T v = w * fld.c[P] + (1 - w) * fld.c[N];
+      if (skew) v += extrapolate(Grad<T>(w * grad[P] + (1 - w) * grad[N]), fm.skew_vector()[f]);
+      return v;
+    };
     switch (s) {
       case ConvectionScheme::upwind: break;
-      case ConvectionScheme::linear: ho = w * fld.c[P] + (1 - w) * fld.c[N]; break;
+      case ConvectionScheme::linear: ho = linear(); break;
       case ConvectionScheme::linear_upwind: ho = phU + extrapolate(grad[U], m.Cf[f] - m.C[U]); break;
       case ConvectionScheme::van_leer:
       case ConvectionScheme::minmod: {
-        const T lin = w * fld.c[P] + (1 - w) * fld.c[N];
+        const T lin = linear();
         const Vec3 dUD = m.C[D] - m.C[U];
         const T gd = extrapolate(grad[U], dUD);
         for (int i = 0; i < nc; ++i) {
@@ -357,6 +404,8 @@ FvMatrix<T> laplacian(const FvMesh& fm, const std::vector<double>& gamma, const 
   const int ni = m.n_internal_faces();
   std::vector<double> dP(ni), dN(ni);
   std::vector<T> corr(ni);
+  const bool has_grad = static_cast<int>(grad.size()) == m.n_cells;
+  const bool skew = fm.corrections().skew && has_grad;
 #pragma omp parallel for schedule(static)
   for (int f = 0; f < ni; ++f) {
     const int P = m.owner[f], N = m.neighbour[f];
@@ -368,16 +417,17 @@ FvMatrix<T> laplacian(const FvMesh& fm, const std::vector<double>& gamma, const 
     M.lower[f] = D;
     dP[f] = -D;
     dN[f] = -D;
+    corr[f] = zero<T>();
     if (nonorth) {
       const Vec3 kvec = S - d * (S.squaredNorm() / dS);
       const double w = m.weight[f];
       const Grad<T> gf = w * grad[P] + (1 - w) * grad[N];
       corr[f] = -gamma[f] * extrapolate(gf, kvec);  // value += corr => source -= corr
-    } else {
-      corr[f] = zero<T>();
     }
+    if (skew) corr[f] -= D * extrapolate(Grad<T>(grad[N] - grad[P]), fm.midpoint_offset()[f]);
   }
   gather(m, dP, dN, corr, M);
+  const bool bnonorth = nonorth && has_grad && fm.corrections().boundary_nonorthogonal;
   for (int f = ni; f < m.n_faces(); ++f) {
     const int k = f - ni, P = m.owner[f];
     const double D = gamma[f] * m.magSf[f] / fm.boundary_distance()[k];
@@ -385,6 +435,7 @@ FvMatrix<T> laplacian(const FvMesh& fm, const std::vector<double>& gamma, const 
     if (fld.dirichlet(bc, k)) {  // inlet_outlet, freestream_velocity: zero diffusive flux either way
       M.diag[P] -= D;
       M.source[P] -= D * fld.fixed[k];
+      if (bnonorth) M.source[P] -= gamma[f] * extrapolate(grad[P], boundary_nonorthogonal_part(m, f));
     } else if (bc == BcKind::symmetry) {
       if constexpr (std::is_same_v<T, Vec3>) {
         const Vec3 n = m.Sf[f] / m.magSf[f];

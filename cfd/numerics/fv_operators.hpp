@@ -16,6 +16,24 @@
 //  fvc::grad      Gauss linear or weighted least squares, optional cell limiting
 //                 (Barth & Jespersen 1989)
 //  fvc::div       integrated face-flux divergence
+//
+// Corrections for skewed and non-orthogonal cells (FaceCorrections, case keys
+// schemes/skew_correction and schemes/boundary_nonorthogonal_correction; both off by
+// default, so that meshes without skewness give the same results to round-off):
+//  - skew: the linear face value w phi_P + (1 - w) phi_N is the value at x_f', the point
+//    where the line between the cell centres crosses the face; it is moved to the face
+//    centre with the interpolated cell gradient, phi_f = phi_f' + grad(phi)_f' . (x_f - x_f')
+//    (OpenFOAM's skewCorrected, Ferziger & Peric 2002 sec. 9.7), in the linear and TVD
+//    convection schemes and in the Gauss gradient's face values (two passes, the gradient
+//    of the previous pass corrects the next); the implicit part of the face-normal gradient,
+//    D (phi_N - phi_P), the gradient at the midpoint x_m of P and N, is moved to the face
+//    centre with D (grad_N - grad_P) . (x_f - x_m);
+//  - boundary_nonorthogonal: on a boundary face with a fixed value the diffusive flux
+//    Gamma |S|^2/(d.S) (phi_b - phi_P) (d = x_f - x_P) gets the explicit part
+//    Gamma k . grad_P, k = S - d |S|^2/(d.S), as on internal faces: without it the flux is
+//    exact for linear fields only where the cell centre lies on the face normal through the
+//    face centre (hexahedra, not tetrahedra or prisms).
+// With both, every face value and flux is exact for a linear field on any mesh.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -39,12 +57,24 @@ ConvectionScheme convection_scheme_from_string(const std::string& s, bool* ok);
 DdtScheme ddt_scheme_from_string(const std::string& s, bool* ok);
 std::string to_string(ConvectionScheme s);
 
+/// Which corrections for skewed and non-orthogonal cells the operators apply (above).
+struct FaceCorrections {
+  bool skew = false;
+  bool boundary_nonorthogonal = false;
+};
+
 /// Mesh with the addressing the operators need (boundary patch per face, CSR pattern,
-/// least-squares matrices). Rebuild geometry-dependent parts after mesh motion.
+/// least-squares matrices) and the face corrections its operators apply. Rebuild
+/// geometry-dependent parts after mesh motion.
 class FvMesh {
  public:
-  explicit FvMesh(const Mesh& m);
+  explicit FvMesh(const Mesh& m, FaceCorrections corrections = {});
   const Mesh& mesh() const { return *m_; }
+  const FaceCorrections& corrections() const { return corrections_; }
+  /// x_f - x_f' per internal face (x_f' where the line between the cell centres crosses the face)
+  const std::vector<Vec3>& skew_vector() const { return skew_; }
+  /// x_f - (x_P + x_N) / 2 per internal face
+  const std::vector<Vec3>& midpoint_offset() const { return mid_; }
   const std::vector<int>& face_patch() const { return face_patch_; }
   const CsrPattern& csr() const { return csr_; }
   const std::vector<Mat3>& lsq_inverse() const { return lsq_inv_; }
@@ -54,11 +84,17 @@ class FvMesh {
 
  private:
   const Mesh* m_;
+  FaceCorrections corrections_;
+  std::vector<Vec3> skew_, mid_;
   std::vector<int> face_patch_;
   CsrPattern csr_;
   std::vector<Mat3> lsq_inv_;
   std::vector<double> bdist_;
 };
+
+/// k = S - d |S|^2/(d.S), d = x_f - x_P, of boundary face f: the part of its area vector
+/// that the two-point gradient (phi_b - phi_P) / (n . d) misses.
+Vec3 boundary_nonorthogonal_part(const Mesh& m, int f);
 
 template <class T>
 struct GradOf;

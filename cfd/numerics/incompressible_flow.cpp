@@ -22,12 +22,16 @@ std::vector<double> laplacian_flux(const FvMesh& fm, const std::vector<double>& 
       const Vec3 gf = w * grad[P] + (1 - w) * grad[N];
       fl += gamma[i] * gf.dot(S - d * (S.squaredNorm() / dS));
     }
+    if (fm.corrections().skew) fl += gamma[i] * S.squaredNorm() / dS * (grad[N] - grad[P]).dot(fm.midpoint_offset()[i]);
     flux[i] = fl;
   }
+  const bool bnonorth = nonorth && fm.corrections().boundary_nonorthogonal;
   for (int i = ni; i < m.n_faces(); ++i) {
     const int k = i - ni;
-    if (f.dirichlet(f.patch_bc[fm.face_patch()[k]], k))
+    if (f.dirichlet(f.patch_bc[fm.face_patch()[k]], k)) {
       flux[i] = gamma[i] * m.magSf[i] / fm.boundary_distance()[k] * (f.fixed[k] - f.c[m.owner[i]]);
+      if (bnonorth) flux[i] += gamma[i] * grad[m.owner[i]].dot(boundary_nonorthogonal_part(m, i));
+    }
   }
   return flux;
 }

@@ -91,6 +91,9 @@ struct FlowSettings {
   ConvectionScheme div_U = ConvectionScheme::linear_upwind;
   bool nonorthogonal_correction = true;
   int nonorthogonal_correctors = 0;  ///< extra pressure solves per corrector
+  /// skewness and boundary non-orthogonal corrections (fv_operators.hpp); the drivers give
+  /// them to the FvMesh, whose operators apply them
+  FaceCorrections corrections;
   DdtScheme ddt = DdtScheme::steady;
   double dt = 0;
   double alpha_U = 0.7, alpha_p = 0.3;  ///< SIMPLE relaxation (PIMPLE: 1 on the final outer)

@@ -27,124 +27,16 @@
 #include "cfd/numerics/fv_operators.hpp"
 #include "cfd/mesh/mesh_io.hpp"
 #include "test_util.hpp"
+#include "unstructured_meshes.hpp"
 
 using namespace freerun;
 using namespace freerun::cfd;
 namespace fs = std::filesystem;
 
 namespace {
-enum class Cells { hex, prism, tet, hex_pyramid };
-const std::array<const char*, 6> side_names = {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"};
-
-// A box lo..hi of n x n x n bricks as a gmsh 4.1 ASCII file. Surface elements are the cell
-// faces on the box's sides (the element's nodes on that side), in physical groups named
-// by side_names.
-std::string gmsh_box(int n, Cells kind, const Vec3& lo, const Vec3& hi) {
-  std::vector<Vec3> nodes;
-  std::map<std::array<int, 3>, long> grid;  // (i, j, k) -> node tag
-  auto node = [&](const Vec3& p) {
-    nodes.push_back(p);
-    return static_cast<long>(nodes.size());
-  };
-  for (int k = 0; k <= n; ++k)
-    for (int j = 0; j <= n; ++j)
-      for (int i = 0; i <= n; ++i)
-        grid[{i, j, k}] = node(lo + Vec3(i, j, k).cwiseProduct(hi - lo) / n);
-  std::map<int, std::vector<std::vector<long>>> vol;  // gmsh type -> elements
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        // brick corners in gmsh's hexahedron order: 0-3 at z-, counter-clockwise from +z
-        const std::array<long, 8> h = {grid[{i, j, k}],         grid[{i + 1, j, k}],     grid[{i + 1, j + 1, k}],
-                                       grid[{i, j + 1, k}],     grid[{i, j, k + 1}],     grid[{i + 1, j, k + 1}],
-                                       grid[{i + 1, j + 1, k + 1}], grid[{i, j + 1, k + 1}]};
-        const bool pyramids = kind == Cells::hex_pyramid && (i + j + k) % 2 == 1;
-        if (kind == Cells::hex || (kind == Cells::hex_pyramid && !pyramids)) {
-          vol[5].push_back({h.begin(), h.end()});
-        } else if (kind == Cells::prism) {  // split by the vertical plane through edge 0-4 and 2-6
-          vol[6].push_back({h[0], h[1], h[2], h[4], h[5], h[6]});
-          vol[6].push_back({h[0], h[2], h[3], h[4], h[6], h[7]});
-        } else if (kind == Cells::tet) {  // Kuhn: the six paths from corner 0 to corner 6
-          const int paths[6][4] = {{0, 1, 2, 6}, {0, 2, 3, 6}, {0, 3, 7, 6}, {0, 7, 4, 6}, {0, 4, 5, 6}, {0, 5, 1, 6}};
-          for (const auto& t : paths) {
-            std::vector<long> e = {h[t[0]], h[t[1]], h[t[2]], h[t[3]]};
-            // gmsh's positive orientation: (1 - 0) x (2 - 0) . (3 - 0) > 0
-            const Vec3 a = nodes[e[1] - 1] - nodes[e[0] - 1], b = nodes[e[2] - 1] - nodes[e[0] - 1],
-                       c = nodes[e[3] - 1] - nodes[e[0] - 1];
-            if (a.cross(b).dot(c) < 0) std::swap(e[1], e[2]);
-            vol[4].push_back(e);
-          }
-        } else {  // six pyramids on the brick's faces, apex at its centre
-          const long apex = node(lo + (Vec3(i, j, k) + Vec3::Constant(0.5)).cwiseProduct(hi - lo) / n);
-          const int bases[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {3, 7, 6, 2}, {0, 4, 7, 3}, {1, 2, 6, 5}};
-          for (const auto& q : bases) {
-            std::vector<long> e = {h[q[0]], h[q[1]], h[q[2]], h[q[3]], apex};
-            // gmsh's orientation: the apex on the side of (1 - 0) x (3 - 0)
-            const Vec3 b0 = nodes[e[0] - 1];
-            if ((nodes[e[1] - 1] - b0).cross(nodes[e[3] - 1] - b0).dot(nodes[apex - 1] - b0) < 0) std::swap(e[1], e[3]);
-            vol[7].push_back(e);
-          }
-        }
-      }
-  // boundary faces: the element's nodes on each side
-  std::map<int, std::map<int, std::vector<std::vector<long>>>> surf;  // side -> type -> elements
-  for (const auto& [type, els] : vol)
-    for (const auto& e : els)
-      for (int side = 0; side < 6; ++side) {
-        const int ax = side / 2;
-        const double v = side % 2 ? hi[ax] : lo[ax];
-        std::vector<long> on;
-        for (long t : e)
-          if (std::abs(nodes[t - 1][ax] - v) < 1e-12) on.push_back(t);
-        if (on.size() < 3) continue;
-        if (on.size() == 4) {  // order the quad around its centre
-          Vec3 c = Vec3::Zero();
-          for (long t : on) c += nodes[t - 1] / 4;
-          const int u = (ax + 1) % 3, w = (ax + 2) % 3;
-          std::sort(on.begin(), on.end(), [&](long a, long b) {
-            return std::atan2(nodes[a - 1][w] - c[w], nodes[a - 1][u] - c[u]) <
-                   std::atan2(nodes[b - 1][w] - c[w], nodes[b - 1][u] - c[u]);
-          });
-        }
-        surf[side][on.size() == 3 ? 2 : 3].push_back(on);
-      }
-  std::ostringstream o;
-  o.precision(17);
-  o << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$PhysicalNames\n7\n";
-  for (int s = 0; s < 6; ++s) o << "2 " << s + 1 << " \"" << side_names[s] << "\"\n";
-  o << "3 7 \"fluid\"\n$EndPhysicalNames\n$Entities\n0 0 6 1\n";
-  for (int s = 0; s < 6; ++s) o << s + 1 << " 0 0 0 1 1 1 1 " << s + 1 << " 0\n";
-  o << "1 0 0 0 1 1 1 1 7 6 1 2 3 4 5 6\n$EndEntities\n";
-  o << "$Nodes\n1 " << nodes.size() << " 1 " << nodes.size() << "\n3 1 0 " << nodes.size() << "\n";
-  for (std::size_t i = 0; i < nodes.size(); ++i) o << i + 1 << "\n";
-  for (const auto& p : nodes) o << p.x() << ' ' << p.y() << ' ' << p.z() << "\n";
-  o << "$EndNodes\n";
-  long nel = 0, blocks = 0;
-  for (const auto& [s, by] : surf)
-    for (const auto& [t, els] : by) nel += els.size(), ++blocks;
-  for (const auto& [t, els] : vol) nel += els.size(), ++blocks;
-  o << "$Elements\n" << blocks << ' ' << nel << " 1 " << nel << "\n";
-  long tag = 0;
-  for (const auto& [s, by] : surf)
-    for (const auto& [t, els] : by) {
-      o << "2 " << s + 1 << ' ' << t << ' ' << els.size() << "\n";
-      for (const auto& e : els) {
-        o << ++tag;
-        for (long x : e) o << ' ' << x;
-        o << "\n";
-      }
-    }
-  for (const auto& [t, els] : vol) {
-    o << "3 1 " << t << ' ' << els.size() << "\n";
-    for (const auto& e : els) {
-      o << ++tag;
-      for (long x : e) o << ' ' << x;
-      o << "\n";
-    }
-  }
-  o << "$EndElements\n";
-  return o.str();
-}
+using test::Cells;
+using test::gmsh_box;
+using test::side_names;
 
 fs::path write(const std::string& name, const std::string& text) {
   const fs::path dir = fs::temp_directory_path() / ("freerun-gmsh-test-" + std::to_string(::getpid()));

@@ -45,10 +45,13 @@ inline LinearSolverSettings solver(const std::string& type, double tol, double r
 /// symmetry ones, least squares gradients, over-relaxed non-orthogonal correction, up to
 /// `iterations` deferred-correction passes (stopping once the initial residual is below
 /// `tolerance`): the volume-weighted RMS error against `exact` at the cell centres.
+/// `corrections`: the skewness and boundary non-orthogonal corrections (none by default),
+/// `grad`: the gradient scheme.
 inline double scalar_mms_error(const Mesh& m, const Vec3& u, double Gamma, const std::function<double(const Vec3&)>& exact,
                                const std::function<double(const Vec3&)>& source, ConvectionScheme scheme, int iterations,
-                               double tolerance, int solver_iterations) {
-  FvMesh fm(m);
+                               double tolerance, int solver_iterations, FaceCorrections corrections = {},
+                               GradScheme grad = GradScheme::least_squares) {
+  FvMesh fm(m, corrections);
   ScalarField phi("phi", m, 0.0);
   for (std::size_t p = 0; p < m.patches.size(); ++p)
     phi.patch_bc[p] = m.patches[p].kind == PatchKind::symmetry ? BcKind::symmetry : BcKind::fixed_value;
@@ -57,7 +60,7 @@ inline double scalar_mms_error(const Mesh& m, const Vec3& u, double Gamma, const
   std::vector<double> flux(m.n_faces());
   for (int f = 0; f < m.n_faces(); ++f) flux[f] = u.dot(m.Sf[f]);
   std::vector<double> gamma(m.n_faces(), Gamma);
-  GradientSettings gs{GradScheme::least_squares, false};
+  GradientSettings gs{grad, false};
   auto lin = make_linear_solver(solver("pbicgstab", 1e-14, 0, solver_iterations));
   for (int it = 0; it < iterations; ++it) {
     update_boundary(m, fm.face_patch(), phi, flux);
