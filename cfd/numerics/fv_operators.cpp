@@ -150,9 +150,12 @@ std::vector<Grad<T>> grad(const FvMesh& fm, const Field<T>& fld, const GradientS
     g[c] = lsq ? apply_lsq<T>(acc, fm.lsq_inverse()[c]) : Grad<T>(acc / m.V[c]);
   }
   if (!lsq && fm.corrections().skew) {
-    // face values moved to the face centres with the previous pass's gradient
+    // face values moved to the face centres with the previous pass's gradient, until the
+    // gradient changes by less than 1e-12 of its largest value (a linear field's gradient
+    // is then exact on planar faces: the error falls by a factor 5 to 10 per pass on
+    // tetrahedra and pyramids), at most 30 passes
     const std::vector<Grad<T>> g0 = g;
-    for (int pass = 0; pass < 2; ++pass) {
+    for (int pass = 0; pass < 30; ++pass) {
       std::vector<Grad<T>> gn(m.n_cells);
 #pragma omp parallel for schedule(static)
       for (int c = 0; c < m.n_cells; ++c) {
@@ -167,7 +170,13 @@ std::vector<Grad<T>> grad(const FvMesh& fm, const Field<T>& fld, const GradientS
         }
         gn[c] = g0[c] + Grad<T>(acc / m.V[c]);
       }
+      double change = 0, size = 0;
+      for (int c = 0; c < m.n_cells; ++c) {
+        change = std::max(change, double((gn[c] - g[c]).norm()));
+        size = std::max(size, double(gn[c].norm()));
+      }
       g = std::move(gn);
+      if (change <= 1e-12 * size) break;
     }
   }
   if (s.limited) {

@@ -8,8 +8,9 @@
 //  - A manufactured convection-diffusion solution converges at the designed second order
 //    on the hexahedra read from gmsh (observed 1.95) and at first order only on the
 //    tetrahedra (observed 1.0): on skewed cells the discretisation loses its second order
-//    (no skewness correction; pure diffusion gives 0.9). The test asserts both, so that
-//    a skewness correction, when it comes, has to change it.
+//    without the face corrections, which are off by default (pure diffusion gives 0.9).
+//    With them (schemes/skew_correction, schemes/boundary_nonorthogonal_correction) the
+//    tetrahedra converge at second order: tests/cfd/unstructured_mms_test.cpp.
 //  - A case with "kind": "gmsh" takes the patch kinds from its boundary conditions
 //    (a .msh file has none), and a no_slip_wall on a patch that is not a wall is an error.
 #include <gtest/gtest.h>
@@ -117,9 +118,9 @@ TEST(Gmsh, ManufacturedSolutionOrderOnHexahedraAndTetrahedra) {
   EXPECT_GT(orders(Cells::hex, "hexahedra"), 1.8);
   orders(Cells::hex_pyramid, "hexahedra with pyramids");  // printed for cfd/README.md
   orders(Cells::prism, "prisms");
-  // first order only: the face gradient is taken where the line between the cell centres
-  // crosses the face, not at the face centre, and there is no skewness correction
-  // (cfd/README.md, "Meshes from gmsh")
+  // first order only without the face corrections (off here, as by default): the boundary
+  // faces' diffusive flux misses the part of the gradient along the face, where the cell
+  // centre is off the face normal (unstructured_mms_test.cpp, docs/validation/unstructured-mms.md)
   const double tet = orders(Cells::tet, "tetrahedra");
   EXPECT_GT(tet, 0.85);
   EXPECT_LT(tet, 1.5);

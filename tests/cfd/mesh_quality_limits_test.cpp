@@ -22,6 +22,7 @@
 #include "cfd/mesh/mesh_builder.hpp"
 #include "cfd/mesh/mesh_io.hpp"
 #include "cfd/mesh/mesh_quality.hpp"
+#include "freerun/json_input.hpp"
 #include "unstructured_meshes.hpp"
 
 using namespace freerun;

@@ -1,6 +1,6 @@
 #pragma once
 // Unstructured test meshes for the CFD tests:
-//  - gmsh_box: a box of n x n x n bricks written as a gmsh 4.1 ASCII file, cut into
+//  - gmsh_box: a box of n x n x n bricks (n x n x layers if given) written as a gmsh 4.1 ASCII file, cut into
 //    hexahedra, prisms (two per brick), tetrahedra (the Kuhn split, six per brick,
 //    conforming) or a mix of hexahedra with bricks of six pyramids about a centre node;
 //  - perturbed_box: the unit cube of n^3 hexahedra with every interior point moved by a
@@ -31,19 +31,20 @@ inline const std::array<const char*, 6> side_names = {"xmin", "xmax", "ymin", "y
 // A box lo..hi of n x n x n bricks as a gmsh 4.1 ASCII file. Surface elements are the cell
 // faces on the box's sides (the element's nodes on that side), in physical groups named
 // by side_names.
-inline std::string gmsh_box(int n, Cells kind, const Vec3& lo, const Vec3& hi) {
+inline std::string gmsh_box(int n, Cells kind, const Vec3& lo, const Vec3& hi, int layers = 0) {
+  const int nz = layers > 0 ? layers : n;  // bricks in z
   std::vector<Vec3> nodes;
   std::map<std::array<int, 3>, long> grid;  // (i, j, k) -> node tag
   auto node = [&](const Vec3& p) {
     nodes.push_back(p);
     return static_cast<long>(nodes.size());
   };
-  for (int k = 0; k <= n; ++k)
+  for (int k = 0; k <= nz; ++k)
     for (int j = 0; j <= n; ++j)
       for (int i = 0; i <= n; ++i)
-        grid[{i, j, k}] = node(lo + Vec3(i, j, k).cwiseProduct(hi - lo) / n);
+        grid[{i, j, k}] = node(lo + Vec3(i, j, k * static_cast<double>(n) / nz).cwiseProduct(hi - lo) / n);
   std::map<int, std::vector<std::vector<long>>> vol;  // gmsh type -> elements
-  for (int k = 0; k < n; ++k)
+  for (int k = 0; k < nz; ++k)
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
         // brick corners in gmsh's hexahedron order: 0-3 at z-, counter-clockwise from +z
@@ -67,7 +68,7 @@ inline std::string gmsh_box(int n, Cells kind, const Vec3& lo, const Vec3& hi) {
             vol[4].push_back(e);
           }
         } else {  // six pyramids on the brick's faces, apex at its centre
-          const long apex = node(lo + (Vec3(i, j, k) + Vec3::Constant(0.5)).cwiseProduct(hi - lo) / n);
+          const long apex = node(lo + (Vec3(i, j, k * static_cast<double>(n) / nz) + Vec3(0.5, 0.5, 0.5 * n / nz)).cwiseProduct(hi - lo) / n);
           const int bases[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {3, 7, 6, 2}, {0, 4, 7, 3}, {1, 2, 6, 5}};
           for (const auto& q : bases) {
             std::vector<long> e = {h[q[0]], h[q[1]], h[q[2]], h[q[3]], apex};

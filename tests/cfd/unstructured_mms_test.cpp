@@ -21,6 +21,7 @@
 #include <unistd.h>
 
 #include "cfd/mesh/mesh_io.hpp"
+#include "cfd/numerics/incompressible_flow.hpp"
 #include "test_util.hpp"
 #include "unstructured_meshes.hpp"
 
@@ -84,6 +85,108 @@ std::string text(const Study& s) {
 
 const FaceCorrections none{}, all{true, true};
 
+// ---- Navier-Stokes (mms_test.cpp's manufactured flow): u = sin(pi x) cos(pi y),
+// v = -cos(pi x) sin(pi y), p = (cos 2 pi x + cos 2 pi y)/4, nu = 0.05, on one layer of
+// cells with symmetry planes front and back
+struct NsForcing final : MomentumSource {
+  double nu;
+  void add(const Mesh& m, const FlowState&, std::vector<Vec3>& su, std::vector<double>&) const override {
+    for (int c = 0; c < m.n_cells; ++c) {
+      const double x = m.C[c].x(), y = m.C[c].y();
+      const double sx = std::sin(pi * x), cx = std::cos(pi * x), sy = std::sin(pi * y), cy = std::cos(pi * y);
+      const double u = sx * cy, v = -cx * sy;
+      const double ux = pi * cx * cy, uy = -pi * sx * sy, vx = pi * sx * sy, vy = -pi * cx * cy;
+      const double px = -0.5 * pi * std::sin(2 * pi * x), py = -0.5 * pi * std::sin(2 * pi * y);
+      su[c] += Vec3(u * ux + v * uy + nu * 2 * pi * pi * u + px, u * vx + v * vy + nu * 2 * pi * pi * v + py, 0.0);
+    }
+  }
+};
+
+struct NsErrors {
+  double u, p;
+};
+
+NsErrors ns_errors(const Mesh& m, FaceCorrections fc) {
+  FvMesh fm(m, fc);
+  const double nu = 0.05;
+  auto Uex = [](const Vec3& x) {
+    return Vec3(std::sin(pi * x.x()) * std::cos(pi * x.y()), -std::cos(pi * x.x()) * std::sin(pi * x.y()), 0.0);
+  };
+  auto pex = [](const Vec3& x) { return 0.25 * (std::cos(2 * pi * x.x()) + std::cos(2 * pi * x.y())); };
+  FlowState s;
+  s.U = VectorField("U", m, Vec3::Zero());
+  s.p = ScalarField("p", m, 0.0);
+  const int ni = m.n_internal_faces();
+  for (std::size_t p = 0; p < m.patches.size(); ++p) {
+    const bool sym = m.patches[p].kind == PatchKind::symmetry;
+    s.U.patch_bc[p] = sym ? BcKind::symmetry : BcKind::fixed_value;
+    s.p.patch_bc[p] = sym ? BcKind::symmetry : BcKind::zero_gradient;
+  }
+  for (int f = ni; f < m.n_faces(); ++f) s.U.fixed[f - ni] = Uex(m.Cf[f]);
+  FlowSettings fs;
+  fs.grad_U = fs.grad_p = GradientSettings{GradScheme::least_squares, false};
+  fs.div_U = ConvectionScheme::linear_upwind;
+  fs.alpha_U = 0.7;
+  fs.alpha_p = 0.3;
+  fs.nonorthogonal_correctors = 1;
+  fs.U_solver = test::solver("pbicgstab", 1e-14, 0.01, 200);
+  fs.p_solver = test::solver("pcg", 1e-14, 0.01, 500);
+  LaminarModel lam(m, nu);
+  IncompressibleFlow flow(fm, fs, lam);
+  NsForcing forcing;
+  forcing.nu = nu;
+  flow.add_source(&forcing);
+  flow.initialise(s);
+  for (int it = 0; it < 3000; ++it) {
+    const auto r = flow.simple_iteration(s);
+    if (std::getenv("MMS_DEBUG") && it % 200 == 0)
+      std::printf("it %d U %.3e p %.3e continuity %.3e\n", it, r.U.maxCoeff(), r.p, r.continuity);
+    if (std::max(r.U.maxCoeff(), r.p) < 1e-7) break;
+  }
+  double eu = 0, ep = 0, vol = 0, pm = 0, pem = 0;
+  for (int c = 0; c < m.n_cells; ++c) {
+    pm += s.p.c[c] * m.V[c];
+    pem += pex(m.C[c]) * m.V[c];
+    vol += m.V[c];
+  }
+  pm /= vol;
+  pem /= vol;
+  for (int c = 0; c < m.n_cells; ++c) {
+    eu += (s.U.c[c] - Uex(m.C[c])).squaredNorm() * m.V[c];
+    const double e = (s.p.c[c] - pm) - (pex(m.C[c]) - pem);
+    ep += e * e * m.V[c];
+  }
+  return {std::sqrt(eu / vol), std::sqrt(ep / vol)};
+}
+
+// one layer of triangular prisms (the unit square's bricks cut by a diagonal), symmetry front and back
+Mesh triangle_layer(int n) {
+  const fs::path dir = fs::temp_directory_path() / ("freerun-unstructured-mms-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path file = dir / ("triangles-" + std::to_string(n) + ".msh");
+  std::ofstream(file) << test::gmsh_box(n, test::Cells::prism, Vec3::Zero(), Vec3(1, 1, 1.0 / n), 1);
+  Mesh m = read_gmsh(file.string());
+  fs::remove(file);
+  for (auto& p : m.patches)
+    if (p.name == "zmin" || p.name == "zmax") p.kind = PatchKind::symmetry;
+  return m;
+}
+
+// one layer of quadrilaterals with every interior point moved by up to `amplitude` cells in x and y
+Mesh perturbed_quad_layer(int n, double amplitude) {
+  BoxSpec s;
+  s.nx = s.ny = n;
+  s.hi = Vec3(1, 1, 1.0 / n);
+  s.kinds = {PatchKind::patch, PatchKind::patch, PatchKind::patch, PatchKind::patch, PatchKind::symmetry, PatchKind::symmetry};
+  return make_box_mesh(s, [=](const Vec3& p) {
+    const int i = static_cast<int>(std::lround(p.x() * n)), j = static_cast<int>(std::lround(p.y() * n));
+    Vec3 q = p;
+    if (i > 0 && i < n && j > 0 && j < n)
+      q += amplitude / n * Vec3(test::hash_unit(i, j, 0, 0), test::hash_unit(i, j, 0, 1), 0.0);
+    return q;
+  });
+}
+
 void check(const char* name, const std::function<Mesh(int)>& make, double min_uncorrected, double max_uncorrected) {
   const Study before = study(make, none), after = study(make, all);
   std::printf("%-34s uncorrected: %s\n%-34s corrected:   %s\n", name, text(before).c_str(), "", text(after).c_str());
@@ -128,5 +231,57 @@ TEST(UnstructuredMms, DISABLED_EachCorrectionAlone) {
     std::printf("  both, Gauss:    %s\n", text(study(make, all, GradScheme::gauss_linear)).c_str());
     std::printf("  both, linear:   %s\n", text(study(make, all, GradScheme::least_squares, ConvectionScheme::linear)).c_str());
     std::printf("  none, linear:   %s\n", text(study(make, none, GradScheme::least_squares, ConvectionScheme::linear)).c_str());
+  }
+}
+
+// Not in CI (about a minute per mesh type): the Navier-Stokes MMS on triangles and on
+// perturbed quadrilaterals, 16 / 32 (NS_MMS_N sets the first), without and with the corrections.
+TEST(UnstructuredMms, DISABLED_NavierStokes) {
+  const int n0 = std::getenv("NS_MMS_N") ? std::atoi(std::getenv("NS_MMS_N")) : 16;
+  const std::pair<const char*, std::function<Mesh(int)>> meshes[] = {
+      {"triangles", triangle_layer}, {"perturbed quadrilaterals (0.2 h)", [](int n) { return perturbed_quad_layer(n, 0.2); }}};
+  for (const auto& [name, make] : meshes)
+    for (const auto& [label, fc] : {std::pair{"uncorrected", none}, std::pair{"corrected", all}}) {
+      const NsErrors a = ns_errors(make(n0), fc), b = ns_errors(make(2 * n0), fc);
+      std::printf("Navier-Stokes %s %d/%d %s: U errors %.3e %.3e (order %.2f), p errors %.3e %.3e (order %.2f)\n", name, n0,
+                  2 * n0, label, a.u, b.u, std::log2(a.u / b.u), a.p, b.p, std::log2(a.p / b.p));
+    }
+}
+
+// The gradients of a linear field: least squares exact on every mesh; the Gauss gradient
+// exact with the skewness correction's passes wherever the faces are planar (not on the
+// perturbed hexahedra, whose faces are warped), and not without them.
+TEST(UnstructuredMms, GradientsOfALinearFieldAreExactWithTheSkewnessCorrection) {
+  const struct {
+    const char* name;
+    std::function<Mesh(int)> make;
+    bool planar;
+  } meshes[] = {
+      {"tetrahedra", [](int n) { return gmsh_mesh(n, test::Cells::tet); }, true},
+      {"prisms", [](int n) { return gmsh_mesh(n, test::Cells::prism); }, true},
+      {"hexahedra with pyramids", [](int n) { return gmsh_mesh(n, test::Cells::hex_pyramid); }, true},
+      {"perturbed hexahedra (0.2 h)", [](int n) { return test::perturbed_box(n, 0.2); }, false},
+      {"split hexahedra (2 x 2 x 2)", [](int n) { return test::split_hex_box(n); }, true},
+  };
+  const Vec3 a(1.0, -2.0, 0.5);
+  for (const auto& [name, make, planar] : meshes) {
+    const Mesh m = make(4);
+    double err[2][2];  // [skew][gauss, least squares]
+    for (bool skew : {false, true}) {
+      FvMesh fm(m, {skew, false});
+      ScalarField phi("phi", m, 0.0);
+      for (int c = 0; c < m.n_cells; ++c) phi.c[c] = a.dot(m.C[c]);
+      for (int f = m.n_internal_faces(); f < m.n_faces(); ++f) phi.b[f - m.n_internal_faces()] = a.dot(m.Cf[f]);
+      double eg = 0, el = 0;
+      const auto g = fvc::grad(fm, phi, GradientSettings{GradScheme::gauss_linear, false});
+      const auto l = fvc::grad(fm, phi, GradientSettings{GradScheme::least_squares, false});
+      for (int c = 0; c < m.n_cells; ++c) eg = std::max(eg, (g[c] - a).norm()), el = std::max(el, (l[c] - a).norm());
+      err[skew][0] = eg, err[skew][1] = el;
+    }
+    std::printf("%-30s max |grad - a| / |a|: Gauss %.2e, with the skewness correction %.2e; least squares %.2e\n", name,
+                err[0][0] / a.norm(), err[1][0] / a.norm(), err[1][1] / a.norm());
+    EXPECT_LT(err[0][1], 1e-12) << name;
+    EXPECT_LT(err[1][1], 1e-12) << name;
+    if (planar) EXPECT_LT(err[1][0], 1e-10) << name;
   }
 }
