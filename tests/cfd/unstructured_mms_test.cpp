@@ -9,7 +9,9 @@
 // at 4 / 8 / 16 bricks a side (UNSTRUCTURED_MMS_LEVELS=4 runs 4 / 8 / 16 / 32), without and
 // with the face corrections (fv_operators.hpp: skewness correction, boundary non-orthogonal
 // correction). Without them tetrahedra and prisms converge at first order; with them every
-// cell type at second order (observed order >= 1.8 between the two finest levels, asserted).
+// cell type at second order (observed order >= 1.8 between the two finest levels, asserted;
+// the uncorrected orders are asserted in a band about their measured values). Tables and
+// the four-level study: docs/validation/unstructured-mms.md.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -203,16 +205,16 @@ TEST(UnstructuredMms, TetrahedraFromGmshConvergeAtSecondOrder) {
 
 TEST(UnstructuredMms, PrismsAndPyramidsFromGmshConvergeAtSecondOrder) {
   check("prisms", [](int n) { return gmsh_mesh(n, test::Cells::prism); }, 0.8, 1.6);
-  check("hexahedra with pyramids", [](int n) { return gmsh_mesh(n, test::Cells::hex_pyramid); }, 1.0, 2.5);
+  check("hexahedra with pyramids", [](int n) { return gmsh_mesh(n, test::Cells::hex_pyramid); }, 1.6, 2.0);
 }
 
 TEST(UnstructuredMms, PerturbedHexahedraConvergeAtSecondOrder) {
-  check("perturbed hexahedra (0.2 h)", [](int n) { return test::perturbed_box(n, 0.2); }, 0.5, 2.5);
+  check("perturbed hexahedra (0.2 h)", [](int n) { return test::perturbed_box(n, 0.2); }, 1.4, 1.8);
 }
 
 TEST(UnstructuredMms, SplitHexPolyhedraConvergeAtSecondOrder) {
-  check("split hexahedra (2 x 2 x 2)", [](int n) { return test::split_hex_box(n); }, 0.5, 2.5);
-  check("split hexahedra (1 x 2 x 1)", [](int n) { return test::split_hex_box(n, {1, 2, 1}); }, 0.5, 2.5);
+  check("split hexahedra (2 x 2 x 2)", [](int n) { return test::split_hex_box(n); }, 2.0, 2.4);
+  check("split hexahedra (1 x 2 x 1)", [](int n) { return test::split_hex_box(n, {1, 2, 1}); }, 2.1, 2.5);
 }
 
 // Not in CI (run with --gtest_also_run_disabled_tests): each correction alone, and the
