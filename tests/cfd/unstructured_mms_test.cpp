@@ -23,6 +23,7 @@
 #include <unistd.h>
 
 #include "cfd/mesh/mesh_io.hpp"
+#include "cfd/models/sst_model.hpp"
 #include "cfd/numerics/incompressible_flow.hpp"
 #include "test_util.hpp"
 #include "unstructured_meshes.hpp"
@@ -284,6 +285,72 @@ TEST(UnstructuredMms, GradientsOfALinearFieldAreExactWithTheSkewnessCorrection) 
                 err[0][0] / a.norm(), err[1][0] / a.norm(), err[1][1] / a.norm());
     EXPECT_LT(err[0][1], 1e-12) << name;
     EXPECT_LT(err[1][1], 1e-12) << name;
-    if (planar) EXPECT_LT(err[1][0], 1e-10) << name;
+    if (planar) {
+      EXPECT_LT(err[1][0], 1e-10) << name;
+    }
   }
+}
+
+// Not in CI: the wall distance and laminar Poiseuille flow on prism layers. Walls at z = 0
+// and z = 1 carry the triangular faces of the gmsh prisms (the triangles extruded along the
+// wall normal, as a boundary layer of prisms is), the channel 4 long, parabolic inlet,
+// Re_h = 10; the same on hexahedra. Prints the wall distance's largest error and the RMS
+// error of u in 1.5 <= x <= 2.5 at 4 / 8 / 16 bricks a side.
+TEST(UnstructuredMms, DISABLED_PoiseuilleOnPrismLayers) {
+  for (const auto kind : {test::Cells::hex, test::Cells::prism})
+    for (const FaceCorrections fc : {none, all}) {
+      std::string line;
+      for (int n : {4, 8, 16}) {
+        const fs::path dir = fs::temp_directory_path() / ("freerun-unstructured-mms-" + std::to_string(::getpid()));
+        fs::create_directories(dir);
+        const fs::path file = dir / "channel.msh";
+        std::ofstream(file) << test::gmsh_box(n, kind, Vec3::Zero(), Vec3(4, 1, 1));
+        Mesh m = read_gmsh(file.string());
+        for (auto& p : m.patches) {
+          if (p.name == "zmin" || p.name == "zmax") p.kind = PatchKind::wall;
+          if (p.name == "ymin" || p.name == "ymax") p.kind = PatchKind::symmetry;
+        }
+        const auto y = wall_distance(m);
+        double ey = 0;
+        for (int c = 0; c < m.n_cells; ++c) ey = std::max(ey, std::abs(y[c] - std::min(m.C[c].z(), 1 - m.C[c].z())));
+        FvMesh fm(m, fc);
+        FlowState st;
+        st.U = VectorField("U", m, Vec3(1, 0, 0));
+        st.p = ScalarField("p", m, 0.0);
+        for (std::size_t p = 0; p < m.patches.size(); ++p) {
+          const bool out = m.patches[p].name == "xmax", sym = m.patches[p].kind == PatchKind::symmetry;
+          st.U.patch_bc[p] = out ? BcKind::zero_gradient : sym ? BcKind::symmetry : BcKind::fixed_value;
+          st.p.patch_bc[p] = out ? BcKind::fixed_value : sym ? BcKind::symmetry : BcKind::zero_gradient;
+        }
+        const int ni = m.n_internal_faces();
+        for (int f = ni; f < m.n_faces(); ++f) {
+          const double z = m.Cf[f].z();
+          st.U.fixed[f - ni] = m.patches[fm.face_patch()[f - ni]].name == "xmin" ? Vec3(6 * z * (1 - z), 0, 0) : Vec3::Zero();
+        }
+        FlowSettings fs;
+        fs.grad_U = fs.grad_p = GradientSettings{GradScheme::least_squares, false};
+        fs.div_U = ConvectionScheme::linear_upwind;
+        fs.alpha_U = 0.7, fs.alpha_p = 0.3, fs.nonorthogonal_correctors = 1;
+        fs.U_solver = test::solver("pbicgstab", 1e-12, 0.01, 100);
+        fs.p_solver = test::solver("pcg", 1e-12, 0.01, 500);
+        LaminarModel lam(m, 0.1);
+        IncompressibleFlow flow(fm, fs, lam);
+        flow.initialise(st);
+        for (int it = 0; it < 3000; ++it) {
+          const auto r = flow.simple_iteration(st);
+          if (std::max(r.U.maxCoeff(), r.p) < 1e-8) break;
+        }
+        double e2 = 0, v = 0;
+        for (int c = 0; c < m.n_cells; ++c) {
+          if (m.C[c].x() < 1.5 - 1e-9 || m.C[c].x() > 2.5 + 1e-9) continue;
+          const double z = m.C[c].z(), e = st.U.c[c].x() - 6 * z * (1 - z);
+          e2 += e * e * m.V[c], v += m.V[c];
+        }
+        char b[96];
+        std::snprintf(b, sizeof b, " %d: y error %.1e, u error %.3e;", n, ey, std::sqrt(e2 / v));
+        line += b;
+      }
+      std::printf("Poiseuille, %s, corrections %s:%s\n", kind == test::Cells::hex ? "hexahedra" : "prisms",
+                  fc.skew ? "on" : "off", line.c_str());
+    }
 }
