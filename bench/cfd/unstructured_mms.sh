@@ -19,5 +19,7 @@ T="$BUILD/tests/cfd/cfd_tests"
   OMP_NUM_THREADS=1 "$T" --gtest_also_run_disabled_tests --gtest_filter='UnstructuredMms.DISABLED_EachCorrectionAlone' | grep -vE '^\[|^Running|^Note|^$'
   echo "## Navier-Stokes, 16 / 32"
   OMP_NUM_THREADS=1 "$T" --gtest_also_run_disabled_tests --gtest_filter='UnstructuredMms.DISABLED_NavierStokes' | grep 'Navier-Stokes'
+  echo "## Poiseuille on prism layers, 4 / 8 / 16"
+  OMP_NUM_THREADS=1 "$T" --gtest_also_run_disabled_tests --gtest_filter='UnstructuredMms.DISABLED_PoiseuilleOnPrismLayers' | grep 'Poiseuille,'
 } > "$OUT" 2>&1 || true
 cat "$OUT"
