@@ -139,7 +139,7 @@ CfdFreeRunningFlow::CfdFreeRunningFlow(const CfdCase& c, const Vec3& body_origin
   I.ref.length = c.reference_length;
   I.ref.point = c.reference_point;
   I.ref.R_BM = R_BM_;
-  I.ref.scale = wedge_scale_;
+  I.ref.wedge = wedge_sector(I.mesh);
 }
 
 CfdFreeRunningFlow::CfdFreeRunningFlow(const CfdCase& c, const Vec3& body_origin_M, const Vehicle& v, bool actuator_disk)

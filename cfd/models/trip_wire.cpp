@@ -120,7 +120,8 @@ std::pair<Vec3, Vec3> TripWire::force_on_wire(const Mesh& mesh, const FlowState&
     F += f;
     M += (mesh.C[w.cell] - ref.point).cross(f);
   }
-  return {ref.scale * (ref.R_BM * F), ref.scale * (ref.R_BM * M)};
+  if (ref.wedge) ref.wedge->revolve(ref.point, F, M);
+  return {ref.R_BM * F, ref.R_BM * M};
 }
 
 double TripWire::frontal_area() const {

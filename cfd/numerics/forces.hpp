@@ -4,6 +4,16 @@
 // the fluid (into the body); moments about a reference point; in body axes through the
 // rotation R_BN (mesh axes -> body axes; identity when the mesh is built in body axes) and
 // as coefficients F / (q A), M / (q A L), q = rho U^2 / 2.
+//
+// On a wedge mesh (one sector of an axisymmetric flow) the forces are those of the full
+// revolution: the sector's force and moment summed over every sector of the turn, which
+// keeps N times the component along the axis and cancels the rest (Sum_k R_k = N a a^T
+// for the rotations R_k by the sector angle about the axis a). So the axial force and the
+// rolling moment about the axis survive; the sector's radial force (which, multiplied by
+// N, read as a side force of about 1.5 kN on the straight-ahead SUBOFF) and the moments it
+// makes do not. Moments about a reference point off the axis take the full body's axial
+// force at the axis.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +31,17 @@ struct PatchForces {
   Vec3 total_moment_Nm() const { return pressure_moment_Nm + viscous_moment_Nm; }
 };
 
+/// One sector of a body of revolution: the axis (the wedge planes' intersection) and the
+/// number of sectors in a full turn (2 pi / wedge angle).
+struct WedgeSector {
+  Vec3 axis_point = Vec3::Zero(), axis = Vec3::UnitX();
+  double sectors = 1;
+  /// The full revolution's force and moment (about `ref_point`) from the sector's (mesh axes).
+  void revolve(const Vec3& ref_point, Vec3& force, Vec3& moment) const;
+};
+/// The sector of a mesh with two wedge patches; none otherwise.
+std::optional<WedgeSector> wedge_sector(const Mesh& m);
+
 struct ForceReference {
   double rho = 1000;          ///< kg/m^3
   double speed = 1;           ///< m/s
@@ -28,8 +49,8 @@ struct ForceReference {
   double length = 1;          ///< m
   Vec3 point = Vec3::Zero();  ///< moment reference point, mesh axes, m
   Eigen::Matrix3d R_BM = Eigen::Matrix3d::Identity();  ///< mesh axes -> body axes
-  /// Scale applied to the integrated force (a wedge of angle a: 2 pi / a).
-  double scale = 1;
+  /// A wedge mesh: forces and moments are reported for the full revolution (see above).
+  std::optional<WedgeSector> wedge;
 };
 
 /// `frame` (may be null): the flow is solved in this moving frame (moving_frame.hpp, U the

@@ -115,8 +115,8 @@ TEST(TripWire, UniformStreamDragIsTheBluffBodyDragAndOpposesTheSink) {
     for (int c = 0; c < m.n_cells; ++c) on_slowed += 998 * sp1[c] * slowed.U.c[c] * m.V[c];
     EXPECT_NEAR((on_slowed + F).norm() / D, 0.0, 1e-12);
   }
-  // a wedge's scale and the body axes apply to the reported force
-  ref.scale = 72;
+  // a wedge's full revolution (the axis along x) and the body axes apply to the reported force
+  ref.wedge = WedgeSector{Vec3::Zero(), Vec3::UnitX(), 72};
   ref.R_BM = Eigen::Vector3d(-1, 1, -1).asDiagonal();
   EXPECT_NEAR(t.force_on_wire(m, s, ref).first.x() / (-72 * F.x()), 1.0, 1e-12);
 }
