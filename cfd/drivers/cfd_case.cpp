@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "cfd/mesh/mesh_io.hpp"
+#include "cfd/mesh/plot3d_io.hpp"
 #include "cfd/mesh/revolution_mesher.hpp"
 #include "freerun/json_input.hpp"
 
@@ -48,9 +49,11 @@ CfdCase read_cfd_case(const std::string& file) {
   auto resolve = [&](const std::string& p) { return resolve_relative(file, p); };
   {
     auto m = r.object("mesh");
-    c.mesh_kind = m.choice("kind", {"generate", "polymesh", "gmsh"});
+    c.mesh_kind = m.choice("kind", {"generate", "polymesh", "gmsh", "plot3d"});
     c.mesh_path = resolve(m.string("path"));
     if (c.mesh_kind == "generate") c.mesh_level = m.choice("level", {"coarse", "medium", "fine"});
+    // a PLOT3D grid (cfd/mesh/plot3d_io.hpp): its patches from a named layout
+    if (c.mesh_kind == "plot3d") c.mesh_layout = m.choice("layout", {"tmr_flat_plate"});
     m.finish();
   }
   {
@@ -75,6 +78,9 @@ CfdCase read_cfd_case(const std::string& file) {
     if (c.turbulence != "laminar") {
       c.turbulence_intensity = t.number("intensity");
       c.viscosity_ratio = t.number("viscosity_ratio");
+      // optional; cell_blended (the treatment of every result before the key) when absent
+      if (t.has("wall_treatment"))
+        c.wall_treatment = t.choice("wall_treatment", {"cell_blended", "standard", "sublayer_corrected", "automatic"});
     }
     t.finish();
   }
@@ -197,6 +203,7 @@ Eigen::Matrix3d mesh_to_body(const CfdCase& c) {
 
 Mesh load_case_mesh(const CfdCase& c) {
   if (c.mesh_kind == "polymesh") return read_polymesh(c.mesh_path);
+  if (c.mesh_kind == "plot3d") return tmr_flat_plate_mesh(read_plot3d(c.mesh_path, 2), c.mesh_path);
   if (c.mesh_kind == "gmsh") {
     // a .msh file has physical names but no patch kinds: the case's conditions give them
     // (no_slip_wall a wall, for the wall distance and the wall treatment; slip and symmetry

@@ -13,7 +13,8 @@
 //                    elsewhere, tangent faces included, U zero gradient and p = 0; k and
 //                    omega inlet-outlet. The switch follows the free stream, not the face
 //                    flux, so it does not flip on a far-field cylinder (field.hpp)
-//   no_slip_wall     U = 0; p, k zero gradient; omega by the automatic wall treatment
+//   no_slip_wall     U = 0; p zero gradient; k and omega by the SST wall treatment, the
+//                    optional key turbulence.wall_treatment (sst_model.hpp; cell_blended if absent)
 //   slip / symmetry / wedge   symmetry condition for every field
 #include <optional>
 #include <string>
@@ -32,14 +33,17 @@ struct CfdCase {
   std::string file;
   nlohmann::json resolved;  ///< the case as read, with paths resolved (for sidecars)
   // mesh
-  std::string mesh_kind;    ///< generate | polymesh | gmsh
+  std::string mesh_kind;    ///< generate | polymesh | gmsh | plot3d
   std::string mesh_path;    ///< resolved path
   std::string mesh_level;   ///< generate only
+  std::string mesh_layout;  ///< plot3d only: the patches (tmr_flat_plate)
   // fluid and flow
   double rho = 0, nu = 0, speed = 0;
   Vec3 flow_direction = Vec3::UnitX();  ///< mesh axes
   std::string turbulence;               ///< laminar | kOmegaSST
   double turbulence_intensity = 0, viscosity_ratio = 0;
+  /// turbulence.wall_treatment: cell_blended | standard | sublayer_corrected | automatic (sst_model.hpp)
+  std::string wall_treatment = "cell_blended";
   std::string initial_field;  ///< uniform | potential (potentialFoam-like, see IncompressibleFlow)
   std::vector<std::pair<std::string, PhysicalBc>> boundaries;
   // numerics

@@ -73,6 +73,7 @@ CaseFields make_case_fields(const CfdCase& c, const FvMesh& fm, bool earth_frame
   if (c.turbulence == "kOmegaSST") {
     SstSettings ss;
     ss.nu = c.nu;
+    ss.wall = sst_wall_treatment_from_string(c.wall_treatment, nullptr);
     ss.div_scheme = c.div_turbulence;
     ss.grad = c.grad_turbulence;
     ss.alpha = c.alpha_turbulence;
@@ -88,12 +89,8 @@ CaseFields make_case_fields(const CfdCase& c, const FvMesh& fm, bool earth_frame
 }
 
 double wedge_scale(const Mesh& m) {
-  std::vector<Vec3> n;
-  for (const auto& p : m.patches)
-    if (p.kind == PatchKind::wedge && p.size > 0) n.push_back(m.Sf[p.start] / m.magSf[p.start]);
-  if (n.size() != 2) return 1.0;
-  const double ang = 3.14159265358979323846 - std::acos(std::clamp(n[0].dot(n[1]), -1.0, 1.0));
-  return 2 * 3.14159265358979323846 / ang;
+  const auto s = wedge_sector(m);
+  return s ? s->sectors : 1.0;
 }
 
 
@@ -173,7 +170,8 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
   ref.length = c.reference_length;
   ref.point = c.reference_point;
   ref.R_BM = mesh_to_body(c);
-  ref.scale = wedge_scale(mesh);
+  ref.wedge = wedge_sector(mesh);
+  const double sector_count = ref.wedge ? ref.wedge->sectors : 1.0;
   const double q = 0.5 * c.rho * c.speed * c.speed;
   std::ofstream res_csv, frc_csv;
   if (o.restart) {
@@ -203,13 +201,16 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
     side["version"] = version();
     side["case"] = c.resolved;
     side["case_file"] = c.file;
-    side["mesh"] = {{"cells", mesh.n_cells}, {"faces", mesh.n_faces()}, {"wedge_scale", ref.scale}};
+    side["mesh"] = {{"cells", mesh.n_cells}, {"faces", mesh.n_faces()}, {"wedge_scale", sector_count}};
+    if (ref.wedge)
+      side["mesh"]["wedge_forces"] = "the full revolution's: the sector's force along the axis and its moment about it, "
+                                     "times the sector count; no lateral force or pitching/yawing moment";
     side["reference"] = {{"density_kgpm3", c.rho}, {"speed_mps", c.speed}, {"area_m2", c.reference_area},
                          {"length_m", c.reference_length}, {"dynamic_pressure_Pa", q}};
     side["columns"] = "forces.csv: body axes (x forward, y starboard, z down); coefficients F/(q A), M/(q A L)";
     if (trip)
       side["trip_wire"] = {{"cells", trip->cells()},
-                           {"frontal_area_m2", trip->frontal_area() * ref.scale},
+                           {"frontal_area_m2", trip->frontal_area() * sector_count},
                            {"columns", "trip_wire_*: the wire's drag, on the body; not in the patches' columns, in the "
                                        "convergence monitor's force"}};
     std::ofstream(c.output_dir + "/forces.json") << side.dump(2) << '\n';

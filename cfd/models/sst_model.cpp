@@ -12,6 +12,25 @@ constexpr double sk2 = 1.0, sw2 = 0.856, b2 = 0.0828, g2 = 0.44;
 inline double blend(double F1, double a, double b) { return F1 * a + (1 - F1) * b; }
 }  // namespace
 
+std::string to_string(SstWallTreatment w) {
+  switch (w) {
+    case SstWallTreatment::cell_blended: return "cell_blended";
+    case SstWallTreatment::standard: return "standard";
+    case SstWallTreatment::sublayer_corrected: return "sublayer_corrected";
+    case SstWallTreatment::automatic: return "automatic";
+  }
+  return "?";
+}
+
+SstWallTreatment sst_wall_treatment_from_string(const std::string& s, bool* ok) {
+  if (ok) *ok = true;
+  if (s == "standard") return SstWallTreatment::standard;
+  if (s == "sublayer_corrected") return SstWallTreatment::sublayer_corrected;
+  if (s == "automatic") return SstWallTreatment::automatic;
+  if (s != "cell_blended" && ok) *ok = false;
+  return SstWallTreatment::cell_blended;
+}
+
 std::vector<double> wall_distance(const Mesh& m) {
   std::vector<int> wall_faces;
   for (const auto& p : m.patches)
@@ -48,6 +67,18 @@ SstModel::SstModel(const FvMesh& fm, SstSettings s, ScalarField k, ScalarField o
   for (int f = ni; f < m.n_faces(); ++f)
     is_wall_face_[f - ni] = m.patches[fm.face_patch()[f - ni]].kind == PatchKind::wall;
   nut_wall_.assign(m.n_faces() - ni, 0.0);
+  wall_function_face_.assign(m.n_faces() - ni, s_.wall == SstWallTreatment::cell_blended ? 1 : 0);
+  if (s_.wall != SstWallTreatment::cell_blended) {
+    // Menter (1994): k = 0 and omega = 10 * 6 nu / (beta1 d1^2) on the wall faces
+    for (std::size_t p = 0; p < m.patches.size(); ++p)
+      if (m.patches[p].kind == PatchKind::wall) k_.patch_bc[p] = omega_.patch_bc[p] = BcKind::fixed_value;
+    for (int f = ni; f < m.n_faces(); ++f) {
+      if (!is_wall_face_[f - ni]) continue;
+      const double d1 = fm.boundary_distance()[f - ni];
+      k_.fixed[f - ni] = 0.0;
+      omega_.fixed[f - ni] = 10 * 6 * s_.nu / (b1 * d1 * d1);
+    }
+  }
   solver_ = make_linear_solver(s_.solver);
   update_boundary(m, fm.face_patch(), k_, {});
   update_boundary(m, fm.face_patch(), omega_, {});
@@ -89,7 +120,11 @@ void SstModel::update_wall_nut() {
   const auto yp = wall_yplus();
   for (std::size_t k = 0; k < yp.size(); ++k) {
     if (!is_wall_face_[k]) continue;
-    nut_wall_[k] = yp[k] > 11.53 ? s_.nu * (kappa * yp[k] / std::log(E * yp[k]) - 1.0) : 0.0;
+    if (s_.wall == SstWallTreatment::automatic) {
+      if (!wall_function_face_[k]) nut_wall_[k] = 0.0;  // else set by update_wall_function_faces
+      continue;
+    }
+    nut_wall_[k] = wall_function_face_[k] && yp[k] > 11.53 ? s_.nu * (kappa * yp[k] / std::log(E * yp[k]) - 1.0) : 0.0;
   }
 }
 
@@ -107,10 +142,96 @@ void SstModel::update_nut(const std::vector<Mat3>& gradU) {
   update_wall_nut();
 }
 
+void SstModel::update_wall_function_faces(const FlowState& st) {
+  const Mesh& m = fm_.mesh();
+  const int ni = m.n_internal_faces();
+  for (int f = ni; f < m.n_faces(); ++f) {
+    const int k = f - ni;
+    if (!is_wall_face_[k]) continue;
+    const int P = m.owner[f];
+    const Vec3 n = m.Sf[f] / m.magSf[f];
+    Vec3 du = st.U.c[P] - st.U.b[k];
+    du -= du.dot(n) * n;
+    const double yP = fm_.boundary_distance()[k];
+    const double uP = du.norm();
+    wall_function_face_[k] = std::sqrt(uP * yP / s_.nu) > 11.53;
+    k_.fixed[k] = wall_function_face_[k] ? std::max(k_.c[P], 0.0) : 0.0;  // zero gradient, lagged, on wall-function faces
+    if (!wall_function_face_[k]) continue;
+    // wall shear from Spalding's (1961) law of the wall through the wall cell (OpenFOAM's
+    // nutUSpaldingWallFunction), kappa = 0.41, B = 5.0: the profile SST itself gives on the
+    // resolved plate (the resource's SST u+ within 1.4 % of it for y+ 30 to 200,
+    // flatplate_u+y+_sstv.dat), valid through the buffer layer where the log law is not
+    auto spalding_yplus = [](double up) {
+      const double ku = kappa * up;
+      return up + std::exp(-kappa * 5.0) * (std::exp(ku) - 1 - ku - ku * ku / 2 - ku * ku * ku / 6);
+    };
+    double lo = 1e-12, hi = std::sqrt(uP * 10 / yP * s_.nu) + uP;  // u_tau bracket
+    for (int it = 0; it < 100; ++it) {
+      const double ut = 0.5 * (lo + hi);
+      (spalding_yplus(uP / ut) > yP * ut / s_.nu ? lo : hi) = ut;
+    }
+    const double ut = 0.5 * (lo + hi);
+    nut_wall_[k] = std::max(0.0, ut * ut * yP / std::max(uP, 1e-300) - s_.nu);
+  }
+}
+
+void SstModel::add_sublayer_correction(const std::vector<double>& gamma, std::vector<double>& source) const {
+  // omega_vis = A / d^2, A = 6 nu / beta1, solves nu omega'' = beta1 omega^2 (the viscous
+  // sublayer's balance of the omega equation) exactly, but the two-point face flux
+  // D (omega_N - omega_P) misses the steep 1/d^2 profile by tens of percent where the cells
+  // are not small against d (the first ten cells above the wall on any stretched grid; they
+  // lie in the buffer layer when the first cell's y+ is near 1). The difference between the
+  // exact flux of omega_vis and its discrete flux is added as an explicit source on every
+  // internal face; it is a truncation-error correction, vanishing as the grid is refined.
+  // The wall-adjacent cell gets the wall-face flux that makes omega_vis satisfy its point
+  // balance there (beta1 omega_P^2 V = wall flux + exact fluxes through its other faces).
+  const Mesh& m = fm_.mesh();
+  const int ni = m.n_internal_faces();
+  const double A = 6 * s_.nu / b1;
+  // molecular diffusivity only: nu omega'' = beta1 omega^2 is the balance where nu_t << nu,
+  // and a correction free of nu_t has no feedback through nu_t (with the face's
+  // nu + sigma nu_t it did not converge at a first-cell y+ of 0.8 and 1.5). Weighted per cell
+  // by the sublayer's share of Menter's blended omega, phi = omega_vis^2 / (omega_vis^2 +
+  // omega_log^2), omega_log = sqrt(k) / (C_mu^1/4 kappa d): 1 in the sublayer, 0.5 at y+ ~ 10,
+  // under 0.02 in the log layer, so that a wall cell in the log layer (wall functions) and the
+  // cells above it are left as they are.
+  (void)gamma;
+  const double cmu25 = std::pow(betaStar, 0.25);
+  std::vector<double> phi(m.n_cells);
+  for (int c = 0; c < m.n_cells; ++c) {
+    const double wv = A / (y_[c] * y_[c]), wl = std::sqrt(std::max(k_.c[c], 0.0)) / (cmu25 * kappa * y_[c]);
+    phi[c] = wv * wv / (wv * wv + wl * wl);
+  }
+  std::vector<double> exact_out(m.n_cells, 0.0);
+  for (int f = 0; f < ni; ++f) {
+    const int P = m.owner[f], N = m.neighbour[f];
+    const Vec3 d = m.C[N] - m.C[P];
+    const double D = s_.nu * m.Sf[f].squaredNorm() / d.dot(m.Sf[f]);
+    const double yP = y_[P], yN = y_[N], w = m.weight[f];
+    const double yf = w * yP + (1 - w) * yN;
+    const double exact = D * (-2 * A / (yf * yf * yf)) * (yN - yP);  // nu grad(omega_vis) . S_f
+    const double discrete = D * (A / (yN * yN) - A / (yP * yP));
+    const double share = 0.5 * (phi[P] + phi[N]);
+    source[P] += share * (exact - discrete);
+    source[N] -= share * (exact - discrete);
+    exact_out[P] += exact;
+    exact_out[N] -= exact;
+  }
+  for (int f = ni; f < m.n_faces(); ++f) {
+    if (!is_wall_face_[f - ni] || wall_function_face_[f - ni]) continue;
+    const int P = m.owner[f];
+    const double yP = fm_.boundary_distance()[f - ni], wP = A / (yP * yP);
+    const double D = s_.nu * m.magSf[f] / yP;
+    const double needed = b1 * wP * wP * m.V[P] - exact_out[P];  // flux in through the wall
+    source[P] += phi[P] * (needed - D * (omega_.fixed[f - ni] - wP));
+  }
+}
+
 void SstModel::correct(const FlowState& st, const std::vector<Mat3>& gradU) {
   const Mesh& m = fm_.mesh();
   const int ni = m.n_internal_faces();
   const int n = m.n_cells;
+  if (s_.wall == SstWallTreatment::automatic) update_wall_function_faces(st);
   update_boundary(m, fm_.face_patch(), k_, st.phi);
   update_boundary(m, fm_.face_patch(), omega_, st.phi);
   // the limited gradients only for the convection reconstruction when the limiter's
@@ -140,6 +261,29 @@ void SstModel::correct(const FlowState& st, const std::vector<Mat3>& gradU) {
     Pk[c] = std::min(nut_[c] * S2[c], 10 * betaStar * k * w);
     divphi[c] /= m.V[c];
   }
+  if (s_.wall == SstWallTreatment::automatic) {
+    // wall-function cells: k's production from the wall shear and the log law's velocity
+    // gradient, G = tau_w u*/(kappa y_P), u* = C_mu^1/4 sqrt(k_P) (OpenFOAM's
+    // omegaWallFunction); nu_t S^2 from the cell gradient, about u_P / y_P across a
+    // log-layer cell, is several times too large there (measured: c_f +35 % at y+ 76)
+    const double cmu25 = std::pow(betaStar, 0.25);
+    std::vector<double> G(n, 0.0);
+    std::vector<int> cnt(n, 0);
+    for (int f = ni; f < m.n_faces(); ++f) {
+      const int kf = f - ni;
+      if (!is_wall_face_[kf] || !wall_function_face_[kf]) continue;
+      const int P = m.owner[f];
+      const Vec3 nf = m.Sf[f] / m.magSf[f];
+      Vec3 du = st.U.c[P] - st.U.b[kf];
+      du -= du.dot(nf) * nf;
+      const double yP = fm_.boundary_distance()[kf];
+      const double tau = (s_.nu + nut_wall_[kf]) * du.norm() / yP;
+      G[P] += tau * cmu25 * std::sqrt(std::max(k_.c[P], 0.0)) / (kappa * yP);
+      ++cnt[P];
+    }
+    for (int c = 0; c < n; ++c)
+      if (cnt[c]) Pk[c] = G[c] / cnt[c];
+  }
   auto face_diffusivity = [&](double s1, double s2) {
     std::vector<double> g(m.n_faces());
     for (int f = 0; f < m.n_faces(); ++f) {
@@ -162,20 +306,29 @@ void SstModel::correct(const FlowState& st, const std::vector<Mat3>& gradU) {
       const double w = std::max(omega_.c[c], 1e-300);
       sp[c] = blend(F1_[c], b1, b2) * w - divphi[c] + (CD[c] < 0 ? -(1 - F1_[c]) * CD[c] / w : 0.0);
     }
+    const auto gamma_w = face_diffusivity(sw1, sw2);
     FvMatrix<double> wEqn = fvm::div(fm_, st.phi, omega_, s_.div_scheme, gw_conv) -
-                            fvm::laplacian(fm_, face_diffusivity(sw1, sw2), omega_, gw, s_.nonorthogonal_correction) +
+                            fvm::laplacian(fm_, gamma_w, omega_, gw, s_.nonorthogonal_correction) +
                             fvm::Sp<double>(m, sp);
     for (int c = 0; c < n; ++c) {
       const double src = blend(F1_[c], g1, g2) * std::min(S2[c], Pk[c] / std::max(nut_[c], 1e-300));
       wEqn.source[c] += (std::max(src, 0.0) + (CD[c] > 0 ? (1 - F1_[c]) * CD[c] : 0.0)) * m.V[c];
     }
+    if (s_.wall == SstWallTreatment::sublayer_corrected || s_.wall == SstWallTreatment::automatic)
+      add_sublayer_correction(gamma_w, wEqn.source);
     wEqn.relax(m, s_.alpha, omega_.c);
-    // automatic wall treatment: omega fixed in wall-adjacent cells
+    if (s_.wall == SstWallTreatment::standard || s_.wall == SstWallTreatment::sublayer_corrected) {
+      const auto perf = wEqn.solve(fm_, omega_.c, *solver_);
+      res_.push_back({"omega", perf.initial_residual});
+      for (auto& w : omega_.c) w = std::max(w, 1e-10);
+      update_boundary(m, fm_.face_patch(), omega_, st.phi);
+    } else {
+    // cell_blended, and automatic's wall-function faces: omega fixed in the wall-adjacent cells
     const double cmu25 = std::pow(betaStar, 0.25);
     std::vector<double> wsum(n, 0.0);
     std::vector<int> wcount(n, 0);
     for (int f = ni; f < m.n_faces(); ++f) {
-      if (!is_wall_face_[f - ni]) continue;
+      if (!is_wall_face_[f - ni] || !wall_function_face_[f - ni]) continue;
       const int P = m.owner[f];
       const double y = fm_.boundary_distance()[f - ni];
       const double wv = 6 * s_.nu / (b1 * y * y);
@@ -199,6 +352,7 @@ void SstModel::correct(const FlowState& st, const std::vector<Mat3>& gradU) {
     res_.push_back({"omega", perf.initial_residual});
     for (auto& w : omega_.c) w = std::max(w, 1e-10);
     update_boundary(m, fm_.face_patch(), omega_, st.phi);
+    }
   }
   // k equation
   {

@@ -13,20 +13,47 @@
 // with constants phi = F1 phi1 + (1 - F1) phi2: sigma_k 0.85/1.0, sigma_w 0.5/0.856,
 // beta 0.075/0.0828, gamma 5/9 / 0.44, beta* = 0.09, a1 = 0.31, kappa = 0.41.
 //
-// Automatic wall treatment (as OpenFOAM's omegaWallFunction + nutUSpaldingWallFunction
-// blending, Menter & Esch 2001): in each wall-adjacent cell omega is set to
-// sqrt(omega_vis^2 + omega_log^2), omega_vis = 6 nu/(beta1 y^2), omega_log =
-// sqrt(k)/(C_mu^1/4 kappa y); on wall faces nu_t,w = nu (kappa y+ / ln(E y+) - 1) for
-// y+ = C_mu^1/4 sqrt(k) y / nu above 11.53 (log layer, wall function, y+ 30-100) and 0
-// below (viscous sublayer resolved, y+ ~ 1). k has zero normal gradient at walls.
+// Wall treatments (SstSettings::wall, case key turbulence.wall_treatment):
+//   cell_blended (the treatment of every freerun result before it was named; as OpenFOAM's
+//     omegaWallFunction + nutkWallFunction, Menter & Esch 2001): in each wall-adjacent cell
+//     omega is fixed at sqrt(omega_vis^2 + omega_log^2), omega_vis = 6 nu/(beta1 y^2),
+//     omega_log = sqrt(k)/(C_mu^1/4 kappa y), y the cell centre's wall distance; on wall
+//     faces nu_t,w = nu (kappa y+ / ln(E y+) - 1) for y+ = C_mu^1/4 sqrt(k) y / nu above
+//     11.53 (log layer, wall function, y+ 30-100) and 0 below. k has zero normal gradient.
+//   standard (Menter 1994; the Turbulence Modeling Resource's SST, CFL3D, FUN3D): k = 0 and
+//     omega = 10 * 6 nu / (beta1 d1^2) on the wall face, d1 the wall distance of the first
+//     cell centre (the "next point away from the wall" of a cell-centred code); nu_t,w = 0.
+//     Low-Re only: the wall cell must lie in the viscous sublayer.
+//   sublayer_corrected (y+-robust, low-Re): the standard wall values, and the omega
+//     equation's diffusion corrected by the analytic sublayer solution (see sst_model.cpp):
+//     on every internal face the difference between the exact molecular flux of
+//     omega_vis(d) = 6 nu/(beta1 d^2) and its two-point discrete flux is added as an explicit
+//     source, so that omega_vis, which solves nu omega'' = beta1 omega^2 exactly, also
+//     solves the discrete equation; where omega_vis is small against omega (y+ above about
+//     10) the correction vanishes.
+//   automatic: per wall face, sublayer_corrected where the wall cell lies below y+ 11.53 and a
+//     wall function above it, y+ taken as sqrt(|u_P| y_P / nu) (exact in the sublayer, u+ y+ =
+//     y+^2, and above y+ in the log layer, so a wall cell in the log layer is recognised from
+//     the start). The wall function: omega fixed in the wall cell as cell_blended, the wall
+//     shear from Spalding's law (kappa 0.41, B 5.0) through the wall cell, k's production there
+//     tau_w C_mu^1/4 sqrt(k_P) / (kappa y_P), k zero gradient (its wall value the cell's,
+//     lagged). Measured on the TMR plate (docs/validation/flat-plate.md): within 1.1 % from
+//     y+ 30 to 100; the low-Re branch does not converge at a first-cell y+ of 0.37 and above.
+#include <string>
 #include <vector>
 
 #include "cfd/numerics/incompressible_flow.hpp"
 
 namespace freerun::cfd {
 
+enum class SstWallTreatment { cell_blended, standard, sublayer_corrected, automatic };
+std::string to_string(SstWallTreatment w);
+/// From the case key's value; `ok` false (and cell_blended returned) if unknown.
+SstWallTreatment sst_wall_treatment_from_string(const std::string& s, bool* ok);
+
 struct SstSettings {
   double nu = 0;
+  SstWallTreatment wall = SstWallTreatment::cell_blended;
   ConvectionScheme div_scheme = ConvectionScheme::upwind;
   GradientSettings grad;
   double alpha = 0.5;  ///< under-relaxation of k and omega
@@ -66,6 +93,10 @@ class SstModel final : public TurbulenceModel {
  private:
   void update_nut(const std::vector<Mat3>& gradU);
   void update_wall_nut();
+  void add_sublayer_correction(const std::vector<double>& gamma, std::vector<double>& source) const;
+  /// automatic: which wall faces take the wall function (from U of the last iteration)
+  void update_wall_function_faces(const FlowState& s);
+  std::vector<char> wall_function_face_;  // per boundary face
   const FvMesh& fm_;
   SstSettings s_;
   ScalarField k_, omega_;
