@@ -2,7 +2,7 @@
 # The TMR flat plate with freerun's SST: the resource's nested grid family and its y+ study,
 # each wall treatment (cfd/models/sst_model.hpp). Runs go to RUN_DIR (outside the tree, large);
 # summarise.py writes summary.json here from them. One thread per run, two runs at a time.
-# Usage: bash results/tmr-flatplate/run.sh build/app/freerun [RUN_DIR] [family|yplus|wallfn...]
+# Usage: bash results/tmr-flatplate/run.sh build/freerun [RUN_DIR] [--dx DX] [family|yplus|wallfn...]
 set -u
 FR=$(realpath "$1"); shift
 RUN=${1:-/tmp/freerun-tmr-flatplate}; shift || true
