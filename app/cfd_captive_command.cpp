@@ -102,12 +102,17 @@ void add_cfd_captive_command(CLI::App& cfd_group) {
       ->capture_default_str();
   cmd->add_option("--cells-theta", o.cells_theta,
                   "sectors round the axis (medium level) for tests that need a full-revolution mesh")
+      ->check(key_domain("pipeline", "/levels/*/captive/cells_theta"))
       ->capture_default_str();
   cmd->add_option("--settings", o.settings,
                   "engine numerics file (openfoam: \"freerun\": \"openfoam_settings\"; native: \"cfd_captive\", default cfd-captive.json beside the vehicle); default: the engine's defaults")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--np", o.np, "ranks per run (decomposePar + mpirun -np N; native: OpenMP threads per run)")->capture_default_str();
-  cmd->add_option("--parallel-runs", o.parallel_runs, "native: runs side by side, each with --np threads")->capture_default_str();
+  cmd->add_option("--np", o.np, "ranks per run (decomposePar + mpirun -np N; native: OpenMP threads per run)")
+      ->check(key_domain("pipeline", "/levels/*/captive/ranks_per_run"))
+      ->capture_default_str();
+  cmd->add_option("--parallel-runs", o.parallel_runs, "native: runs side by side, each with --np threads")
+      ->check(key_domain("pipeline", "/levels/*/captive/parallel_runs"))
+      ->capture_default_str();
   cmd->add_flag("--write-only", o.write_only,
                 "write the cases and one run script per test plus run-all.sh; run nothing");
   cmd->add_flag("--collect", o.collect, "read the results of cases run before and write the records");

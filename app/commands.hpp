@@ -8,6 +8,7 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace freerun::cli {
 
@@ -27,6 +28,16 @@ void add_cfd_captive_command(CLI::App& cfd_group);  // cfd captive (cfd_captive_
 void add_cfd_freerun_command(CLI::App& cfd_group);  // cfd simulate (cfd_freerun_command.cpp)
 void add_compare_commands(CLI::App& app);   // compare
 void add_pipeline_commands(CLI::App& app);  // pipeline
+void add_schema_commands(CLI::App& app);    // schema, keys (schema_command.cpp)
+
+/// A CLI11 check of a numeric option against the key table's domain of the same quantity
+/// in a case file (`kind`, JSON path `path`), so that both have one domain; the message
+/// names the option (CLI11 prefixes it) and the domain.
+CLI::Validator key_domain(const std::string& kind, const std::string& path);
+
+/// `freerun check FILES`: each file loaded by the loader of its kind; throws InputError
+/// naming every error found.
+void check_files(const std::vector<std::string>& files);
 
 /// `freerun check` for the CFD and pipeline file types ("cfd_case", "cfd_mesh",
 /// "cfd_freerun", "cfd_captive", "openfoam_settings", "openfoam_snappy_mesh", "pipeline"):

@@ -158,8 +158,11 @@ void add_identification_commands(CLI::App& app) {
         ->required();
     cmd->add_option("--noise", o.noise,
                     "Gaussian force noise, sigma as a fraction of the RMS force of each channel (0.02 = 2 %)")
+        ->check(key_domain("pipeline", "/levels/*/captive/noise"))
         ->capture_default_str();
-    cmd->add_option("--seed", o.seed, "seed of the noise")->capture_default_str();
+    cmd->add_option("--seed", o.seed, "seed of the noise")
+        ->check(key_domain("pipeline", "/levels/*/captive/seed"))
+        ->capture_default_str();
     cmd->add_option("--noise-reference", o.noise_reference,
                     "RMS the noise refers to: programme (each channel over every record) or record")
         ->check(CLI::IsMember({"programme", "record"}))
@@ -189,8 +192,10 @@ void add_identification_commands(CLI::App& app) {
     cmd->add_flag("--no-harmonic", o.no_harmonic, "skip the harmonic analysis of the PMM runs");
     cmd->add_option("--numerical-uncertainty", o.numerical_uncertainty,
                     "relative numerical uncertainty of each record's forces (e.g. a CFD grid study's GCI), carried "
-                    "into the standard errors by refits of perturbed records (0: statistical only)");
+                    "into the standard errors by refits of perturbed records (0: statistical only)")
+        ->check(key_domain("pipeline", "/levels/*/identify/numerical_uncertainty"));
     cmd->add_option("--numerical-refits", o.numerical_refits, "refits for --numerical-uncertainty")
+        ->check(key_domain("pipeline", "/levels/*/identify/numerical_refits"))
         ->capture_default_str();
     set_action(cmd, [] {
       std::string command = "freerun identify";

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   cli::add_cfd_commands(app);
   cli::add_compare_commands(app);
   cli::add_pipeline_commands(app);
+  cli::add_schema_commands(app);
   CLI11_PARSE(app, argc, argv);
   try {
     if (cli::pending_action) cli::pending_action();

@@ -337,6 +337,8 @@ void terms_action(bool markdown) {
 
 }  // namespace
 
+void check_files(const std::vector<std::string>& files) { check_action(files); }
+
 void add_simulate_commands(CLI::App& app) {
   {
     auto* cmd = app.add_subcommand("simulate", "Run manoeuvres with the fast coefficient model");
@@ -372,7 +374,9 @@ void add_simulate_commands(CLI::App& app) {
     cmd->add_option("vehicle", vehicle, "vehicle JSON")->required()->check(CLI::ExistingFile);
     cmd->add_option("manoeuvre", manoeuvre, "manoeuvre JSON")->required()->check(CLI::ExistingFile);
     cmd->add_option("--coefficients", coeff, "coefficient file with standard errors (default: the vehicle's)");
-    cmd->add_option("--samples", samples, "number of coefficient sets drawn")->capture_default_str();
+    cmd->add_option("--samples", samples, "number of coefficient sets drawn")
+        ->check(key_domain("pipeline", "/levels/*/montecarlo/samples"))
+        ->capture_default_str();
     cmd->add_option("--seed", seed, "random seed")->capture_default_str();
     cmd->add_option("--coverage", coverage, "central interval, e.g. 0.95")->capture_default_str();
     cmd->add_option("-o,--output", out, "output directory (the nominal run, uncertainty.json, band-low/high.csv)")->required();

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "freerun/json_checks.hpp"
 #include "freerun/json_input.hpp"
 #include "freerun/version.hpp"
 
@@ -56,16 +57,12 @@ CoefficientSet parse_coefficients(const nlohmann::json& j, const std::string& fi
   c.vehicle = r.string("vehicle", "");
   c.description = r.optional_string("description").value_or("");
   c.reference_length = r.quantity("reference_length", Dimension::length, 1.0);
-  r.require(c.reference_length > 0, "reference_length_m", "a positive length",
-            format_number(c.reference_length));
   const std::string form = r.choice("form", {"prime", "dimensional"});
   const std::string convention = r.choice("plane_sign_convention", {"freerun", "sname"});
   double half_rho = 1.0, L = 1.0;
   if (form == "dimensional") {
     half_rho = 0.5 * r.quantity("density", Dimension::density, 1000.0);
     L = r.quantity("length", Dimension::length, 1.0);
-    r.require(half_rho > 0, "density_kgpm3", "a positive density", format_number(2 * half_rho));
-    r.require(L > 0, "length_m", "a positive length", format_number(L));
   }
   if (const auto* prov = r.raw("provenance")) c.provenance = *prov;
   auto terms = r.object("terms");
@@ -97,7 +94,11 @@ CoefficientSet parse_coefficients(const nlohmann::json& j, const std::string& fi
       if (!tr.valid()) continue;
       e.value = tr.number("value") * scale;
       if (auto se = tr.raw("std_error"); se && !se->is_null()) {
-        if (se->is_number()) e.std_error = std::abs(se->get<double>() * scale);
+        if (se->is_number()) {
+          // a negative standard error is refused (key table), the sign of `scale` is not the file's
+          if (check_key_domain(tr, "std_error", se->get<double>()))
+            e.std_error = std::abs(se->get<double>() * scale);
+        }
         else tr.error("std_error", "a number or null", json_excerpt(*se));
       }
       e.source = tr.optional_string("source").value_or("");

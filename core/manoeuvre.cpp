@@ -64,9 +64,6 @@ Manoeuvre parse_manoeuvre(const nlohmann::json& j, const std::string& file, Diag
     m.initial_speed = ini.quantity("speed", Dimension::velocity, 1.0);
     m.initial_depth = ini.quantity("depth", Dimension::length, 0.0);
     m.initial_heading = ini.optional_quantity("heading", Dimension::angle).value_or(0.0);
-    ini.require(m.initial_speed > 0, "speed_mps",
-                "a positive initial speed (the prime system divides by U)",
-                format_number(m.initial_speed) + " m/s");
     if (auto d = ini.optional_object("disturbance")) {
       m.initial_disturbance(0) = d->optional_quantity("surge", Dimension::velocity).value_or(0);
       m.initial_disturbance(1) = d->optional_quantity("sway", Dimension::velocity).value_or(0);
@@ -85,8 +82,6 @@ Manoeuvre parse_manoeuvre(const nlohmann::json& j, const std::string& file, Diag
     if (mode == "fixed_rpm") {
       m.propulsion.mode = PropulsionMode::fixed_rpm;
       m.propulsion.rps = p.quantity("speed", Dimension::rotation_speed, 1.0);
-      p.require(m.propulsion.rps > 0, "speed_rpm", "a positive propeller speed",
-                format_number(m.propulsion.rps * 60) + " rpm");
     }
     if (mode == "thrust") {
       m.propulsion.mode = PropulsionMode::thrust;
@@ -99,7 +94,6 @@ Manoeuvre parse_manoeuvre(const nlohmann::json& j, const std::string& file, Diag
   m.execute_time = r.quantity("execute_time", Dimension::time, 0.0);
   m.duration = r.quantity("duration", Dimension::time, 1.0);
   m.output_interval = r.quantity("output_interval", Dimension::time, 0.1);
-  r.require(m.execute_time >= 0, "execute_time_s", "a non-negative time", format_number(m.execute_time));
   r.require(m.duration > m.execute_time, "duration_s", "a duration longer than execute_time_s",
             format_number(m.duration));
   r.require(m.output_interval > 0 && m.output_interval <= m.duration, "output_interval_s",
@@ -112,8 +106,6 @@ Manoeuvre parse_manoeuvre(const nlohmann::json& j, const std::string& file, Diag
   if (m.type == ManoeuvreType::turning_circle) {
     auto s = r.object("turning_circle");
     const double a = s.quantity("rudder", Dimension::angle, 0.0);
-    s.require(a > 0, "rudder_deg", "a positive effective rudder magnitude (give the side in "
-              "'direction')", format_number(to_deg(a)) + " deg");
     m.rudder = direction(s, {"port", "starboard"}) * a;
     s.finish();
   } else if (m.type == ManoeuvreType::zigzag || m.type == ManoeuvreType::vertical_zigzag) {
@@ -121,10 +113,6 @@ Manoeuvre parse_manoeuvre(const nlohmann::json& j, const std::string& file, Diag
     auto s = r.object(horizontal ? "zigzag" : "vertical_zigzag");
     m.zigzag_angle = s.quantity(horizontal ? "rudder" : "sternplane", Dimension::angle, 0.0);
     m.zigzag_change = s.quantity(horizontal ? "heading_change" : "pitch_change", Dimension::angle, 0.0);
-    s.require(m.zigzag_angle > 0, horizontal ? "rudder_deg" : "sternplane_deg",
-              "a positive angle", format_number(to_deg(m.zigzag_angle)));
-    s.require(m.zigzag_change > 0, horizontal ? "heading_change_deg" : "pitch_change_deg",
-              "a positive angle", format_number(to_deg(m.zigzag_change)));
     m.first_sign = horizontal ? direction(s, {"port", "starboard"}) : -direction(s, {"rise", "dive"});
     m.max_reversals = s.optional_integer("reversals").value_or(0);
     s.finish();
@@ -148,7 +136,6 @@ Manoeuvre parse_manoeuvre(const nlohmann::json& j, const std::string& file, Diag
     jm.plane = jr->string("plane", "");
     jm.angle = jr->quantity("angle", Dimension::angle, 0.0);
     jm.time = jr->quantity("time", Dimension::time, 0.0);
-    jr->require(jm.time >= 0, "time_s", "a non-negative time", format_number(jm.time));
     jr->finish();
     m.jam = jm;
   }

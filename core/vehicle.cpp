@@ -26,11 +26,6 @@ std::shared_ptr<const PropellerCurves> parse_propeller_curves(JsonObjectReader& 
     const double PD = r.number("pitch_ratio", 1.0);
     const double AE = r.number("area_ratio", 0.55);
     const auto Re = r.optional_number("reynolds");
-    r.require(Z >= 2 && Z <= 7, "blades", "2 to 7 blades (B-series range)", std::to_string(Z));
-    r.require(PD >= 0.5 && PD <= 1.4, "pitch_ratio", "P/D in 0.5..1.4 (B-series range)",
-              format_number(PD));
-    r.require(AE >= 0.3 && AE <= 1.05, "area_ratio", "A_E/A_0 in 0.30..1.05 (B-series range)",
-              format_number(AE));
     out = std::make_shared<WageningenBCurves>(Z, PD, AE, Re);
   } else {
     auto J = r.number_array("J");
@@ -56,9 +51,6 @@ namespace {
 void read_planes(JsonObjectReader& r, std::vector<ControlPlane>& planes, double default_x) {
   const auto limit = r.quantity("angle_limit", Dimension::angle, 30 * deg);
   const auto rate = r.quantity("rate_limit", Dimension::angular_rate, 30 * deg);
-  r.require(limit > 0 && limit <= 90 * deg, "angle_limit_deg", "a limit in (0, 90] deg",
-            format_number(to_deg(limit)) + " deg");
-  r.require(rate > 0, "rate_limit_degps", "a positive rate limit", format_number(to_deg(rate)));
   const double x = r.optional_quantity("x", Dimension::length).value_or(default_x);
   const double root = r.optional_quantity("root_radius", Dimension::length).value_or(0.0);
   const double span = r.optional_quantity("span", Dimension::length).value_or(0.0);
@@ -114,14 +106,9 @@ Vehicle parse_vehicle(const nlohmann::json& j, const std::string& file, Diagnost
   r.require(tag == "vehicle", "freerun", "\"vehicle\" (the file type)", "\"" + tag + "\"");
   v.name = r.string("name", "");
   v.reference_length = r.quantity("reference_length", Dimension::length, 1.0);
-  r.require(v.reference_length > 0, "reference_length_m", "a positive length",
-            format_number(v.reference_length));
   v.density = r.quantity("water_density", Dimension::density, 1000.0);
-  r.require(v.density > 0, "water_density_kgpm3", "a positive density", format_number(v.density));
   v.gravity = r.quantity("gravity", Dimension::acceleration, 9.81);
-  r.require(v.gravity > 0, "gravity_mps2", "a positive acceleration", format_number(v.gravity));
   v.mass.mass = r.quantity("mass", Dimension::mass, 1.0);
-  r.require(v.mass.mass > 0, "mass_kg", "a positive mass", format_number(v.mass.mass) + " kg");
   v.nose_x = r.quantity("nose_x", Dimension::length, 0.0);
   v.mass.r_G = r.quantity3("cg", Dimension::length);
   v.r_B = r.quantity3("cb", Dimension::length);
@@ -180,8 +167,6 @@ Vehicle parse_vehicle(const nlohmann::json& j, const std::string& file, Diagnost
   }
   if (!v.planes.planes.empty())  // required with planes, meaningless without
     v.planes.servo_time_constant = r.quantity("servo_time_constant", Dimension::time, 0.05);
-  r.require(v.planes.servo_time_constant > 0, "servo_time_constant_s",
-            "a positive servo time constant", format_number(v.planes.servo_time_constant));
 
   if (auto so = r.optional_object("sail")) {
     auto& s = *so;
@@ -190,10 +175,6 @@ Vehicle parse_vehicle(const nlohmann::json& j, const std::string& file, Diagnost
     sail.height = s.quantity("height", Dimension::length, 0.0);
     sail.chord = s.quantity("chord", Dimension::length, 0.0);
     sail.thickness_ratio = s.number("thickness_ratio", 0.0);
-    s.require(sail.height > 0, "height_m", "a positive sail height", format_number(sail.height) + " m");
-    s.require(sail.chord > 0, "chord_m", "a positive sail chord", format_number(sail.chord) + " m");
-    s.require(sail.thickness_ratio > 0 && sail.thickness_ratio < 1, "thickness_ratio", "0 < t/c < 1",
-              format_number(sail.thickness_ratio));
     s.finish();
     v.sail = sail;
   }
@@ -201,14 +182,9 @@ Vehicle parse_vehicle(const nlohmann::json& j, const std::string& file, Diagnost
   if (auto p = r.optional_object("propeller")) {
     Propeller prop;
     prop.diameter = p->quantity("diameter", Dimension::length, 1.0);
-    p->require(prop.diameter > 0, "diameter_m", "a positive diameter", format_number(prop.diameter));
     prop.position = p->quantity3("position", Dimension::length);
     prop.wake_fraction = p->number("wake_fraction", 0.0);
-    p->require(prop.wake_fraction >= 0 && prop.wake_fraction < 1, "wake_fraction",
-               "0 <= w < 1", format_number(prop.wake_fraction));
     prop.thrust_deduction = p->number("thrust_deduction", 0.0);
-    p->require(prop.thrust_deduction >= 0 && prop.thrust_deduction < 1, "thrust_deduction",
-               "0 <= t < 1", format_number(prop.thrust_deduction));
     prop.rotation_sign = p->choice("rotation", {"right", "left"}) == "right" ? 1 : -1;
     prop.hub_radius = p->optional_quantity("hub_radius", Dimension::length).value_or(0.0);
     prop.disk_thickness = p->optional_quantity("disk_thickness", Dimension::length).value_or(0.0);

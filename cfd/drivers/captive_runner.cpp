@@ -583,21 +583,13 @@ CaptivePmmNumerics read_pmm(JsonObjectReader r) {
   bool ok = true;
   p.ddt = ddt_scheme_from_string(ddt, &ok);
   p.steps_per_period = r.integer("steps_per_period");
-  r.require(p.steps_per_period >= 8, "steps_per_period", "at least 8 time steps per period", std::to_string(p.steps_per_period));
   p.outer_correctors = r.integer("outer_correctors");
-  r.require(p.outer_correctors >= 1, "outer_correctors", "at least 1", std::to_string(p.outer_correctors));
   p.pressure_correctors = r.integer("pressure_correctors");
-  r.require(p.pressure_correctors >= 1, "pressure_correctors", "at least 1", std::to_string(p.pressure_correctors));
   p.alpha_U = r.number("relaxation_U");
   p.alpha_p = r.number("relaxation_p");
   p.alpha_turbulence = r.number("relaxation_turbulence");
-  if (const auto n = r.optional_integer("steady_start_iterations")) {
-    p.steady_start_iterations = *n;
-    r.require(*n >= 0, "steady_start_iterations", "a number of SIMPLE iterations >= 0", std::to_string(*n));
-  }
-  for (const auto& [k, v] : {std::pair{"relaxation_U", p.alpha_U}, std::pair{"relaxation_p", p.alpha_p},
-                             std::pair{"relaxation_turbulence", p.alpha_turbulence}})
-    r.require(v > 0 && v <= 1, k, "a relaxation factor in (0, 1]", format_number(v));
+  if (const auto n = r.optional_integer("steady_start_iterations")) p.steady_start_iterations = *n;
+  // the ranges of these keys are the key table's (core/key_table_data.cpp), checked by the reader
   r.finish();
   return p;
 }

@@ -115,8 +115,7 @@ SnappyMeshSpec read_snappy_mesh_spec(const std::string& file) {
   if (s.stern_planes) s.stern_position = r.choice("stern_position", {"forward", "baseline", "aft"});
   else if (r.has("stern_position")) r.error("stern_position", "no stern_position without stern_planes", j["stern_position"].dump());
   auto positive = [&](const char* key, double& v) {
-    v = r.quantity(key, Dimension::length, 0.0);
-    r.require(v > 0, std::string(key) + "_m", "a positive length", format_number(v));
+    v = r.quantity(key, Dimension::length, 0.0);  // domains: the key table
   };
   positive("upstream", s.upstream);
   positive("downstream", s.downstream);
@@ -127,32 +126,21 @@ SnappyMeshSpec read_snappy_mesh_spec(const std::string& file) {
   positive("wake_radius", s.wake_radius);
   auto level = [&](const char* key, int& v) {
     v = r.integer(key, -1);
-    r.require(v >= 0 && v <= 8, key, "a refinement level 0..8", std::to_string(v));
   };
   level("level_hull", s.level_hull);
   if (s.sail) level("level_sail", s.level_sail);
   if (s.stern_planes) level("level_planes", s.level_planes);
   s.feature_levels = r.integer("feature_levels", -1);
-  r.require(s.feature_levels >= 0 && s.feature_levels <= 3, "feature_levels", "0..3 extra levels at features",
-            std::to_string(s.feature_levels));
   level("level_near", s.level_near);
   level("level_wake", s.level_wake);
   s.layers = r.integer("layers", -1);
-  r.require(s.layers >= 0 && s.layers <= 20, "layers", "0..20 prism layers", std::to_string(s.layers));
   if (s.layers > 0) {
     s.layer_expansion = r.number("layer_expansion_ratio", 0);
-    r.require(s.layer_expansion >= 1 && s.layer_expansion < 3, "layer_expansion_ratio", "a ratio in [1, 3)",
-              format_number(s.layer_expansion));
     s.layer_final_thickness = r.number("layer_final_thickness", 0);
-    r.require(s.layer_final_thickness > 0 && s.layer_final_thickness <= 1, "layer_final_thickness",
-              "a thickness relative to the cell in (0, 1]", format_number(s.layer_final_thickness));
   }
   s.min_patch_faces = r.integer("min_patch_faces", -1);
-  r.require(s.min_patch_faces >= 1, "min_patch_faces", "a positive face count", std::to_string(s.min_patch_faces));
   if (const auto v = r.optional_integer("stl_hull_stations")) s.hull_stations = *v;
   if (const auto v = r.optional_integer("stl_hull_sectors")) s.hull_sectors = *v;
-  r.require(s.hull_stations >= 8 && s.hull_sectors >= 8, "stl_hull_stations", "at least 8 stations and sectors",
-            std::to_string(s.hull_stations) + ", " + std::to_string(s.hull_sectors));
   if (s.wake_radius > s.half_width) r.error("wake_radius_m", "a wake box inside the background box", format_number(s.wake_radius));
   r.finish();
   d.throw_if_any();

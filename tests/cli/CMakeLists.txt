@@ -1,5 +1,5 @@
 # End-to-end tests of the freerun command: exit codes, files written (or not), messages.
-add_executable(cli_tests cli_test.cpp)
+add_executable(cli_tests cli_test.cpp schema_test.cpp)
 target_link_libraries(cli_tests PRIVATE freerun::core GTest::gtest GTest::gtest_main)
 target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(cli_tests PRIVATE FREERUN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
