@@ -76,7 +76,9 @@ std::string unit_list(Dimension d) {
 
 std::string description(const KeySpec& s) {
   std::string d = s.description;
-  if (s.dimension) d += " (" + std::string(dimension_name(*s.dimension)) + ")";
+  if (s.dimension)
+    d += " (" + std::string(dimension_name(*s.dimension)) +
+         (s.dimension2 ? " or " + std::string(dimension_name(*s.dimension2)) : "") + ")";
   if (!s.default_text.empty()) d += "; default " + s.default_text;
   return d;
 }
@@ -128,6 +130,7 @@ json value_schema(const Node& n) {
     case KeyType::map: {
       j["type"] = "object";
       auto it = n.children.find("*");
+      if (it == n.children.end()) it = n.children.find("**");
       if (it != n.children.end() && it->second->spec) j["additionalProperties"] = value_schema(*it->second);
       break;
     }
@@ -154,7 +157,12 @@ json object_schema(const Node& n, bool typed) {
     if (s.type == KeyType::quantity || s.type == KeyType::quantity3 ||
         s.type == KeyType::quantity_array) {
       json any_of = json::array();
-      for (const auto& u : units_of(*s.dimension)) {
+      auto units = units_of(*s.dimension);
+      if (s.dimension2) {
+        const auto more = units_of(*s.dimension2);
+        units.insert(units.end(), more.begin(), more.end());
+      }
+      for (const auto& u : units) {
         if (u.suffix.empty()) continue;
         const std::string key = name + "_" + std::string(u.suffix);
         json num = number_schema(s, u.to_si);
@@ -260,7 +268,8 @@ void markdown() {
     for (const auto& s : key_table()) {
       if (s.kind != kind) continue;
       std::cout << "| `" << s.path.substr(1) << "` | " << cell(type_text(s)) << " | "
-                << (s.dimension ? unit_list(*s.dimension) : "") << " | "
+                << (s.dimension ? unit_list(*s.dimension) : "")
+                << (s.dimension2 ? "; " + unit_list(*s.dimension2) : "") << " | "
                 << cell(s.required ? "required" : s.default_text) << " | " << cell(limits_text(s))
                 << " | " << cell(s.description) << " |\n";
     }

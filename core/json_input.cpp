@@ -265,7 +265,10 @@ void note_read(const std::string& file, const std::string& path, KeyType type, b
     const auto us = path.rfind('_');
     if (us != std::string::npos && us > path.rfind('/')) {
       const KeySpec* q = find_key_spec(kind, path.substr(0, us));
-      if (q && q->dimension && find_unit(path.substr(us + 1), *q->dimension)) spec = q;
+      const std::string unit = path.substr(us + 1);
+      if (q && q->dimension &&
+          (find_unit(unit, *q->dimension) || (q->dimension2 && find_unit(unit, *q->dimension2))))
+        spec = q;
     }
   }
   obs(KeyRead{file, kind, path, type, d, required, spec});

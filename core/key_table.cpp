@@ -103,8 +103,13 @@ KeySpec make_spec(const char* kind, const Row& r) {
     if (s.options.empty()) bad_row(s, "a choice without options");
   } else if (s.type == KeyType::quantity || s.type == KeyType::quantity3 ||
              s.type == KeyType::quantity_array) {
-    s.dimension = dimension_named(arg);
+    const auto slash = arg.find('/');
+    s.dimension = dimension_named(arg.substr(0, slash));
     if (!s.dimension) bad_row(s, "dimension " + arg);
+    if (slash != std::string::npos) {
+      s.dimension2 = dimension_named(arg.substr(slash + 1));
+      if (!s.dimension2) bad_row(s, "dimension " + arg);
+    }
   }
   const std::string need = r.need;
   s.required = need == "required";
@@ -144,6 +149,7 @@ bool matches(std::string_view pattern, std::string_view path) {
     path.remove_prefix(1);
     const auto pe = std::min(pattern.find('/'), pattern.size());
     const auto qe = std::min(path.find('/'), path.size());
+    if (pattern.substr(0, pe) == "**") return true;  // a map key that holds '/' (a JSON pointer)
     if (!(pattern.substr(0, pe) == "*" || pattern.substr(0, pe) == path.substr(0, qe)))
       return false;
     pattern.remove_prefix(pe);

@@ -56,7 +56,7 @@ std::vector<Row> test_rows(const std::string& p, bool one_run) {
       {p + "/settle", "quantity:time", "0", ">= 0", "time left out at the start of each run"},
       {p + "/speed", t("quantity:velocity"), "required", "> 0", "carriage speed"},
       {p + "/eta", t("number"), "1", "> 0", "propeller loading n/n_self-propulsion"},
-      {p + "/amplitude", t("quantity:length"), "with a PMM test", "> 0", "PMM amplitude (an angle for yaw, pitch and roll)"},
+      {p + "/amplitude", t("quantity:length/angle"), "with a PMM test", "> 0", "PMM amplitude (an angle for yaw, pitch and roll)"},
       {p + "/frequency_Hz", t("number"), "with a PMM test", "> 0", "PMM frequency, Hz"},
       {p + "/cycles", "integer", "3", ">= 1", "PMM cycles per run"},
       {p + "/duration", "quantity:time", "5 s", "> 0", "length of a steady run"},
@@ -90,7 +90,7 @@ std::vector<Row> loop_rows(const std::string& p, bool transient) {
       {p + "/relaxation_turbulence", "number", "with turbulence", "(0, 1]", "under-relaxation of the turbulence equations"},
       {p + "/residual_tolerance", "number", "required", ">= 0", "normalised residual that ends the run"},
       {p + "/force_tolerance", "number", "required", ">= 0", "relative force change over the window that ends the run"},
-      {p + "/force_window", "integer", "required", ">= 1", "iterations (steps) of the force window"},
+      {p + "/force_window", "integer", "required", ">= 0", "iterations (steps) of the force window (0: no force test)"},
   };
   if (transient) {
     out.push_back({p + "/time_step", "quantity:time", "required", "> 0", "time step"});
@@ -399,7 +399,7 @@ const std::vector<Kind>& rows() {
                  {"/output", "object", "required", "", "output"},
                  {"/output/directory", "string", "required", "", "output folder (relative)"},
                  {"/output/checkpoint_interval", "integer", "required", ">= 0", "iterations between checkpoints (0: none)"},
-                 {"/output/progress_interval", "integer", "required", ">= 1", "iterations between progress lines"},
+                 {"/output/progress_interval", "integer", "required", ">= 0", "iterations between progress lines (0: none)"},
                  {"/output/vtk", "boolean", "required", "", "write VTK fields"},
              },
              solver_rows("/solvers/U"), solver_rows("/solvers/p"), solver_rows("/solvers/turbulence", "with turbulence"),
@@ -422,7 +422,7 @@ const std::vector<Kind>& rows() {
            {"/normal_smoothing_passes", "integer", "with o", ">= 0", "smoothing passes of the O grid's normals"},
            {"/normal_extent", "number", "with o", "> 0", "extent of the O grid's normal lines (hull diameters)"},
            {"/smoothing_iterations", "integer", "required", ">= 0", "elliptic smoothing iterations"},
-           {"/wall_layer_fraction", "number", "required", "(0, 1)", "share of the normal cells in the wall layer"},
+           {"/wall_layer_fraction", "number", "required", "[0, 1)", "share of the normal cells in the wall layer"},
            {"/first_cell", "object", "required", "", "height of the first cell off the wall"},
            {"/first_cell/height", "quantity:length", "", "> 0", "the height, given directly"},
            {"/first_cell/yplus", "number", "without height", "> 0", "the y+ it is chosen for"},
@@ -557,7 +557,7 @@ const std::vector<Kind>& rows() {
            {"/coefficients", "string", "", "", "coefficient file, instead of the vehicle's"},
            {"/manoeuvre", "string", "required", "", "base manoeuvre file"},
            {"/parameters", "map", "required", "", "JSON pointer into the manoeuvre (or vehicle:pointer) -> values"},
-           {"/parameters/*", "any:array", "", "", "the values the pointed key takes"},
+           {"/parameters/**", "any:array", "", "", "the values the pointed key takes"},
        }},
   };
   return r;

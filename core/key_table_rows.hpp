@@ -1,7 +1,8 @@
 #pragma once
 // The rows of the key table as written (key_table_data.cpp); key_table.cpp turns them into
 // KeySpecs. One row:
-//   path     JSON path pattern ("*": any array index or map key; quantities without unit)
+//   path     JSON path pattern ("*": any array index or map key; "**": the rest of the
+//            path, for a map key that holds '/'; quantities without unit)
 //   type     "number", "integer", "boolean", "string", "choice:a|b|c", "quantity:<dimension>",
 //            "quantity3:<dimension>", "quantity_array:<dimension>", "number_array",
 //            "string_array", "object", "object_array", "map", "any" ("any:number|object":

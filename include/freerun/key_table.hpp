@@ -49,6 +49,7 @@ struct KeySpec {
   std::string path;  ///< JSON path pattern: "/planes/*/chord"
   KeyType type = KeyType::number;
   std::optional<Dimension> dimension;  ///< for quantities
+  std::optional<Dimension> dimension2;  ///< a second dimension it may have ("length/angle")
   std::vector<std::string> options;    ///< for choices
   bool one_or_many = false;  ///< a number (quantity) or an array of them ("number+" in a row)
   bool required = false;

@@ -28,6 +28,7 @@ using freerun::test_support::run_cli;
 namespace {
 
 const std::string source = FREERUN_SOURCE_DIR;
+std::map<std::string, std::string> record_sidecars();
 
 /// Every case file: cases/ and the tests' data folders, with its "freerun" kind.
 std::map<std::string, std::string> case_files(bool with_key_corpus) {
@@ -49,7 +50,31 @@ std::map<std::string, std::string> case_files(bool with_key_corpus) {
         out[p] = j["freerun"].get<std::string>();
     }
   }
+  if (with_key_corpus) out.merge(record_sidecars());
   return out;
+}
+
+/// Record sidecars (no case file is one): the fast model's captive runs of the corpus
+/// programme, whose sidecars together carry every key of a sidecar.
+std::map<std::string, std::string> record_sidecars() {
+  static const std::map<std::string, std::string> sidecars = [] {
+    std::map<std::string, std::string> out;
+    const fs::path dir = fs::path(::testing::TempDir()) / ("schema_records_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    const auto r = run_cli("captive --model rom '" + source + "/tests/core/data/keys/records-programme.json'" +
+                           " --coefficients '" + source + "/cases/bb2/coefficients-provisional.json' -o '" +
+                           dir.string() + "'");
+    EXPECT_EQ(r.status, 0) << r.output;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      if (e.path().extension() != ".json" || e.path().filename() == "campaign.json") continue;
+      std::ifstream in(e.path());
+      const json j = json::parse(in);
+      if (j.value("freerun", "") == "captive_record") out[e.path().string()] = "captive_record";
+    }
+    EXPECT_GE(out.size(), 4u);
+    return out;
+  }();
+  return sidecars;
 }
 
 std::string file_list(const std::map<std::string, std::string>& files) {

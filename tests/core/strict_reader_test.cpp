@@ -3,10 +3,11 @@
 // with a message naming the file, the JSON path (or line), what was expected and found.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <string>
 
-#include "freerun/json_input.hpp"
+#include "freerun/json_checks.hpp"
 #include "freerun/key_table.hpp"
 #include "freerun/manoeuvre.hpp"
 #include "freerun/vehicle.hpp"
@@ -40,7 +41,6 @@ TEST(StrictReader, DeepNestingIsRefusedWithLineNotACrash) {
   const std::string m = parse_error("\n" + deep);
   EXPECT_NE(m.find("nested at most 64 deep"), std::string::npos) << m.substr(0, 300);
   EXPECT_NE(m.find("(line 2)"), std::string::npos) << m.substr(0, 300);
-  const std::string objects = std::string(65, '{');
   std::string nested;
   for (int i = 0; i < 65; ++i) nested += "{\"k\":";
   nested += "1" + std::string(65, '}');
