@@ -142,8 +142,8 @@ void validate(const json& s, const json& v, const std::string& path, std::vector
         matched = true;
         validate(s["properties"][it.key()], it.value(), path + "/" + it.key(), errors);
       }
-      for (auto p = s.value("patternProperties", json::object()).begin();
-           s.contains("patternProperties") && p != s["patternProperties"].end(); ++p)
+      const json patterns = s.value("patternProperties", json::object());
+      for (auto p = patterns.begin(); p != patterns.end(); ++p)
         if (std::regex_search(it.key(), std::regex(p.key()))) {
           matched = true;
           validate(p.value(), it.value(), path + "/" + it.key(), errors);

@@ -43,7 +43,8 @@ TEST(StrictReader, DeepNestingIsRefusedWithLineNotACrash) {
   EXPECT_NE(m.find("(line 2)"), std::string::npos) << m.substr(0, 300);
   std::string nested;
   for (int i = 0; i < 65; ++i) nested += "{\"k\":";
-  nested += "1" + std::string(65, '}');
+  nested += "1";
+  nested.append(65, '}');
   EXPECT_NE(parse_error(nested).find("a deeper object"), std::string::npos);
   // 64 levels are allowed
   EXPECT_EQ(parse_error(std::string(64, '[') + std::string(64, ']')), "");
