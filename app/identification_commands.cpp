@@ -192,10 +192,8 @@ void add_identification_commands(CLI::App& app) {
     cmd->add_flag("--no-harmonic", o.no_harmonic, "skip the harmonic analysis of the PMM runs");
     cmd->add_option("--numerical-uncertainty", o.numerical_uncertainty,
                     "relative numerical uncertainty of each record's forces (e.g. a CFD grid study's GCI), carried "
-                    "into the standard errors by refits of perturbed records (0: statistical only)")
-        ->check(key_domain("pipeline", "/levels/*/identify/numerical_uncertainty"));
+                    "into the standard errors by refits of perturbed records (0: statistical only)");
     cmd->add_option("--numerical-refits", o.numerical_refits, "refits for --numerical-uncertainty")
-        ->check(key_domain("pipeline", "/levels/*/identify/numerical_refits"))
         ->capture_default_str();
     set_action(cmd, [] {
       std::string command = "freerun identify";

@@ -359,7 +359,7 @@ TEST(PipelineCfd, BadKeysFailWithExitTwoBeforeAnythingIsWritten) {
        "/levels/tiny/refine/terms", "no hydrodynamic term named 'Xuu'"},
       {"numerical uncertainty out of range",
        [](nlohmann::json& p) { p["levels"]["tiny"]["identify"]["numerical_uncertainty"] = 2.0; },
-       "/levels/tiny/identify/numerical_uncertainty", "between 0 and 0.5"},
+       "/levels/tiny/identify/numerical_uncertainty", "a number in [0, 0.5]"},
       {"free-run key with engine none",
        [](nlohmann::json& p) { p["levels"]["tiny"]["free_runs"]["engine"] = "none"; },
        "/levels/tiny/free_runs/settings", "settings"},
