@@ -158,8 +158,11 @@ void add_identification_commands(CLI::App& app) {
         ->required();
     cmd->add_option("--noise", o.noise,
                     "Gaussian force noise, sigma as a fraction of the RMS force of each channel (0.02 = 2 %)")
+        ->check(key_domain("pipeline", "/levels/*/captive/noise"))
         ->capture_default_str();
-    cmd->add_option("--seed", o.seed, "seed of the noise")->capture_default_str();
+    cmd->add_option("--seed", o.seed, "seed of the noise")
+        ->check(key_domain("pipeline", "/levels/*/captive/seed"))
+        ->capture_default_str();
     cmd->add_option("--noise-reference", o.noise_reference,
                     "RMS the noise refers to: programme (each channel over every record) or record")
         ->check(CLI::IsMember({"programme", "record"}))

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   cli::add_pipeline_commands(app);
   cli::add_propeller_commands(app);
   cli::add_geometry_command(app);
+  cli::add_schema_commands(app);
   CLI11_PARSE(app, argc, argv);
   try {
     if (cli::pending_action) cli::pending_action();
