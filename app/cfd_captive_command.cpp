@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "app/commands.hpp"
+#include "freerun/output_dir.hpp"
 #include "freerun/input_error.hpp"
 
 #ifdef FREERUN_HAVE_CFD
@@ -51,7 +52,9 @@ void cfd_captive_action(cfd::CaptiveCfdOptions o, const std::string& engine) {
   std::string why;
   if (!o.IsValid(&why)) throw InputError("", "freerun cfd captive", "valid options", why);
   if (o.engine == cfd::CaptiveEngine::native) {
-    const auto summary = cfd::run_native_captive(o);
+    const auto setup = cfd::prepare_native_captive(o);  // every input checked before anything is written
+    OutputDir dir(o.out, OutputDir::Mode::in_place);   // finished runs are skipped, interrupted ones resumed
+    const auto summary = cfd::run_captive_programme(setup.programme, setup.settings, setup.options);
     const int failed = summary.count(cfd::CaptiveRunStatus::failed);
     if (failed > 0) {
       std::string msg = std::to_string(failed) + " of " + std::to_string(summary.runs.size()) + " runs gave no record:";
@@ -59,10 +62,12 @@ void cfd_captive_action(cfd::CaptiveCfdOptions o, const std::string& engine) {
         if (r.status == cfd::CaptiveRunStatus::failed) msg += "\n  " + r.name + ": " + r.message;
       throw RunFailure(msg);
     }
+    dir.commit();
     return;
   }
 #ifdef FREERUN_HAVE_OPENFOAM
   cfd::openfoam::CampaignSummary summary;
+  OutputDir dir(o.out, OutputDir::Mode::in_place);
   try {
     summary = cfd::openfoam::run_captive_campaign(o, std::cout);
   } catch (const cfd::openfoam::FoamError& e) {
@@ -74,6 +79,7 @@ void cfd_captive_action(cfd::CaptiveCfdOptions o, const std::string& engine) {
     for (const auto& f : summary.failed) msg += "\n  " + f;
     throw RunFailure(msg);
   }
+  dir.commit();
 #else
   throw RunFailure("--engine openfoam: this build has no OpenFOAM backend (cfd/openfoam)");
 #endif
@@ -87,13 +93,13 @@ void add_cfd_captive_command(CLI::App& cfd_group) {
   auto* cmd = cfd_group.add_subcommand("captive", "Run a captive programme with a CFD engine into captive records");
   static cfd::CaptiveCfdOptions o;
   static std::string engine;
-  cmd->add_option("programme", o.programme, "captive programme JSON")->required()->check(CLI::ExistingFile);
+  cmd->add_option("programme", o.programme, "captive programme JSON")->required()->check(readable_file());
   cmd->add_option("--engine", engine, "CFD engine: openfoam (OpenFOAM v1912 cases) or native (freerun's solver)")
       ->required()
       ->check(CLI::IsMember({"openfoam", "native"}));
   cmd->add_option("--vehicle", o.vehicle, "vehicle JSON (name, reference length and point must match the programme)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(readable_file());
   cmd->add_option("--mesh", o.mesh,
                   "mesh spec: body of revolution (\"cfd_mesh\"; default: cfd-mesh.json beside the vehicle) or, "
                   "OpenFOAM only, an appended hull for snappyHexMesh (\"openfoam_snappy_mesh\", naming its appendages)");
@@ -105,7 +111,7 @@ void add_cfd_captive_command(CLI::App& cfd_group) {
       ->capture_default_str();
   cmd->add_option("--settings", o.settings,
                   "engine numerics file (openfoam: \"freerun\": \"openfoam_settings\"; native: \"cfd_captive\", default cfd-captive.json beside the vehicle); default: the engine's defaults")
-      ->check(CLI::ExistingFile);
+      ->check(readable_file());
   cmd->add_option("--np", o.np, "ranks per run (decomposePar + mpirun -np N; native: OpenMP threads per run)")->capture_default_str();
   cmd->add_option("--parallel-runs", o.parallel_runs, "native: runs side by side, each with --np threads")->capture_default_str();
   cmd->add_flag("--write-only", o.write_only,

@@ -16,6 +16,7 @@
 #include "app/commands.hpp"
 #include "freerun/input_error.hpp"
 #include "freerun/json_input.hpp"
+#include "freerun/output_dir.hpp"
 #include "freerun/trajectory.hpp"
 #include "freerun/version.hpp"
 
@@ -42,12 +43,15 @@ void add_cfd_commands(CLI::App& app) {
     set_action(cmd, [spec, level, out] {
       using namespace freerun::cfd;
       const auto s = at_level(read_revolution_mesh_spec(*spec), mesh_level_from_string(*level, *spec));
+      check_revolution_mesh_memory(s, *spec, false);
+      OutputDir dir(*out, OutputDir::Mode::staged);
       Mesh m = make_revolution_mesh(s);
       validate_mesh(m, *spec);
-      write_polymesh(m, *out + "/constant/polyMesh");
-      write_vtk(m, *out + "/mesh.vtk", {});
+      write_polymesh(m, dir.path() + "/constant/polyMesh");
+      write_vtk(m, dir.path() + "/mesh.vtk", {});
       const auto q = mesh_quality(m);
-      std::ofstream(*out + "/mesh_quality.txt") << "freerun " << version() << "\n" << q.text();
+      write_text_atomic(dir.path() + "/mesh_quality.txt", "freerun " + std::string(version()) + "\n" + q.text());
+      dir.commit();
       std::cout << "mesh " << *spec << " level " << *level << ": first cell height " << s.first_cell_height
                 << " m\n" << q.text();
     });
@@ -67,7 +71,12 @@ void add_cfd_commands(CLI::App& app) {
       const CfdCase c = read_cfd_case(*file);
       RunOptions o;
       o.restart = *restart;
+      if (c.mesh_kind == "generate")  // the memory estimate before the output folder is made
+        check_revolution_mesh_memory(at_level(read_revolution_mesh_spec(c.mesh_path), mesh_level_from_string(c.mesh_level, c.file)),
+                                     c.mesh_path, true);
+      OutputDir dir(c.output_dir, OutputDir::Mode::in_place, "/output/directory of " + *file);
       const RunSummary s = run_case(c, o);
+      if (s.status != RunStatus::diverged) dir.commit();
       for (const auto& f : s.forces)
         std::printf("%s: X %.6g N (pressure %.6g, viscous %.6g), body axes\n", f.patch.c_str(), f.total_N().x(),
                     f.pressure_N.x(), f.viscous_N.x());
@@ -98,6 +107,7 @@ void add_cfd_commands(CLI::App& app) {
     cmd->add_option("--dim", *dim, "dimension for --cells and --runs (2 for a wedge, 3)");
     set_action(cmd, [h, f, runs, out, cells, dim] {
       using namespace freerun::cfd;
+      if (*dim != 2 && *dim != 3) throw InputError("", "--dim", "2 or 3", std::to_string(*dim));
       if (!runs->empty()) {
         if (!h->empty() || !f->empty()) throw InputError("", "--runs", "either --runs or --h and --f", "both");
         std::array<nlohmann::json, 3> m;
@@ -123,7 +133,14 @@ void add_cfd_commands(CLI::App& app) {
         std::printf("%-28s %12s %12s %12s  %-11s %7s %10s  %s\n", "metric", "fine", "medium", "coarse", "kind", "p", "GCI_fine",
                     "interval");
         for (const auto& u : us) {
-          const bool ordered = u.kind == "monotone" || u.kind == "oscillatory";
+          if (!std::isfinite(u.f[0]) || !std::isfinite(u.f[1]) || !std::isfinite(u.f[2]) || !std::isfinite(u.low) ||
+              !std::isfinite(u.high)) {
+            std::printf("%-28s not finite in every run; left out\n", u.name.c_str());
+            continue;
+          }
+          const bool ordered = (u.kind == "monotone" || u.kind == "oscillatory") && std::isfinite(u.gci.p) &&
+                               std::isfinite(u.gci.gci_fine) && std::isfinite(u.gci.f_ext) &&
+                               std::isfinite(u.gci.gci_medium);
           char p[32] = "-", gci[32] = "-";
           if (ordered) {
             std::snprintf(p, sizeof p, "%.3g", u.gci.p);
@@ -160,9 +177,23 @@ void add_cfd_commands(CLI::App& app) {
         for (auto& x : hh) x = std::pow(x, -1.0 / *dim);
       if (!(hh[0] < hh[1] && hh[1] < hh[2]))
         throw InputError("", "--h", "h1 < h2 < h3 (fine to coarse)", "");
+      for (int k = 0; k < 3; ++k) {
+        if (!std::isfinite(hh[k]) || !(hh[k] > 0))
+          throw InputError("", "--h", *cells ? "positive cell counts" : "positive cell sizes",
+                           format_number((*h)[k]) + " (value " + std::to_string(k + 1) + ")");
+        if (!std::isfinite((*f)[k]))
+          throw InputError("", "--f", "finite solutions", format_number((*f)[k]) + " (value " + std::to_string(k + 1) + ")");
+      }
+      if (*dim != 2 && *dim != 3) throw InputError("", "--dim", "2 or 3", std::to_string(*dim));
       const auto g = grid_convergence_index(hh[0], hh[1], hh[2], (*f)[0], (*f)[1], (*f)[2]);
+      for (double x : {g.p, g.f_ext, g.e_a21, g.e_ext21, g.gci_fine, g.gci_medium})
+        if (!g.diverging && !g.equal && !std::isfinite(x))
+          throw RunFailure("the grid convergence index is not defined for these solutions (p = " + format_number(g.p) +
+                           ", e_a21 = " + format_number(g.e_a21) + "): " + g.note);
       if (g.diverging || g.equal) {
-        std::printf("e_a21 = %.4f %%\n%s\n", 100 * g.e_a21, g.note.c_str());
+        if (std::isfinite(g.e_a21)) std::printf("e_a21 = %.4f %%\n", 100 * g.e_a21);
+        else std::printf("e_a21 undefined (f1 = 0)\n");
+        std::printf("%s\n", g.note.c_str());
         return;
       }
       std::printf("apparent order p = %.4f\nextrapolated f = %.6g\ne_a21 = %.4f %%\ne_ext21 = %.4f %%\nGCI_fine = %.4f %%\nGCI_medium = %.4f %%\n%s\n",

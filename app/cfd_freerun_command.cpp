@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "app/commands.hpp"
+#include "freerun/output_dir.hpp"
 #include "freerun/manoeuvre.hpp"
 #include "freerun/vehicle.hpp"
 
@@ -33,6 +34,8 @@ void add_cfd_freerun_command(CLI::App& cfd_group) {
     const CfdFreeRunSettings s = read_cfd_free_run_settings(*settings);
     const Vehicle v = load_vehicle(*vehicle);
     const Manoeuvre m = load_manoeuvre(*manoeuvre);
+    check_cfd_free_run(s, v, m);
+    OutputDir dir(*out, OutputDir::Mode::in_place);  // the checkpoints stay for --restart
     CfdFreeRunOptions o;
     o.output_dir = *out;
     o.restart = *restart;
@@ -43,6 +46,7 @@ void add_cfd_freerun_command(CLI::App& cfd_group) {
     std::cout << "finished " << r.steps << " steps in " << r.wall_time_s << " s; metrics:\n";
     for (const auto& [k, val] : r.metrics.items())
       if (val.is_number()) std::printf("  %-32s %.4f\n", k.c_str(), val.get<double>());
+    dir.commit();
     std::cout << "written to " << *out << "\n";
   });
 #else

@@ -2,8 +2,14 @@
 // The `freerun` command is wired here: one file per command group, each adding its
 // subcommands to the app. Commands only parse options and call the libraries.
 //
-// Exit status: 0 success; 1 unexpected error; 2 bad input (InputError, nothing written);
-// 3 a run that failed (diverged, did not converge): message names time and state.
+// Exit status (main.cpp maps every outcome to one of these; `freerun --help` lists them):
+//   0  done
+//   2  bad input: a file, key or option that is missing, unreadable or out of its domain,
+//      an output path that cannot be a folder, an output folder another writer holds;
+//      the message names the file and key (or the option); nothing is written
+//   3  the run failed: diverged, did not converge, a fit that failed, a resource the
+//      machine lacks, or an internal error; the message says what and where
+// and nothing else (CLI11's own parse errors, 105 and the like, are mapped to 2).
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <stdexcept>
@@ -16,6 +22,15 @@ class RunFailure : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// The exit statuses, for `freerun --help`.
+inline constexpr const char* exit_status_help =
+    "Exit status: 0 done; 2 bad input (the message names the file and key or the option; nothing "
+    "written); 3 the run failed (diverged, did not converge, out of a resource); nothing else.";
+
+/// Check of an option naming an input file: "FILE: expected a readable file, found a
+/// directory" (and "no such file", "unreadable"), so that CLI11 reports it as bad input.
+const CLI::Validator& readable_file();
 
 /// Register a subcommand's action; errors are mapped to exit codes by main().
 void set_action(CLI::App* cmd, std::function<void()> action);

@@ -5,6 +5,7 @@
 #include "freerun/coefficients.hpp"
 #include "freerun/json_input.hpp"
 #include "freerun/manoeuvre.hpp"
+#include "freerun/output_dir.hpp"
 #include "freerun/report.hpp"
 #include "freerun/vehicle.hpp"
 #include "rom/sensitivity.hpp"
@@ -20,6 +21,7 @@ void compare_action(const std::vector<std::string>& runs, std::vector<std::strin
   Diagnostics diag;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     try {
+      require_complete(runs[i], "a run directory");
       rep.runs.push_back(load_report_run(runs[i], i < labels.size() ? labels[i] : runs[i]));
     } catch (const InputError& e) {
       for (const auto& d : e.diagnostics()) diag.add(d);
@@ -32,6 +34,9 @@ void compare_action(const std::vector<std::string>& runs, std::vector<std::strin
       for (const auto& d : e.diagnostics()) diag.add(d);
     }
   }
+  if (labels.size() > runs.size())
+    diag.add("", "--label", "at most one label per run (" + std::to_string(runs.size()) + ")",
+             std::to_string(labels.size()) + " labels");
   diag.throw_if_any();
   if (rep.title.empty()) rep.title = "freerun comparison: " + run_manoeuvre(rep.runs.front());
   if (sensitivity) {
@@ -48,7 +53,9 @@ void compare_action(const std::vector<std::string>& runs, std::vector<std::strin
       r.sensitivity = rom::metric_sensitivity(v, c, m, rom::SimulationSettings{}, keys);
     }
   }
-  write_report(rep, out);
+  OutputDir dir(out, OutputDir::Mode::staged);
+  write_report(rep, dir.path());
+  dir.commit();
   std::cout << report_markdown(rep, "report").substr(0, report_markdown(rep, "report").find("## Figures"));
   std::cout << "written to " << out << "/report.html and report.md\n";
 }

@@ -1,4 +1,5 @@
 // `freerun captive --model rom` and `freerun identify`: issue 3.
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -7,6 +8,7 @@
 #include "app/commands.hpp"
 #include "freerun/coefficients.hpp"
 #include "freerun/json_input.hpp"
+#include "freerun/output_dir.hpp"
 #include "freerun/trajectory.hpp"
 #include "freerun/vehicle.hpp"
 #include "freerun/version.hpp"
@@ -38,15 +40,18 @@ void captive_action(const CaptiveOptions& o) {
   if (o.coefficients.empty())
     throw InputError("", "--coefficients", "a coefficient file for the fast model", "none");
   CoefficientSet c = load_coefficients(o.coefficients);
+  if (!(std::isfinite(o.noise) && o.noise >= 0 && o.noise < 1))
+    throw InputError("", "--noise", "a force noise from 0 to 1 (a fraction of each channel's RMS)", format_number(o.noise));
   rom::CaptiveNoise noise;
   noise.fraction = o.noise;
   noise.seed = o.seed;
   noise.reference = o.noise_reference == "record" ? rom::CaptiveNoise::Reference::record
                                                   : rom::CaptiveNoise::Reference::programme;
   const auto records = rom::run_virtual_captive(prog, c, noise, o.coefficients);
+  OutputDir dir(o.out, OutputDir::Mode::staged);
   std::size_t samples = 0;
   for (const auto& r : records) {
-    write_record(o.out, r);
+    write_record(dir.path(), r);
     samples += r.samples.size();
   }
   nlohmann::json summary;
@@ -60,7 +65,8 @@ void captive_action(const CaptiveOptions& o) {
   nlohmann::json names = nlohmann::json::array();
   for (const auto& r : records) names.push_back(r.name);
   summary["records"] = names;
-  write_json_atomic((fs::path(o.out) / "campaign.json").string(), summary);
+  write_json_atomic((fs::path(dir.path()) / "campaign.json").string(), summary);
+  dir.commit();
   std::cout << prog.name << " (" << prog.vehicle << "): " << records.size() << " virtual captive records, "
             << samples << " samples, fast model with " << o.coefficients;
   if (o.noise > 0) std::cout << ", noise " << o.noise << " (" << o.noise_reference << " RMS, seed " << o.seed << ")";
@@ -74,6 +80,7 @@ struct IdentifyOptions {
   double loss_scale = 0.0;
   int reweight_passes = 2;
   bool no_harmonic = false;
+  bool skip_bad_records = false;
   double numerical_uncertainty = 0.0;
   int numerical_refits = 200;
 };
@@ -92,7 +99,10 @@ void identify_action(const IdentifyOptions& o, const std::string& command) {
     throw InputError("", "--reweight-passes", "0 to 20 passes", std::to_string(o.reweight_passes));
   if (o.numerical_refits < 2)
     throw InputError("", "--numerical-refits", "at least 2 refits", std::to_string(o.numerical_refits));
+  check_output_file(o.out, "-o");
+  if (!o.report.empty()) check_output_file(o.report, "--report");
   IdentifyRequest rq;
+  rq.skip_bad_records = o.skip_bad_records;
   rq.records = o.records;
   rq.vehicle = o.vehicle;
   rq.out = o.out;
@@ -108,6 +118,9 @@ void identify_action(const IdentifyOptions& o, const std::string& command) {
   rq.numerical_refits = o.numerical_refits;
   rq.command = command;
   const IdentifyOutcome res = identify(rq);
+  for (const auto& d : res.skipped) std::cout << "skipped: " << d.message() << "\n";
+  if (!res.skipped.empty())
+    std::cout << res.skipped.size() << " problem(s) skipped (--skip-bad-records); listed in the coefficient file's provenance\n";
   const FitResult& fit = res.fit;
   const auto& comparison = res.comparison;
   if (!fit.ok()) {
@@ -150,10 +163,10 @@ void add_identification_commands(CLI::App& app) {
     cmd->add_option("--model", o.model, "the model that produces the forces: rom (the fast coefficient model)")
         ->required()
         ->check(CLI::IsMember({"rom"}));
-    cmd->add_option("programme", o.programme, "captive programme JSON")->required()->check(CLI::ExistingFile);
+    cmd->add_option("programme", o.programme, "captive programme JSON")->required()->check(readable_file());
     cmd->add_option("--coefficients", o.coefficients, "coefficient file of the fast model")
         ->required()
-        ->check(CLI::ExistingFile);
+        ->check(readable_file());
     cmd->add_option("-o,--output", o.out, "output directory: <run>.csv + <run>.json per run, campaign.json")
         ->required();
     cmd->add_option("--noise", o.noise,
@@ -170,7 +183,7 @@ void add_identification_commands(CLI::App& app) {
     auto* cmd = app.add_subcommand("identify", "Fit hydrodynamic coefficients to captive records (Ceres)");
     static IdentifyOptions o;
     cmd->add_option("records", o.records, "captive records: sidecars (.json), CSVs or directories")->required();
-    cmd->add_option("--vehicle", o.vehicle, "vehicle JSON the records belong to")->required()->check(CLI::ExistingFile);
+    cmd->add_option("--vehicle", o.vehicle, "vehicle JSON the records belong to")->required()->check(readable_file());
     cmd->add_option("-o,--output", o.out, "coefficient file to write")->required();
     cmd->add_option("--add-term", o.add, "fit this term as well (repeatable)");
     cmd->add_option("--drop-term", o.drop, "never fit this term (repeatable)");
@@ -185,8 +198,11 @@ void add_identification_commands(CLI::App& app) {
     cmd->add_option("--report", o.report, "fit report (markdown; the plot goes beside it as .svg)");
     cmd->add_option("--base", o.base,
                     "coefficient file giving the terms no record excites (marked as not identified)")
-        ->check(CLI::ExistingFile);
+        ->check(readable_file());
     cmd->add_flag("--no-harmonic", o.no_harmonic, "skip the harmonic analysis of the PMM runs");
+    cmd->add_flag("--skip-bad-records", o.skip_bad_records,
+                  "fit the records that can be read and list the damaged, truncated, empty or missing ones "
+                  "(default: refuse them)");
     cmd->add_option("--numerical-uncertainty", o.numerical_uncertainty,
                     "relative numerical uncertainty of each record's forces (e.g. a CFD grid study's GCI), carried "
                     "into the standard errors by refits of perturbed records (0: statistical only)");

@@ -16,7 +16,11 @@
 //   compare-<m>    write_report with the fast model (captive fit, and refined), the CFD free
 //                  run and the reference
 // The selected level is read and checked completely (its files, their keys, the settings
-// against the programme and vehicle) before any stage runs; the other levels only when run.
+// against the programme and vehicle, the coefficient files the stages read, the term names)
+// before anything is written; the other levels only when run, and all of them by `check`.
+// The work directory is written in place (freerun/output_dir.hpp): locked against a second
+// writer and marked unfinished until every stage has run, so that readers refuse a
+// pipeline that was interrupted while a rerun skips the stages done and resumes the others.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -28,7 +32,10 @@
 #include "app/commands.hpp"
 #include "freerun/coefficients.hpp"
 #include "freerun/json_input.hpp"
+#include "freerun/hydrodynamic_terms.hpp"
+#include "freerun/input_files.hpp"
 #include "freerun/manoeuvre.hpp"
+#include "freerun/output_dir.hpp"
 #include "freerun/metrics.hpp"
 #include "freerun/report.hpp"
 #include "freerun/stages.hpp"
@@ -125,7 +132,7 @@ std::optional<std::string> file_key(JsonObjectReader& r, const std::string& pipe
   }
   if (!rel) return std::nullopt;
   const std::string f = resolve_relative(pipeline, *rel);
-  if (!fs::exists(f)) r.error(key, what, "\"" + *rel + "\" (" + f + "): no such file");
+  check_file_reference(r, key, f, *rel, what);
   return f;
 }
 
@@ -196,6 +203,8 @@ PipelineCase load_pipeline(const std::string& path) {
       if (p.captive_engine == "rom") {
         p.captive_coefficients = file_key(c, path, "coefficients", true, "a coefficient file").value_or("");
         p.noise = c.optional_number("noise").value_or(0.0);
+        c.require(std::isfinite(p.noise) && p.noise >= 0 && p.noise < 1, "noise",
+                  "a force noise from 0 to 1 (a fraction of each channel's RMS)", format_number(p.noise));
         p.seed = c.optional_integer("seed").value_or(1);
       } else {
         CfdCaptiveLevel& k = p.cfd_captive;
@@ -220,6 +229,11 @@ PipelineCase load_pipeline(const std::string& path) {
       p.base = file_key(*id, path, "base", false, "a coefficient file").value_or("");
       p.add_terms = string_list(*id, "add_terms", "an array of term names");
       p.drop_terms = string_list(*id, "drop_terms", "an array of term names");
+      for (const auto& [key, names] : {std::pair{"add_terms", &p.add_terms}, std::pair{"drop_terms", &p.drop_terms}})
+        for (std::size_t i = 0; i < names->size(); ++i)
+          if (!term_index((*names)[i]))
+            id->error(std::string(key) + "/" + std::to_string(i), "a term of the term table (freerun terms)",
+                      "\"" + (*names)[i] + "\"");
       p.numerical_uncertainty = id->optional_number("numerical_uncertainty").value_or(0.0);
       id->require(p.numerical_uncertainty >= 0 && p.numerical_uncertainty <= 0.5, "numerical_uncertainty",
                   "a relative uncertainty of the records' forces between 0 and 0.5", format_number(p.numerical_uncertainty));
@@ -229,12 +243,12 @@ PipelineCase load_pipeline(const std::string& path) {
     if (!l.has("manoeuvres")) l.error("manoeuvres", "an array of manoeuvre files", "it missing");
     for (std::size_t i = 0; const auto& rel : string_list(l, "manoeuvres", "an array of manoeuvre files")) {
       p.manoeuvres.push_back(resolve_relative(path, rel));
-      if (!fs::exists(p.manoeuvres.back()))
-        l.error("manoeuvres/" + std::to_string(i), "a manoeuvre file", "\"" + rel + "\" (" + p.manoeuvres.back() + "): no such file");
+      check_file_reference(l, "manoeuvres/" + std::to_string(i), p.manoeuvres.back(), rel, "a readable manoeuvre file");
       ++i;
     }
     if (auto mc = l.optional_object("montecarlo")) {
       p.mc_samples = mc->integer("samples", 100);
+      mc->require(p.mc_samples >= 2, "samples", "at least 2 coefficient sets drawn", std::to_string(p.mc_samples));
       p.mc_seed = mc->optional_integer("seed").value_or(1);
       mc->finish();
     }
@@ -325,8 +339,10 @@ void prune_campaign(const std::string& dir, const std::vector<std::string>& runs
   }
 }
 
+/// Run a level; with `check_only`, stop after the checks of every input of every stage
+/// (what `freerun check` runs), before anything is written.
 void pipeline_action(const std::string& file, const std::string& level_name, const std::string& out_opt,
-                     const std::vector<std::string>& force) {
+                     const std::vector<std::string>& force, bool check_only = false) {
   const PipelineCase pc = load_pipeline(file);
   const PipelineLevel* L = nullptr;
   std::string names;
@@ -354,9 +370,42 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
                format_number(v.reference_length) + " m");
   }
   std::vector<Manoeuvre> ms;
-  for (const auto& f : L->manoeuvres) {
-    ms.push_back(parse_manoeuvre(load_json_file(f), f, diag));
+  for (std::size_t i = 0; i < L->manoeuvres.size(); ++i) {
+    const std::string& f = L->manoeuvres[i];
+    try {
+      ms.push_back(parse_manoeuvre(load_json_file(f), f, diag));
+    } catch (const InputError& e) {
+      for (const auto& d : e.diagnostics()) diag.add(d);
+      continue;
+    }
     check_manoeuvre_against_vehicle(ms.back(), v, diag);
+    for (std::size_t k = 0; k + 1 < ms.size(); ++k)
+      if (ms[k].name == ms.back().name)
+        diag.add(file, at + "/manoeuvres/" + std::to_string(i),
+                 "manoeuvres of distinct names (each has its folders fast/<name>, report/<name>...)",
+                 "\"" + ms.back().name + "\" (" + f + "), as " + ms[k].file);
+  }
+  // the coefficient files the stages read, as the stages read them
+  auto check_coefficients = [&](const std::string& f, const std::string& key, double L_ref, const std::string& of) {
+    try {
+      const CoefficientSet c = load_coefficients(f);
+      if (std::abs(c.reference_length - L_ref) > 1e-9 * L_ref)
+        diag.add(f, "/reference_length_m",
+                 "the reference length of " + of + " (" + format_number(L_ref) + " m), as " + file + " " + key + " uses it",
+                 format_number(c.reference_length) + " m");
+    } catch (const InputError& e) {
+      for (const auto& d : e.diagnostics()) diag.add(d);
+    }
+  };
+  if (L->captive_engine == "rom" && diag.empty())
+    check_coefficients(L->captive_coefficients, at + "/captive/coefficients", programme.reference_length, L->programme);
+  if (!L->base.empty()) check_coefficients(L->base, at + "/identify/base", v.reference_length, pc.vehicle);
+  if (!pc.reference.empty()) {
+    try {
+      (void)load_reference_data(pc.reference);
+    } catch (const InputError& e) {
+      for (const auto& d : e.diagnostics()) diag.add(d);
+    }
   }
   diag.throw_if_any();
   const bool cfd_free = L->free_run_engine == "cfd";
@@ -414,8 +463,10 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
     diag.add(file, at + "/free_runs/engine", "\"none\" (this build has no CFD solver)", "\"cfd\"");
 #endif
   diag.throw_if_any();
+  if (check_only) return;
 
-  fs::create_directories(work);
+  // in place: the stage records and the CFD checkpoints let a rerun skip and resume
+  OutputDir out_dir(work, OutputDir::Mode::in_place, out_opt.empty() ? "the work directory" : "--output");
   StageRunner runner(work);
   auto forced = [&](const std::string& s) {
     return std::find(force.begin(), force.end(), s) != force.end() || std::find(force.begin(), force.end(), "all") != force.end();
@@ -754,6 +805,7 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
   }
   std::cout << "\n" << pc.name << ", level " << L->name << " (" << L->note << "), freerun " << version() << "\n\n"
             << metrics_table(names_done, metrics) << "\nwork directory: " << work << "\n";
+  out_dir.commit();  // every stage ran; a run that did not complete is a result (failed.json)
   if (!failures.empty()) {
     std::string msg = std::to_string(failures.size()) + " run(s) did not complete (their columns are empty; the reports say why):";
     for (const auto& f : failures) msg += "\n  " + f;
@@ -765,7 +817,17 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
 
 bool check_pipeline_file(const std::string& tag, const std::string& file) {
   if (tag != "pipeline") return false;
-  (void)load_pipeline(file);  // the structure of every level; a level's files are checked when it runs
+  // every level as `freerun pipeline --level L` checks it before it writes anything
+  const PipelineCase pc = load_pipeline(file);
+  Diagnostics all;
+  for (const auto& l : pc.levels) {
+    try {
+      pipeline_action(file, l.name, "", {}, true);
+    } catch (const InputError& e) {
+      for (const auto& d : e.diagnostics()) all.add(d);
+    }
+  }
+  all.throw_if_any();
   return true;
 }
 
@@ -773,7 +835,7 @@ void add_pipeline_commands(CLI::App& app) {
   auto* cmd = app.add_subcommand("pipeline", "Captive runs -> identification -> fast predictions -> reports, skipping up-to-date stages");
   static std::string file, level = "quick", out;
   static std::vector<std::string> force;
-  cmd->add_option("case", file, "pipeline JSON")->required()->check(CLI::ExistingFile);
+  cmd->add_option("case", file, "pipeline JSON")->required()->check(readable_file());
   cmd->add_option("--level", level, "level of the case to run")->capture_default_str();
   cmd->add_option("-o,--output", out, "work directory (default out/pipeline/<name>-<level>)");
   cmd->add_option("--force", force, "rerun these stages even if up to date ('all' for every stage)");

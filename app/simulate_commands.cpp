@@ -1,6 +1,7 @@
 // `freerun simulate`, `freerun sweep`, `freerun check`, `freerun terms`.
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <fstream>
 #include <iostream>
 #include <iomanip>
@@ -12,6 +13,8 @@
 #include "freerun/json_input.hpp"
 #include "freerun/manoeuvre.hpp"
 #include "freerun/metrics.hpp"
+#include "freerun/output_dir.hpp"
+#include "freerun/input_files.hpp"
 #include "freerun/trajectory.hpp"
 #include "freerun/vehicle.hpp"
 #include "freerun/report.hpp"
@@ -33,6 +36,12 @@ struct RomOptions {
   double atol = 1e-10;
   double rk4_step = 1e-3;
   std::string attitude = "quaternion";
+  /// The options' domains, each error naming its option.
+  void check(Diagnostics& d) const {
+    if (!(rtol > 0 && rtol < 1)) d.add("", "--rtol", "a relative tolerance between 0 and 1", format_number(rtol));
+    if (!(atol > 0)) d.add("", "--atol", "a positive absolute tolerance", format_number(atol));
+    if (!(rk4_step > 0)) d.add("", "--rk4-step", "a positive step, s", format_number(rk4_step));
+  }
   rom::SimulationSettings settings() const {
     rom::SimulationSettings s;
     s.integrator.method = integrator;
@@ -61,6 +70,7 @@ CoefficientSet coefficients_for(const Vehicle& v, const std::string& option) {
   if (path.empty())
     throw InputError(v.file, "/coefficients",
                      "a coefficient file (in the vehicle file or with --coefficients)", "none");
+  if (!option.empty()) require_file_reference("", "--coefficients", option, "a readable coefficient file");
   CoefficientSet c = load_coefficients(path);
   if (std::abs(c.reference_length - v.reference_length) > 1e-9 * v.reference_length)
     throw InputError(path, "/reference_length_m",
@@ -81,14 +91,21 @@ void simulate_action(const std::string& vehicle_file, const std::vector<std::str
     try {
       ms.push_back(parse_manoeuvre(load_json_file(f), f, diag));
       check_manoeuvre_against_vehicle(ms.back(), v, diag);
+      for (std::size_t k = 0; k + 1 < ms.size(); ++k)
+        if (ms[k].name == ms.back().name)
+          diag.add(f, "/name", "a name no other manoeuvre of the command has (each run gets a folder of that name)",
+                   "\"" + ms.back().name + "\", as in " + ms[k].file);
     } catch (const InputError& e) {
       for (const auto& d : e.diagnostics()) diag.add(d);
     }
   }
+  o.check(diag);
   diag.throw_if_any();
   const auto s = o.settings();
   std::string err;
   if (!s.IsValid(&err)) throw InputError("", "--integrator", "valid integrator settings", err);
+  std::optional<OutputDir> dir;
+  if (!out_dir.empty()) dir.emplace(out_dir, OutputDir::Mode::staged);
   std::vector<rom::SimulationResult> results = rom::run_parallel(v, c, ms, s, 0);
   for (std::size_t i = 0; i < results.size(); ++i)
     if (results[i].summary.status != rom::RunStatus::completed)
@@ -99,9 +116,9 @@ void simulate_action(const std::string& vehicle_file, const std::vector<std::str
   for (std::size_t i = 0; i < results.size(); ++i) {
     names.push_back(ms[i].name);
     metrics.push_back(results[i].metrics);
-    if (!out_dir.empty())
-      rom::write_simulation(results.size() == 1 ? out_dir : out_dir + "/" + ms[i].name, results[i], c);
+    if (dir) rom::write_simulation(results.size() == 1 ? dir->path() : dir->path() + "/" + ms[i].name, results[i], c);
   }
+  if (dir) dir->commit();
   std::cout << v.name << ", coefficients " << c.provenance.value("file", "") << "\n"
             << "freerun " << version() << ", fast model (" << o.integrator << ")\n\n"
             << metrics_table(names, metrics);
@@ -114,6 +131,13 @@ void sweep_action(const std::string& file, const std::string& out_dir, unsigned 
   const Vehicle base = load_vehicle(def.vehicle_file);
   const CoefficientSet c = coefficients_for(base, def.coefficients_file);
   const auto cases = rom::sweep_cases(def);
+  Diagnostics options;
+  o.check(options);
+  options.throw_if_any();
+  std::string err;
+  if (!o.settings().IsValid(&err)) throw InputError("", "--integrator", "valid integrator settings", err);
+  std::optional<OutputDir> dir;
+  if (!out_dir.empty()) dir.emplace(out_dir, OutputDir::Mode::staged);
   const auto results = rom::run_parallel(cases, c, o.settings(), threads);
   std::vector<std::string> keys;
   for (const auto& r : results)
@@ -142,7 +166,8 @@ void sweep_action(const std::string& file, const std::string& out_dir, unsigned 
     ms.push_back(ok ? results[i].metrics : nlohmann::json{{"failed", results[i].summary.message}});
   }
   std::cout << metrics_table(names, ms);
-  if (!out_dir.empty()) {
+  if (dir) {
+    const std::string& out_dir = dir->path();
     write_text_atomic(out_dir + "/sweep.csv", csv.str());
     nlohmann::json side = {{"freerun_version", version()}, {"sweep", file},
                            {"vehicle", base.resolved}, {"coefficients", c.provenance.value("file", "")},
@@ -182,7 +207,8 @@ void sweep_action(const std::string& file, const std::string& out_dir, unsigned 
       write_text_atomic(out_dir + "/sweep-" + k + ".svg", render_svg(plot));
       ++n_plots;
     }
-    std::cout << "\nwritten to " << out_dir << "/sweep.csv, sweep.json and " << n_plots << " plots\n";
+    dir->commit();
+    std::cout << "\nwritten to " << dir->final_path() << "/sweep.csv, sweep.json and " << n_plots << " plots\n";
   }
 }
 
@@ -200,28 +226,33 @@ void montecarlo_action(const std::string& vehicle_file, const std::string& manoe
   mc.coverage = coverage;
   std::string err;
   if (!mc.IsValid(&err)) diag.add("", "--samples/--coverage", err, "");
+  o.check(diag);
+  if (diag.empty() && !o.settings().IsValid(&err)) diag.add("", "--integrator", "valid integrator settings", err);
   std::vector<std::size_t> terms;
   rom::coefficient_covariance(c, &terms);
   if (terms.empty())
     diag.add(c.provenance.value("file", ""), "/terms", "coefficients with standard errors (an identified set)",
              "no term has a std_error");
   diag.throw_if_any();
+  OutputDir dir(out_dir, OutputDir::Mode::staged);
   const auto r = rom::monte_carlo(v, c, m, o.settings(), mc);
   if (r.nominal.summary.status != rom::RunStatus::completed)
     throw RunFailure(m.name + ": " + r.nominal.summary.message + "; no output written");
-  rom::write_simulation(out_dir, r.nominal, c);
+  const std::string& out = dir.path();
+  rom::write_simulation(out, r.nominal, c);
   Trajectory lo = r.nominal.trajectory, hi = r.nominal.trajectory;
   lo.samples = r.band_low;
   hi.samples = r.band_high;
-  write_trajectory_csv(out_dir + "/band-low.csv", lo);
-  write_trajectory_csv(out_dir + "/band-high.csv", hi);
+  write_trajectory_csv(out + "/band-low.csv", lo);
+  write_trajectory_csv(out + "/band-high.csv", hi);
   nlohmann::json u = {{"freerun_version", version()}, {"samples", samples}, {"seed", seed},
                       {"coverage", coverage}, {"failed_samples", r.failed},
                       {"uncertain_terms", terms.size()}, {"metric_intervals", r.metric_intervals},
                       {"metric_statistics", r.metric_statistics},
                       {"note", "coefficients drawn from the multivariate normal of their values, standard errors "
                                "and correlations; bands are pointwise quantiles of each channel"}};
-  write_json_atomic(out_dir + "/uncertainty.json", u);
+  write_json_atomic(out + "/uncertainty.json", u);
+  dir.commit();
   std::vector<std::string> names{m.name};
   std::vector<nlohmann::json> ms{r.nominal.metrics};
   std::cout << metrics_table(names, ms) << "\n" << 100 * coverage << " % intervals over " << samples
@@ -239,14 +270,25 @@ void refine_action(const std::string& vehicle_file, const std::string& coeff_fil
   const CoefficientSet prior = coefficients_for(v, coeff_file);
   std::vector<rom::RefinementTarget> targets;
   Diagnostics diag;
+  check_output_file(out_file);
   for (const auto& r : runs) {
     const std::string side = r + "/trajectory.json";
+    try {
+      require_complete(r, "a run directory");
+    } catch (const InputError& e) {
+      for (const auto& d : e.diagnostics()) diag.add(d);
+      continue;
+    }
     if (!std::filesystem::exists(side)) {
       diag.add(r, "", "a run directory with trajectory.csv and trajectory.json (the manoeuvre it flew)", "no trajectory.json");
       continue;
     }
     const auto j = load_json_file(side);
     const std::string mf = j.value("manoeuvre", nlohmann::json::object()).value("file", std::string());
+    if (const auto problem = file_problem(mf)) {
+      diag.add(side, "/manoeuvre/file", "the readable manoeuvre file the run flew", "\"" + mf + "\": " + *problem);
+      continue;
+    }
     rom::RefinementTarget t;
     t.manoeuvre = parse_manoeuvre(load_json_file(mf), mf, diag);
     t.trajectory = read_trajectory_csv(r + "/trajectory.csv");
@@ -274,8 +316,16 @@ void refine_action(const std::string& vehicle_file, const std::string& coeff_fil
   std::cout << "\nwritten to " << out_file << "\n";
 }
 
+// `check` runs the checks of the commands that read each file: a vehicle with the
+// coefficient file it names (as `simulate` pairs them), a sweep with its cases (as `sweep`),
+// a pipeline with every level's inputs (as `pipeline` before it writes), and every
+// manoeuvre and captive record against every vehicle given in the same call (as
+// `simulate` and `identify --vehicle`).
 void check_action(const std::vector<std::string>& files) {
   Diagnostics all;
+  std::vector<Vehicle> vehicles;
+  std::vector<Manoeuvre> manoeuvres;
+  std::vector<identification::CaptiveRecord> records;
   for (const auto& f : files) {
     try {
       const auto j = load_json_file(f);
@@ -285,21 +335,26 @@ void check_action(const std::vector<std::string>& files) {
         const Vehicle v = parse_vehicle(j, f, d);
         if (d.empty() && !v.coefficients_file.empty()) {
           try {
-            load_coefficients(v.coefficients_file);
+            coefficients_for(v, "");
           } catch (const InputError& e) {
             for (const auto& x : e.diagnostics()) d.add(x);
           }
         }
+        if (d.empty()) vehicles.push_back(v);
       } else if (tag == "manoeuvre") {
-        parse_manoeuvre(j, f, d);
+        const Manoeuvre m = parse_manoeuvre(j, f, d);
+        if (d.empty()) manoeuvres.push_back(m);
       } else if (tag == "coefficients") {
         parse_coefficients(j, f, d);
       } else if (tag == "sweep") {
-        rom::load_sweep(f);
+        const auto def = rom::load_sweep(f);
+        const Vehicle base = load_vehicle(def.vehicle_file);
+        coefficients_for(base, def.coefficients_file);
+        (void)rom::sweep_cases(def);
       } else if (tag == "captive_programme") {
         identification::parse_programme(j, f, d);
       } else if (tag == "captive_record") {
-        identification::read_record(f);
+        records.push_back(identification::read_record(f));
       } else if (tag == "reference_metrics") {
         load_reference_data(f);
       } else if (check_cfd_file(tag, f) || check_pipeline_file(tag, f)) {
@@ -318,6 +373,20 @@ void check_action(const std::vector<std::string>& files) {
       for (const auto& x : e.diagnostics()) all.add(x);
     }
   }
+  for (const auto& v : vehicles)
+    for (const auto& m : manoeuvres) {
+      Diagnostics d;
+      check_manoeuvre_against_vehicle(m, v, d);
+      if (!d.empty()) std::cout << "errors  " << m.file << " with " << v.file << " (" << d.size() << ")\n";
+      all.append(d);
+    }
+  for (const auto& v : vehicles)
+    for (const auto& r : records) {  // as `identify --vehicle` checks them
+      Diagnostics d;
+      identification::check_record_against_vehicle(r, v, d);
+      if (!d.empty()) std::cout << "errors  " << r.label() << " with " << v.file << " (" << d.size() << ")\n";
+      all.append(d);
+    }
   all.throw_if_any();
 }
 
@@ -343,8 +412,8 @@ void add_simulate_commands(CLI::App& app) {
     static std::string vehicle, coeff, out;
     static std::vector<std::string> manoeuvres;
     static RomOptions opt;
-    cmd->add_option("vehicle", vehicle, "vehicle JSON")->required()->check(CLI::ExistingFile);
-    cmd->add_option("manoeuvres", manoeuvres, "manoeuvre JSON files")->required()->check(CLI::ExistingFile);
+    cmd->add_option("vehicle", vehicle, "vehicle JSON")->required()->check(readable_file());
+    cmd->add_option("manoeuvres", manoeuvres, "manoeuvre JSON files")->required()->check(readable_file());
     cmd->add_option("--coefficients", coeff, "coefficient file (default: the vehicle's)");
     cmd->add_option("-o,--output", out,
                     "output directory: trajectory.csv, trajectory.json, metrics.json (one subfolder per manoeuvre when several)");
@@ -356,7 +425,7 @@ void add_simulate_commands(CLI::App& app) {
     static std::string file, out;
     static unsigned threads = 0;
     static RomOptions opt;
-    cmd->add_option("sweep", file, "sweep JSON")->required()->check(CLI::ExistingFile);
+    cmd->add_option("sweep", file, "sweep JSON")->required()->check(readable_file());
     cmd->add_option("-o,--output", out, "output directory for sweep.csv and sweep.json");
     cmd->add_option("-j,--threads", threads, "threads (0: all cores)")->capture_default_str();
     add_rom_options(cmd, opt);
@@ -369,8 +438,8 @@ void add_simulate_commands(CLI::App& app) {
     static unsigned seed = 1;
     static double coverage = 0.95;
     static RomOptions opt;
-    cmd->add_option("vehicle", vehicle, "vehicle JSON")->required()->check(CLI::ExistingFile);
-    cmd->add_option("manoeuvre", manoeuvre, "manoeuvre JSON")->required()->check(CLI::ExistingFile);
+    cmd->add_option("vehicle", vehicle, "vehicle JSON")->required()->check(readable_file());
+    cmd->add_option("manoeuvre", manoeuvre, "manoeuvre JSON")->required()->check(readable_file());
     cmd->add_option("--coefficients", coeff, "coefficient file with standard errors (default: the vehicle's)");
     cmd->add_option("--samples", samples, "number of coefficient sets drawn")->capture_default_str();
     cmd->add_option("--seed", seed, "random seed")->capture_default_str();
@@ -384,7 +453,7 @@ void add_simulate_commands(CLI::App& app) {
     static std::string vehicle, coeff, out;
     static std::vector<std::string> runs, terms;
     static RomOptions opt;
-    cmd->add_option("vehicle", vehicle, "vehicle JSON")->required()->check(CLI::ExistingFile);
+    cmd->add_option("vehicle", vehicle, "vehicle JSON")->required()->check(readable_file());
     cmd->add_option("runs", runs, "run directories (trajectory.csv + trajectory.json) to fit")->required();
     cmd->add_option("--coefficients", coeff, "prior coefficient file (default: the vehicle's)");
     cmd->add_option("--terms", terms, "terms to refine, e.g. --terms Yv Nv Yr Nr Ndr")->required();

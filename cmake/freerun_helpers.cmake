@@ -36,3 +36,30 @@ function(freerun_add_test)
                        PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "OMP_NUM_THREADS=1"
                        DISCOVERY_TIMEOUT 60)
 endfunction()
+
+# The fuzz targets of bench/fuzz, with `suffix` and the extra link options: the libFuzzer
+# executables (bench/fuzz) or the seed-corpus replays built with the normal compiler
+# (tests/fuzz, with bench/fuzz/replay_main.cpp as their main).
+function(freerun_fuzz_targets suffix link_option)
+  set(d ${PROJECT_SOURCE_DIR}/bench/fuzz)
+  set(main "")
+  if(suffix STREQUAL "replay")
+    set(main ${d}/replay_main.cpp)
+  endif()
+  # the mesh readers and what they build on, without the solver
+  add_library(freerun_mesh_io_${suffix} STATIC ${PROJECT_SOURCE_DIR}/cfd/mesh/mesh_io.cpp
+              ${PROJECT_SOURCE_DIR}/cfd/mesh/mesh.cpp ${PROJECT_SOURCE_DIR}/cfd/mesh/mesh_builder.cpp)
+  target_include_directories(freerun_mesh_io_${suffix} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(freerun_mesh_io_${suffix} PUBLIC freerun::core)
+  foreach(t json_loaders record_csv polymesh gmsh)
+    add_executable(fuzz_${t}_${suffix} ${d}/fuzz_${t}.cpp ${main})
+    target_include_directories(fuzz_${t}_${suffix} PRIVATE ${PROJECT_SOURCE_DIR})
+    if(link_option)
+      target_link_options(fuzz_${t}_${suffix} PRIVATE ${link_option})
+    endif()
+  endforeach()
+  target_link_libraries(fuzz_json_loaders_${suffix} PRIVATE freerun::core freerun::identification freerun::rom)
+  target_link_libraries(fuzz_record_csv_${suffix} PRIVATE freerun::core freerun::identification)
+  target_link_libraries(fuzz_polymesh_${suffix} PRIVATE freerun_mesh_io_${suffix})
+  target_link_libraries(fuzz_gmsh_${suffix} PRIVATE freerun_mesh_io_${suffix})
+endfunction()

@@ -1,4 +1,5 @@
 #include "freerun/json_input.hpp"
+#include "freerun/input_files.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -73,8 +74,9 @@ std::string json_excerpt(const nlohmann::json& j) {
 }
 
 nlohmann::json load_json_file(const std::string& path) {
+  if (const auto problem = file_problem(path)) throw InputError(path, "", "a readable JSON file", *problem);
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "a readable JSON file", "no such file or unreadable");
+  if (!in) throw InputError(path, "", "a readable JSON file", "unreadable");
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();

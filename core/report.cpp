@@ -61,6 +61,13 @@ ReferenceData load_reference_data(const std::string& path) {
       m.error(k, "an object of metrics", json_excerpt(*v));
       continue;
     }
+    for (const auto& [metric, value] : v->items())  // a number, or [low, high]
+      if (!value.is_number() && !(value.is_array() && value.size() == 2 && value[0].is_number() && value[1].is_number()) &&
+          !value.is_string())
+        d.add(path, m.path_of(k) + "/" + metric, "a metric value (a number, or [low, high])", json_excerpt(value));
+      else if (value.is_string() && metric.find("note") == std::string::npos && metric != "source")
+        d.add(path, m.path_of(k) + "/" + metric, "a metric value (a number, or [low, high]); text under a key with \"note\"",
+              json_excerpt(value));
     ref.metrics[k] = *v;
   }
   // other manoeuvre names for the same test, e.g. the CFD's fixed-rpm version of a turn:

@@ -1,4 +1,5 @@
 #include "freerun/vehicle.hpp"
+#include "freerun/input_files.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <filesystem>
@@ -231,7 +232,10 @@ Vehicle parse_vehicle(const nlohmann::json& j, const std::string& file, Diagnost
     g.Dpsi = a.quantity("Dpsi", Dimension::angle_per_angular_rate);
     a.finish();
   }
-  if (auto c = r.optional_string("coefficients")) v.coefficients_file = resolve_relative(file, *c);
+  if (auto c = r.optional_string("coefficients")) {
+    v.coefficients_file = resolve_relative(file, *c);
+    check_file_reference(r, "coefficients", v.coefficients_file, *c, "a readable coefficient file");
+  }
   r.finish();
 
   // resolved configuration, SI

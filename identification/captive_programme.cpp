@@ -1,4 +1,5 @@
 #include "identification/captive_programme.hpp"
+#include "freerun/input_files.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -230,6 +231,11 @@ nlohmann::json resolve_extends(const nlohmann::json& j, const std::string& file,
     }
   if (depth >= 8) {
     diag.add(file, "/extends", "a chain of at most 8 base programmes", "more");
+    return j;
+  }
+  if (const auto problem = file_problem(base_path.string())) {
+    diag.add(file, "/extends", "a readable base programme",
+             "\"" + e.get<std::string>() + "\" (" + base_path.string() + "): " + *problem);
     return j;
   }
   files.push_back(base_path.string());

@@ -6,9 +6,12 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <set>
 #include <sstream>
 
+#include "freerun/input_files.hpp"
 #include "freerun/json_input.hpp"
+#include "freerun/output_dir.hpp"
 #include "freerun/trajectory.hpp"
 #include "freerun/units.hpp"
 #include "freerun/vehicle.hpp"
@@ -406,6 +409,7 @@ CaptiveRecord read_record(const std::string& path_in) {
     r.name = s.string("name", fs::path(path).stem().string());
     const std::string csv = s.string("csv", "");
     r.csv_file = resolve_relative(path, csv);
+    if (!csv.empty()) check_file_reference(s, "csv", r.csv_file, csv, "the record's readable CSV file");
     r.vehicle = s.string("vehicle", "");
     r.programme = s.optional_string("programme").value_or("");
     r.reference_length = s.quantity("reference_length", Dimension::length, 1.0);
@@ -459,26 +463,73 @@ CaptiveRecord read_record(const std::string& path_in) {
   return r;
 }
 
-std::vector<std::string> expand_record_paths(const std::vector<std::string>& args) {
-  std::vector<std::string> out;
+RecordPaths find_record_paths(const std::vector<std::string>& args) {
+  RecordPaths out;
   for (const auto& a : args) {
     if (!fs::is_directory(a)) {
-      out.push_back(a);
+      out.paths.push_back(a);
+      continue;
+    }
+    try {
+      require_complete(a, "a folder of captive records");
+    } catch (const InputError& e) {
+      for (const auto& d : e.diagnostics()) out.problems.push_back(d);
       continue;
     }
     std::vector<std::string> found;
+    std::set<std::string> sidecar_stems, csv_stems;
+    std::vector<std::string> listed;
+    std::string campaign;
     for (const auto& e : fs::directory_iterator(a)) {
+      const std::string name = e.path().filename().string();
+      if (name.empty() || name[0] == '.' || !e.is_regular_file()) continue;
+      if (e.path().extension() == ".csv") {
+        csv_stems.insert(e.path().stem().string());
+        continue;
+      }
       if (e.path().extension() != ".json") continue;
-      std::ifstream in(e.path());
-      nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-      if (j.is_object() && j.value("freerun", std::string()) == "captive_record")
+      nlohmann::json j;
+      try {
+        j = load_json_file(e.path().string());
+      } catch (const InputError& err) {
+        for (const auto& d : err.diagnostics()) out.problems.push_back(d);
+        continue;
+      }
+      if (!j.is_object()) {
+        out.problems.push_back({e.path().string(), "", "a JSON object (a captive-record sidecar)", json_type_name(j)});
+        continue;
+      }
+      const std::string tag = j.value("freerun", std::string());
+      if (tag == "captive_record") {
         found.push_back(e.path().string());
+        sidecar_stems.insert(e.path().stem().string());
+      } else if (tag == "captive_campaign" && j.contains("records") && j["records"].is_array()) {
+        campaign = e.path().string();
+        for (const auto& r : j["records"])
+          if (r.is_string()) listed.push_back(r.get<std::string>());
+      }
     }
-    if (found.empty()) throw InputError(a, "", "a directory holding captive-record sidecars", "none");
+    for (const auto& stem : csv_stems)
+      if (!sidecar_stems.count(stem))
+        out.problems.push_back({(fs::path(a) / (stem + ".csv")).string(), "",
+                                "a captive record with its JSON sidecar " + stem + ".json beside it",
+                                "no sidecar (or a sidecar that is not a captive record)"});
+    for (const auto& name : listed)
+      if (!sidecar_stems.count(name))
+        out.problems.push_back({campaign, "/records", "the record '" + name + "' it lists, " +
+                                (fs::path(a) / (name + ".json")).string(), "no such record"});
+    if (found.empty() && out.problems.empty())
+      out.problems.push_back({a, "", "a directory holding captive-record sidecars", "none"});
     std::sort(found.begin(), found.end());
-    out.insert(out.end(), found.begin(), found.end());
+    out.paths.insert(out.paths.end(), found.begin(), found.end());
   }
   return out;
+}
+
+std::vector<std::string> expand_record_paths(const std::vector<std::string>& args) {
+  RecordPaths r = find_record_paths(args);
+  if (!r.problems.empty()) throw InputError(r.problems);
+  return r.paths;
 }
 
 void check_record_against_vehicle(const CaptiveRecord& r, const Vehicle& v, Diagnostics& diag) {

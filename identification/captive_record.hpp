@@ -86,7 +86,17 @@ std::string write_record(const std::string& dir, const CaptiveRecord& r);
 CaptiveRecord read_record(const std::string& path);
 
 /// The record paths named on a command line: sidecars, CSVs or directories (every
-/// captive-record sidecar in it, sorted).
+/// captive-record sidecar in it, sorted), and the problems of the directories: a JSON
+/// file that is empty or not valid JSON (a damaged sidecar), a CSV without its sidecar,
+/// a record that the folder's campaign.json lists but whose sidecar is missing, a folder
+/// a writer has not finished (freerun/output_dir.hpp). Each problem names its file.
+struct RecordPaths {
+  std::vector<std::string> paths;
+  std::vector<Diagnostic> problems;
+};
+RecordPaths find_record_paths(const std::vector<std::string>& args);
+
+/// find_record_paths, throwing InputError with its problems.
 std::vector<std::string> expand_record_paths(const std::vector<std::string>& args);
 
 /// Checks that need the vehicle: the vehicle name, the reference length and the moment

@@ -16,14 +16,25 @@ IdentifyOutcome identify(const IdentifyRequest& o) {
   const Vehicle v = load_vehicle(o.vehicle);
   std::vector<CaptiveRecord> records;
   Diagnostics diag;
-  for (const auto& p : expand_record_paths(o.records)) {
+  std::vector<Diagnostic> skipped;
+  auto bad = [&](const Diagnostic& d) {
+    if (o.skip_bad_records) skipped.push_back(d);
+    else diag.add(d);
+  };
+  const RecordPaths found = find_record_paths(o.records);
+  for (const auto& d : found.problems) bad(d);
+  for (const auto& p : found.paths) {
     try {
-      records.push_back(read_record(p));
-      check_record_against_vehicle(records.back(), v, diag);
+      CaptiveRecord r = read_record(p);
+      check_record_against_vehicle(r, v, diag);
+      records.push_back(std::move(r));
     } catch (const InputError& e) {
-      for (const auto& d : e.diagnostics()) diag.add(d);
+      for (const auto& d : e.diagnostics()) bad(d);
     }
   }
+  if (records.empty() && !skipped.empty())
+    diag.add(o.records.front(), "", "at least one readable captive record (" + std::to_string(skipped.size()) +
+                                        " problems skipped)", "none");
   std::optional<CoefficientSet> base;
   if (!o.base.empty()) {
     try {
@@ -40,6 +51,7 @@ IdentifyOutcome identify(const IdentifyRequest& o) {
   diag.throw_if_any();
 
   IdentifyOutcome out;
+  out.skipped = skipped;
   out.records = records.size();
   out.vehicle_name = v.name;
   FitOptions fo;
@@ -90,6 +102,7 @@ IdentifyOutcome identify(const IdentifyRequest& o) {
   }
   if (!o.report.empty()) c.provenance["report"] = o.report;
   if (!numerical.is_null()) c.provenance["numerical_uncertainty"] = numerical;
+  for (const auto& d : skipped) c.provenance["skipped_records"].push_back(d.message());
   write_json_atomic(o.out, to_json(c));
   out.coefficients = c;
   return out;

@@ -31,6 +31,9 @@ struct IdentifyRequest {
   double numerical_uncertainty = 0.0;
   int numerical_refits = 200;
   std::string command;               ///< for the report
+  /// Fit the records that can be read and list the others (IdentifyOutcome::skipped)
+  /// instead of refusing a damaged, truncated, empty or missing record or sidecar.
+  bool skip_bad_records = false;
 };
 
 struct IdentifyOutcome {
@@ -40,6 +43,7 @@ struct IdentifyOutcome {
   std::size_t records = 0;
   std::string vehicle_name;
   std::string svg;                             ///< residual plot written ("" none)
+  std::vector<Diagnostic> skipped;              ///< with skip_bad_records: what was left out, and why
 };
 
 IdentifyOutcome identify(const IdentifyRequest& r);

@@ -1,9 +1,11 @@
 #include "rom/sweep.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <functional>
 #include <thread>
 
+#include "freerun/input_files.hpp"
 #include "freerun/json_input.hpp"
 
 namespace freerun::rom {
@@ -16,9 +18,18 @@ SweepDefinition load_sweep(const std::string& path) {
   JsonObjectReader r(j, path, "", diag);
   const std::string tag = r.string("freerun", "");
   r.require(tag == "sweep", "freerun", "\"sweep\" (the file type)", "\"" + tag + "\"");
-  d.vehicle_file = resolve_relative(path, r.string("vehicle", ""));
-  if (auto c = r.optional_string("coefficients")) d.coefficients_file = resolve_relative(path, *c);
-  d.manoeuvre_file = resolve_relative(path, r.string("manoeuvre", ""));
+  const std::string vehicle_rel = r.string("vehicle", "");
+  d.vehicle_file = resolve_relative(path, vehicle_rel);
+  const bool vehicle_ok = check_file_reference(r, "vehicle", d.vehicle_file, vehicle_rel, "a readable vehicle file");
+  if (auto c = r.optional_string("coefficients")) {
+    d.coefficients_file = resolve_relative(path, *c);
+    check_file_reference(r, "coefficients", d.coefficients_file, *c, "a readable coefficient file");
+  }
+  const std::string manoeuvre_rel = r.string("manoeuvre", "");
+  d.manoeuvre_file = resolve_relative(path, manoeuvre_rel);
+  const bool manoeuvre_ok =
+      check_file_reference(r, "manoeuvre", d.manoeuvre_file, manoeuvre_rel, "a readable manoeuvre file");
+  (void)vehicle_ok, (void)manoeuvre_ok;
   auto p = r.object("parameters");
   for (const auto& key : p.keys()) {
     SweepParameter sp;
@@ -71,9 +82,26 @@ std::vector<SweepCase> sweep_cases(const SweepDefinition& d) {
     }
     m["name"] = m.value("name", std::string("case")) + suffix;
     const std::string where = " (sweep case" + suffix + ")";
-    c.vehicle = parse_vehicle(v, d.vehicle_file, diag);
-    c.manoeuvre = parse_manoeuvre(m, d.manoeuvre_file + where, diag);
-    if (diag.empty()) check_manoeuvre_against_vehicle(c.manoeuvre, c.vehicle, diag);
+    Diagnostics here;
+    c.vehicle = parse_vehicle(v, d.vehicle_file, here);
+    c.manoeuvre = parse_manoeuvre(m, d.manoeuvre_file + where, here);
+    if (here.empty()) check_manoeuvre_against_vehicle(c.manoeuvre, c.vehicle, here);
+    // a problem with a swept value is the sweep's: it names the sweep file and its key
+    for (Diagnostic e : here.items()) {
+      for (std::size_t k = 0; k < idx.size(); ++k) {
+        const auto& p = d.parameters[k];
+        const std::string& base_file = p.vehicle ? d.vehicle_file : d.manoeuvre_file;
+        const bool same_file = e.file == base_file || e.file.rfind(d.manoeuvre_file + " (", 0) == 0;
+        if (!same_file || (e.path != p.pointer && e.path.rfind(p.pointer + "/", 0) != 0)) continue;
+        e.expected += " (the value for " + p.pointer + " of " + base_file + ")";
+        e.file = d.file;
+        e.path = "/parameters/" + p.key + "/" + std::to_string(idx[k]);
+        break;
+      }
+      const auto& seen = diag.items();
+      if (std::none_of(seen.begin(), seen.end(), [&](const Diagnostic& x) { return x.message() == e.message(); }))
+        diag.add(e);
+    }
     out.push_back(std::move(c));
     std::size_t k = 0;
     while (k < idx.size() && ++idx[k] == d.parameters[k].values.size()) idx[k++] = 0;

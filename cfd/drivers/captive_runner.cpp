@@ -1,4 +1,5 @@
 #include "cfd/drivers/captive_runner.hpp"
+#include "freerun/input_files.hpp"
 
 #include "cfd/drivers/binary_io.hpp"
 
@@ -685,6 +686,7 @@ CaptiveCfdSettings read_captive_cfd_settings(const std::string& file) {
   }
   r.finish();
   d.throw_if_any();
+  require_file_reference(file, "/case", case_path, "a readable CFD case file (\"freerun\": \"cfd_case\")");
   s.flow_case = read_cfd_case(case_path);
   if (s.flow_case.trip_wire)
     throw InputError(case_path, "/trip_wire", "no trip wire (only `freerun cfd run` models one)", "a trip_wire object");

@@ -1,4 +1,6 @@
 #include "cfd/drivers/cfd_case.hpp"
+#include "freerun/input_files.hpp"
+#include <filesystem>
 
 #include "freerun/vehicle.hpp"
 
@@ -49,7 +51,14 @@ CfdCase read_cfd_case(const std::string& file) {
   {
     auto m = r.object("mesh");
     c.mesh_kind = m.choice("kind", {"generate", "polymesh", "gmsh"});
-    c.mesh_path = resolve(m.string("path"));
+    const std::string mesh_rel = m.string("path");
+    c.mesh_path = resolve(mesh_rel);
+    if (c.mesh_kind == "gmsh" || c.mesh_kind == "generate")
+      check_file_reference(m, "path", c.mesh_path, mesh_rel,
+                           c.mesh_kind == "gmsh" ? "a readable gmsh .msh file" : "a readable mesh specification");
+    else if (c.mesh_kind == "polymesh" && !std::filesystem::is_directory(c.mesh_path))
+      m.error("path", "a polyMesh directory", "\"" + mesh_rel + "\" (" + c.mesh_path + "): " +
+                                                  file_problem(c.mesh_path).value_or("not a directory"));
     if (c.mesh_kind == "generate") c.mesh_level = m.choice("level", {"coarse", "medium", "fine"});
     m.finish();
   }
@@ -212,7 +221,9 @@ Mesh load_case_mesh(const CfdCase& c) {
     return m;
   }
   const auto spec = read_revolution_mesh_spec(c.mesh_path);
-  Mesh m = make_revolution_mesh(at_level(spec, mesh_level_from_string(c.mesh_level, c.file)));
+  const auto at = at_level(spec, mesh_level_from_string(c.mesh_level, c.file));
+  check_revolution_mesh_memory(at, c.mesh_path, true);
+  Mesh m = make_revolution_mesh(at);
   validate_mesh(m, c.mesh_path);
   return m;
 }

@@ -1,4 +1,5 @@
 #include "cfd/drivers/free_run.hpp"
+#include "freerun/input_files.hpp"
 
 #include <omp.h>
 
@@ -120,6 +121,7 @@ CfdFreeRunSettings read_cfd_free_run_settings(const std::string& file) {
   r.finish();
   d.throw_if_any();
   const std::string case_path = resolve_relative(file, case_rel);
+  require_file_reference(file, "/case", case_path, "a readable CFD case file (\"freerun\": \"cfd_case\")");
   s.flow_case = read_cfd_case(case_path);
   if (s.flow_case.trip_wire)
     throw InputError(case_path, "/trip_wire", "no trip wire (only `freerun cfd run` models one)", "a trip_wire object");
@@ -129,6 +131,7 @@ CfdFreeRunSettings read_cfd_free_run_settings(const std::string& file) {
   s.coupling.whole_steps = true;  // the PIMPLE step is constant (CfdFreeRunningFlow::fixed_step)
   if (!steady_rel.empty()) {
     const std::string sp = resolve_relative(file, steady_rel);
+    require_file_reference(file, "/steady_start/case", sp, "a readable CFD case file (\"freerun\": \"cfd_case\")");
     s.steady_case = read_cfd_case(sp);
     if (s.steady_case.trip_wire)
       throw InputError(sp, "/trip_wire", "no trip wire (only `freerun cfd run` models one)", "a trip_wire object");

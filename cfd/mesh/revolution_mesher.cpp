@@ -1,4 +1,5 @@
 #include "cfd/mesh/revolution_mesher.hpp"
+#include "freerun/resource_limits.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -306,10 +307,26 @@ RevolutionMeshSpec read_revolution_mesh_spec(const std::string& file) {
   return s;
 }
 
+double revolution_mesh_cells(const RevolutionMeshSpec& s) {
+  const bool o_grid = s.meridian_topology == "o";
+  const double along = o_grid ? double(s.cells_body)
+                              : double(s.cells_upstream) + double(s.cells_body) + double(s.cells_downstream);
+  const double sectors = s.topology == "wedge" ? 1.0 : double(std::max(1, s.cells_theta));
+  return along * double(std::max(0, s.cells_normal)) * sectors;
+}
+
+void check_revolution_mesh_memory(const RevolutionMeshSpec& s, const std::string& file, bool with_solver) {
+  const double n = revolution_mesh_cells(s);
+  check_memory_estimate(n, n * (with_solver ? solver_bytes_per_cell : mesh_bytes_per_cell),
+                        with_solver ? "a mesh and a solver" : "a mesh", file,
+                        "/medium (cells_upstream + cells_body + cells_downstream) x cells_normal x cells_theta");
+}
+
 Mesh make_revolution_mesh(const RevolutionMeshSpec& s) {
   Diagnostics d;
   s.validate(d, "mesh spec");
   d.throw_if_any();
+  check_revolution_mesh_memory(s, "mesh spec", false);
   const auto hull = make_mesh_hull(s);
   const double L = hull->length();
   // arc-length table of the profile

@@ -94,6 +94,20 @@ double first_cell_height_for_yplus(double yplus, double speed, double length, do
 /// Read a "cfd_mesh" JSON file (cases/suboff/cfd-mesh.json).
 RevolutionMeshSpec read_revolution_mesh_spec(const std::string& file);
 
+/// Cells of the meridian grid times the sectors (the casing's cells not counted): the
+/// size make_revolution_mesh checks against the memory limit before it allocates.
+double revolution_mesh_cells(const RevolutionMeshSpec& spec);
+
+/// Memory per cell, bytes, measured as peak resident size over cells (a full SUBOFF
+/// mesh and a k-omega SST run on it, issue 27): the mesher with its polyMesh, and a
+/// solver's fields, matrices and mesh together.
+inline constexpr double mesh_bytes_per_cell = 1500.0;
+inline constexpr double solver_bytes_per_cell = 6000.0;
+
+/// Refuse (InputError naming `file` and the cell-count keys, freerun/resource_limits.hpp)
+/// a spec whose mesh, with a solver when `with_solver`, exceeds the memory limit.
+void check_revolution_mesh_memory(const RevolutionMeshSpec& spec, const std::string& file, bool with_solver);
+
 Mesh make_revolution_mesh(const RevolutionMeshSpec& spec);
 
 /// The hull of a spec: make_hull(spec.hull), stretched to hull_length / hull_diameter if given.
