@@ -319,9 +319,9 @@ void refine_action(const std::string& vehicle_file, const std::string& coeff_fil
 // `check` runs the checks of the commands that read each file: a vehicle with the
 // coefficient file it names (as `simulate` pairs them), a sweep with its cases (as `sweep`),
 // a pipeline with every level's inputs (as `pipeline` before it writes), and every
-// manoeuvre and captive record against every vehicle given in the same call (as
-// `simulate` and `identify --vehicle`).
-void check_action(const std::vector<std::string>& files) {
+// manoeuvre and captive record against the vehicle (--vehicle, or the one vehicle among
+// the files), as `simulate` and `identify --vehicle` check them.
+void check_action(const std::vector<std::string>& files, const std::string& vehicle_option) {
   Diagnostics all;
   std::vector<Vehicle> vehicles;
   std::vector<Manoeuvre> manoeuvres;
@@ -372,6 +372,18 @@ void check_action(const std::vector<std::string>& files) {
       std::cout << "errors  " << f << "\n";
       for (const auto& x : e.diagnostics()) all.add(x);
     }
+  }
+  // the pairs a command would fly: with one vehicle among the files (or --vehicle), every
+  // manoeuvre and record is checked against it; several vehicles are checked on their own
+  if (!vehicle_option.empty()) {
+    try {
+      vehicles = {load_vehicle(vehicle_option)};
+    } catch (const InputError& e) {
+      for (const auto& x : e.diagnostics()) all.add(x);
+      vehicles.clear();
+    }
+  } else if (vehicles.size() > 1) {
+    vehicles.clear();
   }
   for (const auto& v : vehicles)
     for (const auto& m : manoeuvres) {
@@ -464,8 +476,13 @@ void add_simulate_commands(CLI::App& app) {
   {
     auto* cmd = app.add_subcommand("check", "Validate case files; report every error at once");
     static std::vector<std::string> files;
+    static std::string vehicle;
     cmd->add_option("files", files, "case files")->required();
-    set_action(cmd, [] { check_action(files); });
+    cmd->add_option("--vehicle", vehicle,
+                    "check the manoeuvres and captive records against this vehicle, as simulate and identify do "
+                    "(default: the one vehicle among the files, if there is one)")
+        ->check(readable_file());
+    set_action(cmd, [] { check_action(files, vehicle); });
   }
   {
     auto* cmd = app.add_subcommand("terms", "List the hydrodynamic term table");

@@ -19,7 +19,7 @@ for t in json_loaders record_csv polymesh gmsh; do
   bin=$(find "$build" -name "fuzz_${t}_fuzz" -type f | head -n 1)
   [ -x "$bin" ] || { echo "no fuzz_${t}_fuzz in $build"; exit 2; }
   echo "== $t: $seconds s"
-  (cd "$work/$t" && "$bin" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+  (cd "$work/$t" && "$bin" -max_total_time="$seconds" -max_len=131072 -timeout=10 -rss_limit_mb=2048 \
       -artifact_prefix="$work/$t/" corpus "$src/bench/fuzz/corpus/$t" >"$work/$t/log" 2>&1) || status=1
   grep -E "^#[0-9]+.*(DONE|pulse|NEW)" "$work/$t/log" | tail -n 1
   grep -E "ERROR|SUMMARY|crash-|leak-|timeout-" "$work/$t/log" | head -n 5 || true

@@ -24,6 +24,8 @@ struct BadInput {
   std::vector<std::string> args, expect, absent;
 };
 
+void PrintTo(const BadInput& b, std::ostream* os) { *os << b.id; }
+
 std::vector<BadInput> corpus() {
   std::ifstream in(std::string(FREERUN_SOURCE_DIR) + "/tests/cli/data/bad-input/index.json");
   const auto j = nlohmann::json::parse(in);

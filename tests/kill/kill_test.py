@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """Kill tests of the output folders (issue 27, items 4 and 7).
 
-Each command is run once uninterrupted (the reference), then TRIALS times killed with
-SIGKILL at a random moment between its start and 1.2 times the reference's wall time,
+Each command is run twice uninterrupted (the reference; the two must agree), then started
+until TRIALS runs were killed with SIGKILL at a random moment within the reference's wall time
+(a run that finished first counts as a trial, not as a kill),
 half of the trials over a complete earlier result, half into no folder. After each kill
 the output path must hold the earlier result unchanged, or nothing, or (the commands that
-resume in place: pipeline) a folder marked unfinished that `freerun compare` refuses; a
+resume in place: pipeline) a folder marked unfinished that a reader (identify) refuses; a
 rerun must then give files identical to the reference's (the freerun version and wall
 times aside). Concurrency: a second writer to a folder being written is refused with exit
 2 naming the holder, and a lock left by a killed writer is taken over.
@@ -63,11 +64,18 @@ def digest(folder):
                 data = fh.read()
             if f.endswith(".json"):
                 try:
-                    data = json.dumps(scrub(json.loads(data)), sort_keys=True).encode()
+                    j = scrub(json.loads(data))
+                    if rel.startswith("stages" + os.sep) and isinstance(j, dict):
+                        # hashes of files that hold wall times (the fit report, the coefficients'
+                        # provenance) and the keys made of them: the files themselves are compared
+                        for key in ("inputs", "outputs", "key"):
+                            j.pop(key, None)
+                    data = json.dumps(j, sort_keys=True).encode()
                 except ValueError:
                     pass
             if f.endswith((".md", ".html", ".txt")):
-                data = b"\n".join(l for l in data.split(b"\n") if b"freerun 0." not in l and b"s wall" not in l)
+                data = b"\n".join(l for l in data.split(b"\n")
+                                   if b"freerun 0." not in l and b"s wall" not in l and b"| time |" not in l)
             out[rel] = hashlib.sha256(data).hexdigest()
     return out
 
@@ -89,24 +97,30 @@ def trial_set(binary, name, trials, work, rng, report):
         report(f"{name}: the reference run failed ({rc}):\n{text}")
         return 0, 1
     ref = digest(out)
-    rc, text, _ = run(binary, COMMANDS[name](out))
+    rc, text, wall2 = run(binary, COMMANDS[name](out))
+    if name not in IN_PLACE:
+        wall = min(wall, wall2)  # the second run is warm; a pipeline's skips every stage
     if digest(out) != ref:
         report(f"{name}: two uninterrupted runs differ")
         return 0, 1
     passed = failed = 0
     outcomes = {}
-    for k in range(trials):
+    kills = 0
+    for k in range(4 * trials):
+        if kills == trials:
+            break
         over_earlier = k % 2 == 0
         if not over_earlier:
             shutil.rmtree(out, ignore_errors=True)
         before = digest(out)
-        delay = rng.uniform(0.0, 1.2 * wall)
+        delay = rng.uniform(0.0, wall)
         p = subprocess.Popen([binary, *COMMANDS[name](out)], cwd=SRC, stdout=subprocess.DEVNULL,
                              stderr=subprocess.DEVNULL, start_new_session=True)
         time.sleep(delay)
         finished = p.poll() is not None
         if not finished:
             os.killpg(p.pid, signal.SIGKILL)
+            kills += 1
         p.wait()
         after = digest(out)
         ok = True
@@ -140,7 +154,10 @@ def trial_set(binary, name, trials, work, rng, report):
         else:
             failed += 1
             report(f"{name} trial {k}: killed at {delay:.2f} s: {state}")
-    report(f"{name}: {passed} of {trials} trials passed (reference {wall:.2f} s): " +
+    if kills < trials:
+        failed += 1
+        report(f"{name}: only {kills} of {trials} runs were killed before they finished")
+    report(f"{name}: {passed} of {passed + failed} trials passed, {kills} killed (reference {wall:.2f} s): " +
            ", ".join(f"{v} {k}" for k, v in sorted(outcomes.items())))
     return passed, failed
 
