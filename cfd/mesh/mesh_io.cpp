@@ -43,6 +43,7 @@ class FoamTokens {
     }
     if (c == '"') {
       const std::size_t e = text_.find('"', pos_ + 1);
+      if (e == std::string::npos) fail("a closing quote", "end of file");  // (pos_ = npos + 1 was 0: a loop)
       tok = text_.substr(pos_ + 1, e - pos_ - 1);
       pos_ = e + 1;
       return true;

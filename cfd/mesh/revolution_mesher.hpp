@@ -98,9 +98,11 @@ RevolutionMeshSpec read_revolution_mesh_spec(const std::string& file);
 /// size make_revolution_mesh checks against the memory limit before it allocates.
 double revolution_mesh_cells(const RevolutionMeshSpec& spec);
 
-/// Memory per cell, bytes, measured as peak resident size over cells (a full SUBOFF
-/// mesh and a k-omega SST run on it, issue 27): the mesher with its polyMesh, and a
-/// solver's fields, matrices and mesh together.
+/// Memory per cell, bytes. The mesher with its polyMesh: peak resident size grows by
+/// 1.46 kB per cell from the SUBOFF medium to the fine mesh (17,600 and 35,256 cells:
+/// 38.1 and 63.4 MB). A solver's fields, matrices and mesh: 2.3 kB per cell resident in
+/// the first iterations of the SUBOFF medium resistance run (39 MB), taken as 6 kB for
+/// the turbulence model's and the linear solvers' work arrays not measured apart.
 inline constexpr double mesh_bytes_per_cell = 1500.0;
 inline constexpr double solver_bytes_per_cell = 6000.0;
 
