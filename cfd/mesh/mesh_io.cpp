@@ -276,28 +276,40 @@ Mesh read_gmsh(const std::string& file) {
   };
   std::vector<Elem> surf, vol;
   auto fail = [&](const std::string& exp, const std::string& found) { throw InputError(file, "", exp, found); };
+  // counts of a section header: read, not negative, and no more entries than the file has
+  // bytes (a damaged count otherwise loops or allocates without end)
+  const long bytes = static_cast<long>(std::filesystem::file_size(file));
+  auto counts = [&](const char* section, std::initializer_list<long> ns) {
+    if (!in) fail(std::string("the numbers of the ") + section + " section", "text that is not a count, or the end of the file");
+    for (long n : ns)
+      if (n < 0 || n > bytes) fail(std::string("counts of the ") + section + " section from 0 to the file's size", std::to_string(n));
+  };
   while (std::getline(in, line)) {
     if (line.rfind("$MeshFormat", 0) == 0) {
-      double ver;
-      int ft, ds;
+      double ver = 0;
+      int ft = 0, ds = 0;
       in >> ver >> ft >> ds;
+      counts("$MeshFormat", {});
       if (ver < 4.0 || ver >= 5.0) fail("gmsh format version 4", std::to_string(ver));
       if (ft != 0) fail("an ASCII gmsh file", "binary");
     } else if (line.rfind("$PhysicalNames", 0) == 0) {
-      int n;
+      long n = 0;
       in >> n;
-      for (int i = 0; i < n; ++i) {
-        int dim, tag;
+      counts("$PhysicalNames", {n});
+      for (long i = 0; i < n; ++i) {
+        int dim = 0, tag = 0;
         std::string name;
         in >> dim >> tag;
+        counts("$PhysicalNames", {});
         std::getline(in, name);
         const auto a = name.find('"'), e = name.rfind('"');
         name = a == std::string::npos ? name : name.substr(a + 1, e - a - 1);
         if (dim == 2) phys_names[tag] = name;
       }
     } else if (line.rfind("$Entities", 0) == 0) {
-      long np, nc, ns, nv;
+      long np = 0, nc = 0, ns = 0, nv = 0;
       in >> np >> nc >> ns >> nv;
+      counts("$Entities", {np, nc, ns, nv});
       std::string rest;
       std::getline(in, rest);
       for (long i = 0; i < np + nc; ++i) std::getline(in, rest);
@@ -318,28 +330,33 @@ Mesh read_gmsh(const std::string& file) {
       }
       for (long i = 0; i < nv; ++i) std::getline(in, rest);
     } else if (line.rfind("$Nodes", 0) == 0) {
-      long nblocks, nnodes, mn, mx;
+      long nblocks = 0, nnodes = 0, mn = 0, mx = 0;
       in >> nblocks >> nnodes >> mn >> mx;
+      counts("$Nodes", {nblocks, nnodes});
       for (long bI = 0; bI < nblocks; ++bI) {
-        int edim, etag, param;
-        long n;
+        int edim = 0, etag = 0, param = 0;
+        long n = 0;
         in >> edim >> etag >> param >> n;
+        counts("$Nodes", {n});
         std::vector<long> tags(n);
         for (auto& t : tags) in >> t;
         for (long i = 0; i < n; ++i) {
           Vec3 p;
           in >> p.x() >> p.y() >> p.z();
+          counts("$Nodes", {});
           if (param) fail("nodes without parametric coordinates", "parametric nodes");
           node_index[tags[i]] = b.add_point(p);
         }
       }
     } else if (line.rfind("$Elements", 0) == 0) {
-      long nblocks, nel, mn, mx;
+      long nblocks = 0, nel = 0, mn = 0, mx = 0;
       in >> nblocks >> nel >> mn >> mx;
+      counts("$Elements", {nblocks, nel});
       for (long bI = 0; bI < nblocks; ++bI) {
-        int edim, etag, etype;
-        long n;
+        int edim = 0, etag = 0, etype = 0;
+        long n = 0;
         in >> edim >> etag >> etype >> n;
+        counts("$Elements", {n});
         const int nn = etype == 2 ? 3 : etype == 3 ? 4 : etype == 4 ? 4 : etype == 5 ? 8 : etype == 6 ? 6 : etype == 7 ? 5 : etype == 15 ? 1 : etype == 1 ? 2 : -1;
         if (nn < 0) fail("linear elements (types 1-7, 15)", "element type " + std::to_string(etype));
         for (long i = 0; i < n; ++i) {
@@ -347,6 +364,7 @@ Mesh read_gmsh(const std::string& file) {
           in >> tag;
           Elem e{etype, etag, std::vector<long>(nn)};
           for (auto& x : e.nodes) in >> x;
+          counts("$Elements", {});
           if (edim == 2) surf.push_back(std::move(e));
           if (edim == 3) vol.push_back(std::move(e));
         }
