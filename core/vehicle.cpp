@@ -234,7 +234,8 @@ Vehicle parse_vehicle(const nlohmann::json& j, const std::string& file, Diagnost
   }
   if (auto c = r.optional_string("coefficients")) {
     v.coefficients_file = resolve_relative(file, *c);
-    check_file_reference(r, "coefficients", v.coefficients_file, *c, "a readable coefficient file");
+    // checked where it is named when the vehicle comes from a file (not a JSON built in memory)
+    if (!file_problem(file)) check_file_reference(r, "coefficients", v.coefficients_file, *c, "a readable coefficient file");
   }
   r.finish();
 
