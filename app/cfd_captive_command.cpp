@@ -67,6 +67,13 @@ void cfd_captive_action(cfd::CaptiveCfdOptions o, const std::string& engine) {
   }
 #ifdef FREERUN_HAVE_OPENFOAM
   cfd::openfoam::CampaignSummary summary;
+  if (!o.write_only && !o.collect) {  // the installation before the campaign folder is made
+    try {
+      (void)cfd::openfoam::require_openfoam(o.np > 1);
+    } catch (const cfd::openfoam::FoamError& e) {
+      throw RunFailure(std::string("no campaign written: ") + e.what());
+    }
+  }
   OutputDir dir(o.out, OutputDir::Mode::in_place);
   try {
     summary = cfd::openfoam::run_captive_campaign(o, std::cout);
