@@ -1,4 +1,5 @@
 #include "freerun/json_input.hpp"
+#include "freerun/input_files.hpp"
 
 #include <mutex>
 
@@ -213,8 +214,9 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file)
 }
 
 nlohmann::json load_json_file(const std::string& path) {
+  if (const auto problem = file_problem(path)) throw InputError(path, "", "a readable JSON file", *problem);
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "a readable JSON file", "no such file or unreadable");
+  if (!in) throw InputError(path, "", "a readable JSON file", "unreadable");
   std::stringstream buffer;
   buffer << in.rdbuf();
   return parse_json_text(buffer.str(), path);

@@ -111,6 +111,22 @@ double first_cell_height_for_yplus(double yplus, double speed, double length, do
 /// Read a "cfd_mesh" JSON file (cases/suboff/cfd-mesh.json).
 RevolutionMeshSpec read_revolution_mesh_spec(const std::string& file);
 
+/// Cells of the meridian grid times the sectors (the casing's cells not counted): the
+/// size make_revolution_mesh checks against the memory limit before it allocates.
+double revolution_mesh_cells(const RevolutionMeshSpec& spec);
+
+/// Memory per cell, bytes. The mesher with its polyMesh: peak resident size grows by
+/// 1.46 kB per cell from the SUBOFF medium to the fine mesh (17,600 and 35,256 cells:
+/// 38.1 and 63.4 MB). A solver's fields, matrices and mesh: 2.3 kB per cell resident in
+/// the first iterations of the SUBOFF medium resistance run (39 MB), taken as 6 kB for
+/// the turbulence model's and the linear solvers' work arrays not measured apart.
+inline constexpr double mesh_bytes_per_cell = 1500.0;
+inline constexpr double solver_bytes_per_cell = 6000.0;
+
+/// Refuse (InputError naming `file` and the cell-count keys, freerun/resource_limits.hpp)
+/// a spec whose mesh, with a solver when `with_solver`, exceeds the memory limit.
+void check_revolution_mesh_memory(const RevolutionMeshSpec& spec, const std::string& file, bool with_solver);
+
 Mesh make_revolution_mesh(const RevolutionMeshSpec& spec);
 
 /// The hull of a spec: make_hull(spec.hull), stretched to hull_length / hull_diameter if given.
