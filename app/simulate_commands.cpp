@@ -418,7 +418,7 @@ void terms_action(bool markdown) {
 
 }  // namespace
 
-void check_files(const std::vector<std::string>& files) { check_action(files); }
+void check_files(const std::vector<std::string>& files) { check_action(files, ""); }
 
 void add_simulate_commands(CLI::App& app) {
   {
