@@ -51,6 +51,7 @@ Manoeuvre parse_manoeuvre(const nlohmann::json& j, const std::string& file, Diag
   const std::string tag = r.string("freerun", "");
   r.require(tag == "manoeuvre", "freerun", "\"manoeuvre\" (the file type)", "\"" + tag + "\"");
   m.name = r.string("name", "");
+  r.require(!m.name.empty() || !r.has("name"), "name", "a non-empty name (the manoeuvre's output folder)", "\"\"");
   const std::string type =
       r.choice("type", {"straight_line", "turning_circle", "zigzag", "vertical_zigzag", "scripted"});
   if (type == "straight_line") m.type = ManoeuvreType::straight_line;

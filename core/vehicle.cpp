@@ -143,9 +143,13 @@ Vehicle parse_vehicle(const nlohmann::json& j, const std::string& file, Diagnost
 
   // hull reference (the mesher reads the whole object)
   if (auto h = r.optional_object("hull")) {
-    v.hull.form = h->string("form", "");
+    // the forms of include/freerun/hull_geometry.hpp and the fast model's reference forms
+    v.hull.form = h->choice("form", {"suboff", "spheroid", "spheroid6", "myring", "bb2-parametric",
+                                     "bb2-published"});
     v.hull.length = h->quantity("length", Dimension::length, v.reference_length);
     v.hull.diameter = h->quantity("diameter", Dimension::length, 0.0);
+    if (const auto g = h->optional_string("geometry"); g && !file_problem(file))
+      check_file_reference(*h, "geometry", resolve_relative(file, *g), *g, "a readable body_geometry file");
     if (const auto* raw = r.raw("hull")) v.hull.definition = *raw;
     // other hull keys belong to the hull form; the mesher validates them
   }

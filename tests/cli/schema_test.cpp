@@ -38,6 +38,7 @@ std::map<std::string, std::string> case_files(bool with_key_corpus) {
       if (e.path().extension() != ".json") continue;
       const std::string p = e.path().string();
       if (!with_key_corpus && p.find("/data/keys/") != std::string::npos) continue;
+      if (p.find("/data/bad-input/") != std::string::npos) continue;  // the bad-input corpus (bad_input_test.cpp)
       if (e.path().filename().string().rfind(".schema-bad-", 0) == 0) continue;  // another test's
       std::ifstream in(p);
       json j;

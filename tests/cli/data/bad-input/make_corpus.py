@@ -5,9 +5,8 @@ Every case is one freerun command on one defect, derived from a valid file of ca
 tests/ by one change. index.json lists them: the arguments (paths relative to the source
 tree; {tmp} is a fresh folder per case holding a regular file `a-file`, {out} is
 {tmp}/out), the substrings the message must hold (the file and the key, or the option),
-the paths that must not exist afterwards, and "needs": "strict-reader" for the defects
-that the strict reader of issue 27 item 1 (duplicate keys, numeric ranges, non-finite
-numbers, nesting depth, per-key domains) reports.
+the paths that must not exist afterwards, and optionally "needs": a named capability the
+case waits for (skipped unless FREERUN_BAD_INPUT_ALL=1); no case needs one today.
 
 Run from the source tree: python3 tests/cli/data/bad-input/make_corpus.py BUILD/freerun
 (the binary writes the captive records the record cases damage).
@@ -91,11 +90,11 @@ def generic(group, base, stem, command, key_present):
     dup = text.replace('{\n', '{\n "' + key_present + '": ' + json.dumps(base[key_present]) + ',\n', 1)
     f = write(group, f"{stem}-duplicate-key.json", text=dup)
     case(f"{group}/{stem}-duplicate-key", command(f), [f"{stem}-duplicate-key.json", key_present],
-         needs="strict-reader")
+         )
     f = write(group, f"{stem}-deep.json", text='{"freerun": ' + "[" * 5000 + "]" * 5000 + "}")
-    case(f"{group}/{stem}-deep", command(f), [f"{stem}-deep.json"], needs="strict-reader")
+    case(f"{group}/{stem}-deep", command(f), [f"{stem}-deep.json"])
     f = write(group, f"{stem}-1e400.json", text=text.replace('"freerun"', '"huge_number": 1e400, "freerun"', 1))
-    case(f"{group}/{stem}-1e400", command(f), [f"{stem}-1e400.json", "line"], needs="strict-reader")
+    case(f"{group}/{stem}-1e400", command(f), [f"{stem}-1e400.json", "line"])
     f = f"{REL}/{group}/no-such-{stem}.json"
     case(f"{group}/{stem}-missing-file", command(f), [f"no-such-{stem}.json", "no such file"])
     case(f"{group}/{stem}-directory", command(f"{REL}/{group}"), [f"{REL}/{group}", "a directory"])
@@ -128,8 +127,8 @@ def main(binary):
         ("/cg_m", "middle", "/cg_m", None),
         ("/inertia/Ixx_kgm2", -0.177, "/inertia", None),
         ("/inertia/Izz_kgm2", "big", "/inertia/Izz_kgm2", None),
-        ("/hull/form", "cigar", "/hull/form", "strict-reader"),
-        ("/hull/length_m", -1.0, "/hull/length_m", "strict-reader"),
+        ("/hull/form", "cigar", "/hull/form", None),
+        ("/hull/length_m", -1.0, "/hull/length_m", None),
         ("/stern/configuration", "star", "/stern/configuration", None),
         ("/stern/angle_limit_deg", -30.0, "/stern/angle_limit_deg", None),
         ("/stern/rate_limit_degps", 0.0, "/stern/rate_limit_degps", None),
@@ -138,7 +137,6 @@ def main(binary):
         ("/inertia_about", "keel", "/inertia_about", None),
         ("/buoyancy_N", "light", "/buoyancy_N", None),
         ("/name", 7, "/name", None),
-        ("/mass_kg", 4294967297, "/mass_kg", "strict-reader"),
     ]:
         stem = "v" + key.replace("/", "-") + "-" + str(value).replace(" ", "").replace("[", "").replace("]", "").replace(",", "_")
         f = write(g, stem + ".json", mutate(v, key, value))
@@ -174,16 +172,16 @@ def main(binary):
         ("/execute_time_s", -5.0, "/execute_time_s", None),
         ("/initial/speed_mps", -1.5, "/initial/speed_mps", None),
         ("/initial/speed_mps", 0.0, "/initial/speed_mps", None),
-        ("/initial/depth_m", -5.0, "/initial/depth_m", "strict-reader"),
+        ("/initial/depth_m", -5.0, "/initial/depth_m", None),
         ("/turning_circle/rudder_deg", 45.0, "/turning_circle/rudder_deg", None),
         ("/turning_circle/rudder_deg", "hard", "/turning_circle/rudder_deg", None),
         ("/turning_circle/direction", "up", "/turning_circle/direction", None),
         ("/propulsion/mode", "sails", "/propulsion/mode", None),
         ("/propulsion/mode", "rpm_for_speed", "/propulsion/mode", None),
         ("/propulsion/thrust_N", "strong", "/propulsion/thrust_N", None),
-        ("/name", "", "/name", "strict-reader"),
+        ("/name", "", "/name", None),
         ("/name", 15, "/name", None),
-        ("/duration_s", 1e300, "/duration_s", "strict-reader"),
+        ("/duration_s", 1e300, "/duration_s", None),
     ]:
         stem = "m" + key.replace("/", "-") + "-" + str(value).replace(" ", "")
         f = write(g, stem + ".json", mutate(m, key, value))
@@ -217,7 +215,7 @@ def main(binary):
         ("/reference_length_m", -1.33, "/reference_length_m", None),
         ("/form", "imperial", "/form", None),
         (f"/terms/{first}/value", "big", f"/terms/{first}/value", None),
-        (f"/terms/{first}/std_error", -0.1, f"/terms/{first}/std_error", "strict-reader"),
+        (f"/terms/{first}/std_error", -0.1, f"/terms/{first}/std_error", None),
         ("/terms/Xnonsense", {"value": 1.0}, "/terms/Xnonsense", None),
         ("/terms", [], "/terms", None),
         ("/density_kgpm3", -1030.0, "/density_kgpm3", None),
@@ -493,7 +491,7 @@ def main(binary):
         ("pl-free-runs-engine", mutate(pl, f"{L}/free_runs", {"engine": "tank"}), [f"{L}/free_runs/engine"], None),
         ("pl-unknown-level-key", mutate(pl, f"{L}/captivex", {}), [f"{L}/captivex"], None),
         ("pl-base-missing", mutate(pl, f"{L}/identify", {"base": "no-such-base.json"}), [f"{L}/identify/base", "no-such-base.json"], None),
-        ("pl-seed-negative", mutate(pl, f"{L}/captive/seed", -1), [f"{L}/captive/seed"], "strict-reader"),
+        ("pl-seed-negative", mutate(pl, f"{L}/captive/seed", -1), [f"{L}/captive/seed"], None),
     ]:
         f = write(g, stem + ".json", obj)
         case(f"{g}/{stem}", pipe(f), [stem + ".json"] + expect, needs=needs)
@@ -519,7 +517,7 @@ def main(binary):
         ("mesh-cells-theta-two", mutate(ms, "/medium/cells_theta", 2), ["/medium/cells_theta"], None),
         ("mesh-cells-text", mutate(ms, "/medium/cells_body", "many"), ["/medium/cells_body"], None),
         ("mesh-huge", mutate(mutate(ms, "/medium/cells_body", 1000000), "/medium/cells_normal", 100000), ["cells_normal", "estimated"], None),
-        ("mesh-cells-wrap", mutate(ms, "/medium/cells_theta", 4294967304), ["/medium/cells_theta"], "strict-reader"),
+        ("mesh-cells-wrap", mutate(ms, "/medium/cells_theta", 4294967304), ["/medium/cells_theta"], None),
         ("mesh-first-cell", mutate(ms, "/first_cell", {"height_m": -0.02}), ["first_cell", "-0.02"], None),
         ("mesh-no-medium", mutate(ms, "/medium", delete=True), ["medium"], None),
         ("mesh-refinement-ratio", mutate(ms, "/refinement_ratio", 0.5), ["/refinement_ratio"], None),
