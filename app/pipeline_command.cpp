@@ -403,6 +403,7 @@ void pipeline_action(const std::string& file, const std::string& level_name, con
   const Vehicle v = load_vehicle(pc.vehicle);
   Diagnostics diag;
   const auto programme = identification::parse_programme(load_json_file(L->programme), L->programme, diag);
+  if (diag.empty()) identification::check_programme_against_vehicle(programme, v, diag);
   if (L->captive_engine == "openfoam" && diag.empty()) {
     // as the native engine's setup checks it (cfd::prepare_native_captive)
     if (v.name != programme.vehicle)

@@ -326,6 +326,7 @@ void check_action(const std::vector<std::string>& files, const std::string& vehi
   std::vector<Vehicle> vehicles;
   std::vector<Manoeuvre> manoeuvres;
   std::vector<identification::CaptiveRecord> records;
+  std::vector<identification::CaptiveProgramme> programmes;
   for (const auto& f : files) {
     try {
       const auto j = load_json_file(f);
@@ -352,7 +353,8 @@ void check_action(const std::vector<std::string>& files, const std::string& vehi
         coefficients_for(base, def.coefficients_file);
         (void)rom::sweep_cases(def);
       } else if (tag == "captive_programme") {
-        identification::parse_programme(j, f, d);
+        auto prog = identification::parse_programme(j, f, d);
+        if (d.empty()) programmes.push_back(std::move(prog));
       } else if (tag == "captive_record") {
         records.push_back(identification::read_record(f));
       } else if (tag == "reference_metrics") {
@@ -390,6 +392,13 @@ void check_action(const std::vector<std::string>& files, const std::string& vehi
       Diagnostics d;
       check_manoeuvre_against_vehicle(m, v, d);
       if (!d.empty()) std::cout << "errors  " << m.file << " with " << v.file << " (" << d.size() << ")\n";
+      all.append(d);
+    }
+  for (const auto& v : vehicles)
+    for (const auto& p : programmes) {  // as `cfd captive --vehicle` checks them
+      Diagnostics d;
+      identification::check_programme_against_vehicle(p, v, d);
+      if (!d.empty()) std::cout << "errors  " << p.file << " with " << v.file << " (" << d.size() << ")\n";
       all.append(d);
     }
   for (const auto& v : vehicles)

@@ -320,4 +320,23 @@ CaptiveProgramme load_programme(const std::string& path) {
   return load_checked(path, parse_programme);
 }
 
+void check_programme_against_vehicle(const CaptiveProgramme& prog, const Vehicle& v, Diagnostics& diag) {
+  constexpr double deg = 180.0 / 3.14159265358979323846;
+  for (const auto& run : prog.runs) {
+    if (run.delta_r == 0 && run.delta_s == 0 && run.delta_b == 0) continue;
+    const PlaneAngles a = v.planes.mix(EffectiveAngles{run.delta_r, run.delta_s, run.delta_b});
+    for (std::size_t i = 0; i < v.planes.size() && i < a.n; ++i) {
+      const auto& plane = v.planes.planes[i];
+      if (std::abs(a.a[i]) <= plane.angle_limit * (1 + 1e-9)) continue;
+      diag.add(prog.file, "/tests (run " + run.name + ")",
+               "plane angles within the limits of " + v.file + " (" + plane.name + " +/- " +
+                   format_number(plane.angle_limit * deg) + " deg)",
+               plane.name + " at " + format_number(a.a[i] * deg) + " deg (delta_r " + format_number(run.delta_r * deg) +
+                   ", delta_s " + format_number(run.delta_s * deg) + ", delta_b " + format_number(run.delta_b * deg) +
+                   " deg)");
+      break;
+    }
+  }
+}
+
 }  // namespace freerun::identification

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "freerun/input_error.hpp"
+#include "freerun/vehicle.hpp"
 #include "identification/captive_test.hpp"
 
 namespace freerun::identification {
@@ -59,5 +60,11 @@ CaptiveRun parse_single_run(const nlohmann::json& test, const std::string& file,
                             const std::string& path, double reference_length, Diagnostics& diag);
 /// The test entry of one run (type and parameters): parse_single_run's inverse.
 nlohmann::json test_entry(const CaptiveRun& run);
+
+/// The programme flown by vehicle `v`: every run's effective plane angles, mixed onto the
+/// vehicle's planes, within each plane's angle limit (a captive rig cannot set a plane
+/// beyond its stop). One error per offending run, naming the programme, the run, the
+/// plane, its limit and the angle found.
+void check_programme_against_vehicle(const CaptiveProgramme& prog, const Vehicle& v, Diagnostics& diag);
 
 }  // namespace freerun::identification

@@ -845,6 +845,11 @@ NativeCaptiveSetup prepare_native_captive(const CaptiveCfdOptions& o) {
                      "an option of the OpenFOAM engine only");
   const auto prog = identification::load_programme(o.programme);
   const Vehicle v = load_vehicle(o.vehicle);
+  {
+    Diagnostics d;
+    identification::check_programme_against_vehicle(prog, v, d);
+    d.throw_if_any();
+  }
   if (v.name != prog.vehicle)
     throw InputError(o.vehicle, "/name", "the programme's vehicle \"" + prog.vehicle + "\" (" + o.programme + ")",
                      "\"" + v.name + "\"");

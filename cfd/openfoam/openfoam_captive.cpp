@@ -299,6 +299,7 @@ CampaignSummary run_captive_campaign(const CaptiveCfdOptions& o, std::ostream& l
   const CaptiveProgramme prog = load_programme(o.programme);
   const Vehicle veh = load_vehicle(o.vehicle);
   Diagnostics d;
+  check_programme_against_vehicle(prog, veh, d);
   const std::string mesh_file =
       o.mesh.empty() ? (fs::path(o.vehicle).parent_path() / "cfd-mesh.json").string() : o.mesh;
   if (veh.name != prog.vehicle)

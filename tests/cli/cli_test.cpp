@@ -90,6 +90,32 @@ TEST(Cli, CheckReportsEveryErrorOfEveryFile) {
 
 // Every case file of the project passes `freerun check`, the CFD, OpenFOAM and pipeline
 // files too; a CFD mesh spec with keys missing is bad input naming each key.
+// A captive rig cannot set a plane beyond its stop: a programme whose rudder run mixes onto
+// a plane beyond the vehicle's 30 deg limit is refused by `check --vehicle` (as by the
+// captive campaigns and the pipeline), naming the programme, the run and the plane.
+TEST(Cli, CheckRefusesAProgrammeBeyondTheVehiclesPlaneLimits) {
+  const auto dir = fresh_dir("check-prog-limit");
+  fs::create_directories(dir);
+  auto p = freerun::load_json_file(src("cases/bb2/programme-standard.json"));
+  nlohmann::json kept = nlohmann::json::array();
+  for (const auto& t : p["tests"])
+    if (t["name"] == "rudder") kept.push_back(t);
+  ASSERT_EQ(kept.size(), 1u);
+  kept[0]["rudder_deg"] = {10, 90};
+  p["tests"] = kept;
+  std::ofstream(dir / "programme.json") << p.dump();
+  auto r = run("check " + (dir / "programme.json").string() + " --vehicle " + src("cases/bb2/vehicle.json"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("programme.json: /tests (run rudder_dr90)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("+/- 30 deg"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("rudder_dr10"), std::string::npos) << r.output;  // within the limit
+  kept[0]["rudder_deg"] = {10, 30};
+  p["tests"] = kept;
+  std::ofstream(dir / "programme.json") << p.dump();
+  r = run("check " + (dir / "programme.json").string() + " --vehicle " + src("cases/bb2/vehicle.json"));
+  EXPECT_EQ(r.status, 0) << r.output;
+}
+
 TEST(Cli, CheckKnowsEveryCaseFileType) {
   std::string files;
   int n = 0;

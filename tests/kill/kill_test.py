@@ -106,7 +106,7 @@ def trial_set(binary, name, trials, work, rng, report):
     passed = failed = 0
     outcomes = {}
     kills = 0
-    for k in range(4 * trials):
+    for k in range(25 * trials):  # fast commands often finish before the kill
         if kills == trials:
             break
         over_earlier = k % 2 == 0
