@@ -57,7 +57,7 @@ case "$mode" in
   run)   install_deps; build
          # the main job: BB2's quick pipeline (captive CFD campaign on the coarse mesh ->
          # identification -> fast-model turns and zig-zag with bands -> CFD free runs of
-         # the 20 and 30 deg turns -> reports against MARIN), about half an hour on 2 cores;
+         # the 20 and 30 deg turns -> reports against MARIN), about 17 minutes on 2 cores, build included;
          # a rerun skips what is up to date. FREERUN_MAIN=fast runs only the fast model's
          # BB2 turns and zig-zag with the vehicle's coefficient set, the CFD-identified one (seconds).
          if [ "${FREERUN_MAIN:-pipeline}" = fast ]; then
