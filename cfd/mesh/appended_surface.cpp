@@ -75,11 +75,7 @@ struct RingStack {
       s.vertices.push_back(c);
       for (int m = 0; m < 2 * n; ++m) s.triangles.push_back({ci, ids[(m + 1) % (2 * n)], ids[m]});
     } else {
-      for (int m = 0; m < 2 * n; ++m) {
-        const int a0 = prev[m], b0 = prev[(m + 1) % (2 * n)], a1 = ids[m], b1 = ids[(m + 1) % (2 * n)];
-        s.triangles.push_back({a0, b0, b1});
-        s.triangles.push_back({a0, b1, a1});
-      }
+      triangulate_band(s, prev, ids);
     }
     prev = ids;
   }
@@ -92,11 +88,6 @@ struct RingStack {
     for (int m = 0; m < 2 * n; ++m) s.triangles.push_back({ci, prev[m], prev[(m + 1) % (2 * n)]});
   }
 };
-
-void orient_outward(SurfaceSolid& s) {
-  if (enclosed_volume(s) < 0)
-    for (auto& t : s.triangles) std::swap(t[1], t[2]);
-}
 
 SurfaceSolid make_hull_solid(int stations, int sectors) {
   const SuboffHull hull;
@@ -114,14 +105,7 @@ SurfaceSolid make_hull_solid(int stations, int sectors) {
   }
   const int tail = static_cast<int>(s.vertices.size());
   s.vertices.push_back(Vec3(L, 0, 0));
-  auto id = [&](int k, int m) { return 1 + (k - 1) * sectors + ((m % sectors) + sectors) % sectors; };
-  for (int m = 0; m < sectors; ++m) s.triangles.push_back({0, id(1, m + 1), id(1, m)});
-  for (int k = 1; k + 1 < stations; ++k)
-    for (int m = 0; m < sectors; ++m) {
-      s.triangles.push_back({id(k, m), id(k, m + 1), id(k + 1, m + 1)});
-      s.triangles.push_back({id(k, m), id(k + 1, m + 1), id(k + 1, m)});
-    }
-  for (int m = 0; m < sectors; ++m) s.triangles.push_back({tail, id(stations - 1, m), id(stations - 1, m + 1)});
+  triangulate_revolved(s, 0, 1, stations - 1, sectors, tail);
   orient_outward(s);
   return s;
 }
@@ -156,14 +140,7 @@ SurfaceSolid make_sail_solid(const SuboffAppendedSpec& spec) {
       s.vertices.push_back(Vec3(x, Z1 * std::cos(phi), sail_y0 * ft + 0.5 * Z1 * std::sin(phi)));
     }
   }
-  const int le = st.ring(0), te = st.ring(n);
-  for (int j = 0; j < 2 * M; ++j) s.triangles.push_back({le, col[1][j], col[1][j + 1]});
-  for (int i = 1; i + 1 < n; ++i)
-    for (int j = 0; j < 2 * M; ++j) {
-      s.triangles.push_back({col[i][j], col[i + 1][j], col[i + 1][j + 1]});
-      s.triangles.push_back({col[i][j], col[i + 1][j + 1], col[i][j + 1]});
-    }
-  for (int j = 0; j < 2 * M; ++j) s.triangles.push_back({te, col[n - 1][j + 1], col[n - 1][j]});
+  triangulate_cap(s, st.ring(0), st.ring(n), col, n, M);
   orient_outward(s);
   return s;
 }
@@ -267,6 +244,41 @@ double enclosed_volume(const SurfaceSolid& s) {
   for (const auto& t : s.triangles)
     v += s.vertices[t[0]].dot(s.vertices[t[1]].cross(s.vertices[t[2]]));
   return v / 6.0;
+}
+
+void orient_outward(SurfaceSolid& s) {
+  if (enclosed_volume(s) < 0)
+    for (auto& t : s.triangles) std::swap(t[1], t[2]);
+}
+
+void triangulate_band(SurfaceSolid& s, const std::vector<int>& from, const std::vector<int>& to) {
+  const int N = static_cast<int>(from.size());
+  for (int m = 0; m < N; ++m) {
+    const int a0 = from[m], b0 = from[(m + 1) % N], a1 = to[m], b1 = to[(m + 1) % N];
+    s.triangles.push_back({a0, b0, b1});
+    s.triangles.push_back({a0, b1, a1});
+  }
+}
+
+void triangulate_revolved(SurfaceSolid& s, int nose, int first, int rings, int sectors, int tail) {
+  auto id = [&](int k, int m) { return first + k * sectors + ((m % sectors) + sectors) % sectors; };
+  for (int m = 0; m < sectors; ++m) s.triangles.push_back({nose, id(0, m + 1), id(0, m)});
+  for (int k = 0; k + 1 < rings; ++k)
+    for (int m = 0; m < sectors; ++m) {
+      s.triangles.push_back({id(k, m), id(k, m + 1), id(k + 1, m + 1)});
+      s.triangles.push_back({id(k, m), id(k + 1, m + 1), id(k + 1, m)});
+    }
+  for (int m = 0; m < sectors; ++m) s.triangles.push_back({tail, id(rings - 1, m), id(rings - 1, m + 1)});
+}
+
+void triangulate_cap(SurfaceSolid& s, int le, int te, const std::vector<std::vector<int>>& col, int n, int M) {
+  for (int j = 0; j < 2 * M; ++j) s.triangles.push_back({le, col[1][j], col[1][j + 1]});
+  for (int i = 1; i + 1 < n; ++i)
+    for (int j = 0; j < 2 * M; ++j) {
+      s.triangles.push_back({col[i][j], col[i + 1][j], col[i + 1][j + 1]});
+      s.triangles.push_back({col[i][j], col[i + 1][j + 1], col[i][j + 1]});
+    }
+  for (int j = 0; j < 2 * M; ++j) s.triangles.push_back({te, col[n - 1][j + 1], col[n - 1][j]});
 }
 
 EdgeCheck check_edges(const SurfaceSolid& s) {

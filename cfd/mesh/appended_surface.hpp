@@ -73,6 +73,20 @@ void write_stl_ascii(const std::vector<SurfaceSolid>& solids, const std::string&
 
 /// Signed enclosed volume (divergence theorem), m^3: positive for outward normals.
 double enclosed_volume(const SurfaceSolid& s);
+
+// Building blocks of the closed surfaces (SUBOFF, body_geometry.hpp, propeller_geometry.hpp).
+/// Reverse every triangle if the enclosed volume is negative (normals made outward).
+void orient_outward(SurfaceSolid& s);
+/// The triangles between two rings of as many vertices, vertex m of `from` to vertex m of `to`.
+void triangulate_band(SurfaceSolid& s, const std::vector<int>& from, const std::vector<int>& to);
+/// The triangles of a body of revolution between two pole vertices: `rings` rings of
+/// `sectors` vertices, vertex m of ring k at index first + k * sectors + m; a fan from the
+/// pole `nose` to ring 0, strips between successive rings, a fan from the last ring to `tail`.
+void triangulate_revolved(SurfaceSolid& s, int nose, int first, int rings, int sectors, int tail);
+/// The triangles of a foil's tip cap: columns col[i] (i = 1 .. n - 1) of 2 M + 1 vertices
+/// from the + side over the tip to the - side, a fan from the leading-edge vertex `le` to
+/// col[1] and from col[n - 1] to the trailing-edge vertex `te`.
+void triangulate_cap(SurfaceSolid& s, int le, int te, const std::vector<std::vector<int>>& col, int n, int M);
 /// Edges not shared by exactly two triangles (0 for a closed 2-manifold), and edges whose
 /// two triangles traverse them in the same direction (0 for a consistently oriented surface).
 struct EdgeCheck {

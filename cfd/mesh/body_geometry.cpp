@@ -33,11 +33,6 @@ int count_for(double length, double resolution, int minimum) {
   return std::max(minimum, static_cast<int>(std::ceil(length / resolution)));
 }
 
-void orient_outward(SurfaceSolid& s) {
-  if (enclosed_volume(s) < 0)
-    for (auto& t : s.triangles) std::swap(t[1], t[2]);
-}
-
 /// A closed foil solid: K+1 chordwise rings of 2n vertices, ring k point (i, side) =
 /// place(k, i, side) for i = 0 (leading edge) .. n (trailing edge), side +1 / -1 (the
 /// same point at i = 0 and n). The first ring is closed by a fan; the last by a fan when
@@ -72,11 +67,7 @@ SurfaceSolid foil_solid(std::string name, int n, int K, const std::function<Vec3
     if (k == 0) {
       fan(ids, true);
     } else {
-      for (int m = 0; m < 2 * n; ++m) {
-        const int a0 = prev[m], b0 = prev[(m + 1) % (2 * n)], a1 = ids[m], b1 = ids[(m + 1) % (2 * n)];
-        s.triangles.push_back({a0, b0, b1});
-        s.triangles.push_back({a0, b1, a1});
-      }
+      triangulate_band(s, prev, ids);
     }
     prev = ids;
   }
@@ -97,14 +88,7 @@ SurfaceSolid foil_solid(std::string name, int n, int K, const std::function<Vec3
         s.vertices.push_back(c + std::cos(phi) * (p - c) + std::sin(phi) * a);
       }
     }
-    const int le = prev[0], te = prev[n];
-    for (int j = 0; j < 2 * M; ++j) s.triangles.push_back({le, col[1][j], col[1][j + 1]});
-    for (int i = 1; i + 1 < n; ++i)
-      for (int j = 0; j < 2 * M; ++j) {
-        s.triangles.push_back({col[i][j], col[i + 1][j], col[i + 1][j + 1]});
-        s.triangles.push_back({col[i][j], col[i + 1][j + 1], col[i][j + 1]});
-      }
-    for (int j = 0; j < 2 * M; ++j) s.triangles.push_back({te, col[n - 1][j + 1], col[n - 1][j]});
+    triangulate_cap(s, prev[0], prev[n], col, n, M);
   }
   orient_outward(s);
   return s;

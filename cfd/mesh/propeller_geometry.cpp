@@ -232,11 +232,6 @@ std::vector<Vec3> place_section(const PropellerDefinition& p, const BladeStation
   return out;
 }
 
-void orient_outward(SurfaceSolid& s) {
-  if (enclosed_volume(s) < 0)
-    for (auto& t : s.triangles) std::swap(t[1], t[2]);
-}
-
 /// Close a ring (all on the cylinder of radius r) by a cap that follows the cylinder:
 /// columns from each back point to the face point of the same xi, each with K - 1 points
 /// between them pushed radially onto the cylinder (flat triangles across a thick root
@@ -377,14 +372,7 @@ SurfaceSolid make_hub(const PropellerDefinition& p, int sectors) {
   const int stations = static_cast<int>(prof.size());
   const int tail = static_cast<int>(s.vertices.size());
   s.vertices.push_back(Vec3(xb, 0, 0));
-  auto id = [&](int k, int m) { return 1 + k * sectors + ((m % sectors) + sectors) % sectors; };
-  for (int m = 0; m < sectors; ++m) s.triangles.push_back({0, id(0, m + 1), id(0, m)});
-  for (int k = 0; k + 1 < stations; ++k)
-    for (int m = 0; m < sectors; ++m) {
-      s.triangles.push_back({id(k, m), id(k, m + 1), id(k + 1, m + 1)});
-      s.triangles.push_back({id(k, m), id(k + 1, m + 1), id(k + 1, m)});
-    }
-  for (int m = 0; m < sectors; ++m) s.triangles.push_back({tail, id(stations - 1, m), id(stations - 1, m + 1)});
+  triangulate_revolved(s, 0, 1, stations, sectors, tail);
   orient_outward(s);
   return s;
 }
