@@ -52,24 +52,6 @@ double patch_area(const Mesh& m, const std::string& name) {
   for (int f = p.start; f < p.start + p.size; ++f) a += m.magSf[f];
   return a;
 }
-
-// steady convection-diffusion with phi = sin(pi x) sin(pi y) sin(pi z) + x y z, u = (1, 0.5,
-// 0.25), Gamma 0.1, phi fixed on the boundary: the volume-weighted RMS error
-double mms_error(const Mesh& m) {
-  constexpr double pi = 3.14159265358979323846;
-  const Vec3 u(1.0, 0.5, 0.25);
-  const double G = 0.1;
-  auto exact = [&](const Vec3& x) {
-    return std::sin(pi * x.x()) * std::sin(pi * x.y()) * std::sin(pi * x.z()) + x.x() * x.y() * x.z();
-  };
-  auto source = [&](const Vec3& x) {
-    const double sx = std::sin(pi * x.x()), sy = std::sin(pi * x.y()), sz = std::sin(pi * x.z());
-    const double cx = std::cos(pi * x.x()), cy = std::cos(pi * x.y()), cz = std::cos(pi * x.z());
-    const Vec3 g(pi * cx * sy * sz + x.y() * x.z(), pi * sx * cy * sz + x.x() * x.z(), pi * sx * sy * cz + x.x() * x.y());
-    return u.dot(g) + G * 3 * pi * pi * sx * sy * sz;
-  };
-  return test::scalar_mms_error(m, u, G, exact, source, ConvectionScheme::linear_upwind, 200, 1e-11, 1000);
-}
 }  // namespace
 
 TEST(Gmsh, EveryCellTypeReadsAsAValidMeshWithTheBoxVolumeAndSides) {
@@ -108,7 +90,7 @@ TEST(Gmsh, ManufacturedSolutionOrderOnHexahedraAndTetrahedra) {
     for (int k = 0; k < 3; ++k) {
       const int n = 4 << k;
       const fs::path file = write("mms-" + std::string(name) + std::to_string(n) + ".msh", gmsh_box(n, kind, Vec3::Zero(), Vec3::Ones()));
-      e[k] = mms_error(read_gmsh(file.string()));
+      e[k] = test::box_mms_error(read_gmsh(file.string()));
     }
     const double p1 = std::log(e[0] / e[1]) / std::log(2.0), p2 = std::log(e[1] / e[2]) / std::log(2.0);
     std::printf("%s, 4 / 8 / 16 bricks a side: RMS error %.3e / %.3e / %.3e, observed order %.2f then %.2f\n", name, e[0], e[1],

@@ -33,76 +33,7 @@ double solve_scalar_mms(int n, double warp, ConvectionScheme scheme) {
   return test::scalar_mms_error(m, u, G, exact, source, scheme, 60, 1e-12, 500);
 }
 
-struct NsForcing final : MomentumSource {
-  double nu;
-  void add(const Mesh& m, const FlowState&, std::vector<Vec3>& su, std::vector<double>&) const override {
-    for (int c = 0; c < m.n_cells; ++c) {
-      const double x = m.C[c].x(), y = m.C[c].y();
-      const double sx = std::sin(pi * x), cx = std::cos(pi * x), sy = std::sin(pi * y), cy = std::cos(pi * y);
-      const double u = sx * cy, v = -cx * sy;
-      const double ux = pi * cx * cy, uy = -pi * sx * sy, vx = pi * sx * sy, vy = -pi * cx * cy;
-      const double lapu = -2 * pi * pi * u, lapv = -2 * pi * pi * v;
-      const double px = -0.5 * pi * std::sin(2 * pi * x), py = -0.5 * pi * std::sin(2 * pi * y);
-      su[c] += Vec3(u * ux + v * uy - nu * lapu + px, u * vx + v * vy - nu * lapv + py, 0.0);
-    }
-  }
-};
-
-struct NsErrors {
-  double u, p;
-};
-
-NsErrors solve_ns_mms(int n, double warp) {
-  Mesh m = test::square_mesh(n, n, warp);
-  FvMesh fm(m);
-  const double nu = 0.05;
-  auto Uex = [](const Vec3& x) {
-    return Vec3(std::sin(pi * x.x()) * std::cos(pi * x.y()), -std::cos(pi * x.x()) * std::sin(pi * x.y()), 0.0);
-  };
-  auto pex = [](const Vec3& x) { return 0.25 * (std::cos(2 * pi * x.x()) + std::cos(2 * pi * x.y())); };
-  FlowState s;
-  s.U = VectorField("U", m, Vec3::Zero());
-  s.p = ScalarField("p", m, 0.0);
-  const int ni = m.n_internal_faces();
-  for (std::size_t p = 0; p < m.patches.size(); ++p) {
-    const bool sym = m.patches[p].kind == PatchKind::symmetry;
-    s.U.patch_bc[p] = sym ? BcKind::symmetry : BcKind::fixed_value;
-    s.p.patch_bc[p] = sym ? BcKind::symmetry : BcKind::zero_gradient;
-  }
-  for (int f = ni; f < m.n_faces(); ++f) s.U.fixed[f - ni] = Uex(m.Cf[f]);
-  FlowSettings fs;
-  fs.grad_U = fs.grad_p = GradientSettings{GradScheme::least_squares, false};
-  fs.div_U = ConvectionScheme::linear_upwind;
-  fs.alpha_U = 0.7;
-  fs.alpha_p = 0.3;
-  fs.U_solver = test::solver("pbicgstab", 1e-14, 0.01, 200);
-  fs.p_solver = test::solver("pcg", 1e-14, 0.01, 500);
-  LaminarModel lam(m, nu);
-  IncompressibleFlow flow(fm, fs, lam);
-  NsForcing forcing;
-  forcing.nu = nu;
-  flow.add_source(&forcing);
-  flow.initialise(s);
-  for (int it = 0; it < 3000; ++it) {
-    const auto r = flow.simple_iteration(s);
-    if (getenv("MMS_DEBUG") && it % 100 == 0) std::printf("it %d U %.3e %.3e p %.3e cont %.3e\n", it, r.U.x(), r.U.z(), r.p, r.continuity);
-    if (std::max(r.U.maxCoeff(), r.p) < 1e-7) break;
-  }
-  double eu = 0, ep = 0, vol = 0, pm = 0, pem = 0;
-  for (int c = 0; c < m.n_cells; ++c) {
-    pm += s.p.c[c] * m.V[c];
-    pem += pex(m.C[c]) * m.V[c];
-    vol += m.V[c];
-  }
-  pm /= vol;
-  pem /= vol;
-  for (int c = 0; c < m.n_cells; ++c) {
-    eu += (s.U.c[c] - Uex(m.C[c])).squaredNorm() * m.V[c];
-    const double e = (s.p.c[c] - pm) - (pex(m.C[c]) - pem);
-    ep += e * e * m.V[c];
-  }
-  return {std::sqrt(eu / vol), std::sqrt(ep / vol)};
-}
+test::NsErrors solve_ns_mms(int n, double warp) { return test::ns_mms_errors(test::square_mesh(n, n, warp)); }
 }  // namespace
 
 TEST(Mms, ConvectionDiffusionSecondOrderOnOrthogonalMeshes) {
@@ -130,7 +61,7 @@ TEST(Mms, ConvectionDiffusionSecondOrderOnNonOrthogonalMeshes) {
 TEST(Mms, NavierStokesSecondOrderOnOrthogonalAndNonOrthogonalMeshes) {
   for (double warp : {0.0, 0.06}) {
     const int n0 = getenv("MMS_N") ? atoi(getenv("MMS_N")) : 16;
-    const NsErrors a = solve_ns_mms(n0, warp), b = solve_ns_mms(2 * n0, warp);
+    const test::NsErrors a = solve_ns_mms(n0, warp), b = solve_ns_mms(2 * n0, warp);
     const double ou = std::log2(a.u / b.u), op = std::log2(a.p / b.p);
     std::printf("Navier-Stokes warp %.2f: U errors %.3e %.3e (order %.2f), p errors %.3e %.3e (order %.2f)\n", warp,
                 a.u, b.u, ou, a.p, b.p, op);

@@ -1,5 +1,5 @@
 // Order of accuracy on unstructured cells (issue 23): steady convection-diffusion with a
-// manufactured solution (test_util.hpp's driver; phi = sin(pi x) sin(pi y) sin(pi z) + x y z,
+// manufactured solution (test_util.hpp's box_mms_error; phi = sin(pi x) sin(pi y) sin(pi z) + x y z,
 // u = (1, 0.5, 0.25), Gamma = 0.1, phi fixed on the boundary, linear-upwind convection,
 // least-squares gradients, over-relaxed non-orthogonal correction) on
 //  - tetrahedra, prisms and hexahedra with pyramids read from gmsh files,
@@ -32,23 +32,6 @@ using namespace freerun::cfd;
 namespace fs = std::filesystem;
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
-
-double mms_error(const Mesh& m, FaceCorrections fc, GradScheme grad = GradScheme::least_squares,
-                 ConvectionScheme conv = ConvectionScheme::linear_upwind) {
-  const Vec3 u(1.0, 0.5, 0.25);
-  const double G = 0.1;
-  auto exact = [](const Vec3& x) {
-    return std::sin(pi * x.x()) * std::sin(pi * x.y()) * std::sin(pi * x.z()) + x.x() * x.y() * x.z();
-  };
-  auto source = [&](const Vec3& x) {
-    const double sx = std::sin(pi * x.x()), sy = std::sin(pi * x.y()), sz = std::sin(pi * x.z());
-    const double cx = std::cos(pi * x.x()), cy = std::cos(pi * x.y()), cz = std::cos(pi * x.z());
-    const Vec3 g(pi * cx * sy * sz + x.y() * x.z(), pi * sx * cy * sz + x.x() * x.z(), pi * sx * sy * cz + x.x() * x.y());
-    return u.dot(g) + G * 3 * pi * pi * sx * sy * sz;
-  };
-  return test::scalar_mms_error(m, u, G, exact, source, conv, 200, 1e-11, 1000, fc, grad);
-}
 
 Mesh gmsh_mesh(int n, test::Cells kind) {
   const fs::path dir = fs::temp_directory_path() / ("freerun-unstructured-mms-" + std::to_string(::getpid()));
@@ -71,7 +54,7 @@ Study study(const std::function<Mesh(int)>& make, FaceCorrections fc, GradScheme
   Study s;
   for (int k = 0; k < levels(); ++k) {
     const Mesh m = make(4 << k);
-    s.errors.push_back(mms_error(m, fc, grad, conv));
+    s.errors.push_back(test::box_mms_error(m, fc, grad, conv));
     if (k > 0) s.orders.push_back(std::log2(s.errors[k - 1] / s.errors[k]));
   }
   return s;
@@ -88,79 +71,9 @@ std::string text(const Study& s) {
 
 const FaceCorrections none{}, all{true, true};
 
-// ---- Navier-Stokes (mms_test.cpp's manufactured flow): u = sin(pi x) cos(pi y),
-// v = -cos(pi x) sin(pi y), p = (cos 2 pi x + cos 2 pi y)/4, nu = 0.05, on one layer of
-// cells with symmetry planes front and back
-struct NsForcing final : MomentumSource {
-  double nu;
-  void add(const Mesh& m, const FlowState&, std::vector<Vec3>& su, std::vector<double>&) const override {
-    for (int c = 0; c < m.n_cells; ++c) {
-      const double x = m.C[c].x(), y = m.C[c].y();
-      const double sx = std::sin(pi * x), cx = std::cos(pi * x), sy = std::sin(pi * y), cy = std::cos(pi * y);
-      const double u = sx * cy, v = -cx * sy;
-      const double ux = pi * cx * cy, uy = -pi * sx * sy, vx = pi * sx * sy, vy = -pi * cx * cy;
-      const double px = -0.5 * pi * std::sin(2 * pi * x), py = -0.5 * pi * std::sin(2 * pi * y);
-      su[c] += Vec3(u * ux + v * uy + nu * 2 * pi * pi * u + px, u * vx + v * vy + nu * 2 * pi * pi * v + py, 0.0);
-    }
-  }
-};
-
-struct NsErrors {
-  double u, p;
-};
-
-NsErrors ns_errors(const Mesh& m, FaceCorrections fc) {
-  FvMesh fm(m, fc);
-  const double nu = 0.05;
-  auto Uex = [](const Vec3& x) {
-    return Vec3(std::sin(pi * x.x()) * std::cos(pi * x.y()), -std::cos(pi * x.x()) * std::sin(pi * x.y()), 0.0);
-  };
-  auto pex = [](const Vec3& x) { return 0.25 * (std::cos(2 * pi * x.x()) + std::cos(2 * pi * x.y())); };
-  FlowState s;
-  s.U = VectorField("U", m, Vec3::Zero());
-  s.p = ScalarField("p", m, 0.0);
-  const int ni = m.n_internal_faces();
-  for (std::size_t p = 0; p < m.patches.size(); ++p) {
-    const bool sym = m.patches[p].kind == PatchKind::symmetry;
-    s.U.patch_bc[p] = sym ? BcKind::symmetry : BcKind::fixed_value;
-    s.p.patch_bc[p] = sym ? BcKind::symmetry : BcKind::zero_gradient;
-  }
-  for (int f = ni; f < m.n_faces(); ++f) s.U.fixed[f - ni] = Uex(m.Cf[f]);
-  FlowSettings fs;
-  fs.grad_U = fs.grad_p = GradientSettings{GradScheme::least_squares, false};
-  fs.div_U = ConvectionScheme::linear_upwind;
-  fs.alpha_U = 0.7;
-  fs.alpha_p = 0.3;
-  fs.nonorthogonal_correctors = 1;
-  fs.U_solver = test::solver("pbicgstab", 1e-14, 0.01, 200);
-  fs.p_solver = test::solver("pcg", 1e-14, 0.01, 500);
-  LaminarModel lam(m, nu);
-  IncompressibleFlow flow(fm, fs, lam);
-  NsForcing forcing;
-  forcing.nu = nu;
-  flow.add_source(&forcing);
-  flow.initialise(s);
-  for (int it = 0; it < 3000; ++it) {
-    const auto r = flow.simple_iteration(s);
-    if (std::getenv("MMS_DEBUG") && it % 200 == 0)
-      std::printf("it %d U %.3e p %.3e continuity %.3e\n", it, r.U.maxCoeff(), r.p, r.continuity);
-    if (std::max(r.U.maxCoeff(), r.p) < 1e-7) break;
-  }
-  double eu = 0, ep = 0, vol = 0, pm = 0, pem = 0;
-  for (int c = 0; c < m.n_cells; ++c) {
-    pm += s.p.c[c] * m.V[c];
-    pem += pex(m.C[c]) * m.V[c];
-    vol += m.V[c];
-  }
-  pm /= vol;
-  pem /= vol;
-  for (int c = 0; c < m.n_cells; ++c) {
-    eu += (s.U.c[c] - Uex(m.C[c])).squaredNorm() * m.V[c];
-    const double e = (s.p.c[c] - pm) - (pex(m.C[c]) - pem);
-    ep += e * e * m.V[c];
-  }
-  return {std::sqrt(eu / vol), std::sqrt(ep / vol)};
-}
+// ---- Navier-Stokes (test_util.hpp's manufactured flow, as in mms_test.cpp) on one layer of
+// cells with symmetry planes front and back, one non-orthogonal corrector
+test::NsErrors ns_errors(const Mesh& m, FaceCorrections fc) { return test::ns_mms_errors(m, fc, 1); }
 
 // one layer of triangular prisms (the unit square's bricks cut by a diagonal), symmetry front and back
 Mesh triangle_layer(int n) {
@@ -245,7 +158,7 @@ TEST(UnstructuredMms, DISABLED_NavierStokes) {
       {"triangles", triangle_layer}, {"perturbed quadrilaterals (0.2 h)", [](int n) { return perturbed_quad_layer(n, 0.2); }}};
   for (const auto& [name, make] : meshes)
     for (const auto& [label, fc] : {std::pair{"uncorrected", none}, std::pair{"corrected", all}}) {
-      const NsErrors a = ns_errors(make(n0), fc), b = ns_errors(make(2 * n0), fc);
+      const test::NsErrors a = ns_errors(make(n0), fc), b = ns_errors(make(2 * n0), fc);
       std::printf("Navier-Stokes %s %d/%d %s: U errors %.3e %.3e (order %.2f), p errors %.3e %.3e (order %.2f)\n", name, n0,
                   2 * n0, label, a.u, b.u, std::log2(a.u / b.u), a.p, b.p, std::log2(a.p / b.p));
     }
