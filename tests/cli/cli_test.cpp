@@ -17,18 +17,14 @@ namespace fs = std::filesystem;
 namespace {
 using Result = freerun::test_support::CliResult;
 Result run(const std::string& args) { return freerun::test_support::run_cli(args); }
-std::string src(const std::string& p) { return std::string(FREERUN_SOURCE_DIR) + "/" + p; }
-fs::path fresh_dir(const std::string& name) {
-  fs::path d = fs::path(testing::TempDir()) / name;
-  fs::remove_all(d);
-  return d;
-}
+using freerun::test_support::fresh_dir;
+using freerun::test_support::source_path;
 }  // namespace
 
 TEST(Cli, SimulateWritesTrajectorySidecarAndMetrics) {
   const auto out = fresh_dir("sim");
-  const auto r = run("simulate " + src("cases/bb2/vehicle.json") + " " +
-                     src("cases/bb2/manoeuvres/turn-port-20.json") + " -o " + out.string());
+  const auto r = run("simulate " + source_path("cases/bb2/vehicle.json") + " " +
+                     source_path("cases/bb2/manoeuvres/turn-port-20.json") + " -o " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("tactical_diameter_L"), std::string::npos);
   ASSERT_TRUE(fs::exists(out / "trajectory.csv"));
@@ -44,7 +40,7 @@ TEST(Cli, SimulateWritesTrajectorySidecarAndMetrics) {
     EXPECT_TRUE(m[k].is_number()) << k;
   // the same case and version give the same numbers
   const auto out2 = fresh_dir("sim2");
-  run("simulate " + src("cases/bb2/vehicle.json") + " " + src("cases/bb2/manoeuvres/turn-port-20.json") +
+  run("simulate " + source_path("cases/bb2/vehicle.json") + " " + source_path("cases/bb2/manoeuvres/turn-port-20.json") +
       " -o " + out2.string());
   std::ifstream a(out / "trajectory.csv"), b(out2 / "trajectory.csv");
   std::stringstream sa, sb;
@@ -56,12 +52,12 @@ TEST(Cli, SimulateWritesTrajectorySidecarAndMetrics) {
 TEST(Cli, BadInputExitsTwoNamesTheKeyAndWritesNothing) {
   const auto dir = fresh_dir("bad");
   fs::create_directories(dir);
-  auto j = freerun::load_json_file(src("cases/bb2/manoeuvres/turn-port-20.json"));
+  auto j = freerun::load_json_file(source_path("cases/bb2/manoeuvres/turn-port-20.json"));
   j["turning_circle"]["rudder_deg"] = 40.0;
   j["initial"]["depht_m"] = 3.0;
   std::ofstream(dir / "m.json") << j.dump();
   const auto out = dir / "out";
-  const auto r = run("simulate " + src("cases/bb2/vehicle.json") + " " + (dir / "m.json").string() +
+  const auto r = run("simulate " + source_path("cases/bb2/vehicle.json") + " " + (dir / "m.json").string() +
                      " -o " + out.string());
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("/turning_circle/rudder_deg"), std::string::npos) << r.output;
@@ -73,19 +69,19 @@ TEST(Cli, BadInputExitsTwoNamesTheKeyAndWritesNothing) {
 TEST(Cli, CheckReportsEveryErrorOfEveryFile) {
   const auto dir = fresh_dir("check");
   fs::create_directories(dir);
-  auto v = freerun::load_json_file(src("cases/bb2/vehicle.json"));
+  auto v = freerun::load_json_file(source_path("cases/bb2/vehicle.json"));
   v["mass_kg"] = 0.0;
   v["inertia"]["Izz_kgm2"] = -1.0;
   std::ofstream(dir / "v.json") << v.dump();
   std::ofstream(dir / "m.json") << R"({"freerun": "manoeuvre", "name": 3})";
   const auto r = run("check " + (dir / "v.json").string() + " " + (dir / "m.json").string() + " " +
-                     src("cases/bb2/manoeuvres/zigzag-20-20.json"));
+                     source_path("cases/bb2/manoeuvres/zigzag-20-20.json"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("/mass_kg"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("/inertia"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("/name"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("/type"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("ok      " + src("cases/bb2/manoeuvres/zigzag-20-20.json")), std::string::npos);
+  EXPECT_NE(r.output.find("ok      " + source_path("cases/bb2/manoeuvres/zigzag-20-20.json")), std::string::npos);
 }
 
 // Every case file of the project passes `freerun check`, the CFD, OpenFOAM and pipeline
@@ -93,7 +89,7 @@ TEST(Cli, CheckReportsEveryErrorOfEveryFile) {
 TEST(Cli, CheckKnowsEveryCaseFileType) {
   std::string files;
   int n = 0;
-  for (const auto& d : fs::directory_iterator(src("cases")))
+  for (const auto& d : fs::directory_iterator(source_path("cases")))
     for (const auto& e : fs::directory_iterator(d.path()))
       if (e.path().extension() == ".json") files += " " + e.path().string(), ++n;
   auto r = run("check" + files);
@@ -113,14 +109,14 @@ TEST(Cli, CheckKnowsEveryCaseFileType) {
 TEST(Cli, DivergingRunExitsThreeNamesTimeAndStateAndWritesNothing) {
   const auto dir = fresh_dir("diverge");
   fs::create_directories(dir);
-  auto c = freerun::load_json_file(src("cases/bb2/coefficients-provisional.json"));
+  auto c = freerun::load_json_file(source_path("cases/bb2/coefficients-provisional.json"));
   c["terms"]["Xuabsu"]["value"] = 0.05;  // thrust-like "drag": the speed runs away
   std::ofstream(dir / "c.json") << c.dump();
-  auto m = freerun::load_json_file(src("cases/bb2/manoeuvres/straight-1_19.json"));
+  auto m = freerun::load_json_file(source_path("cases/bb2/manoeuvres/straight-1_19.json"));
   m["propulsion"] = {{"mode", "fixed_rpm"}, {"speed_rpm", 270.0}};
   std::ofstream(dir / "m.json") << m.dump();
   const auto out = dir / "out";
-  const auto r = run("simulate " + src("cases/bb2/vehicle.json") + " " +
+  const auto r = run("simulate " + source_path("cases/bb2/vehicle.json") + " " +
                      (dir / "m.json").string() + " --coefficients " +
                      (dir / "c.json").string() + " -o " + out.string());
   EXPECT_EQ(r.status, 3) << r.output;
@@ -147,11 +143,11 @@ TEST(Cli, CompareReportRendersInHeadlessChromium) {
     if (fs::exists(b)) browser = b;
   if (browser.empty()) GTEST_SKIP() << "chromium is not installed (setup.sh installs it)";
   const auto dir = fresh_dir("report");
-  const auto r1 = run("simulate " + src("cases/bb2/vehicle.json") + " " + src("cases/bb2/manoeuvres/turn-port-20.json") +
+  const auto r1 = run("simulate " + source_path("cases/bb2/vehicle.json") + " " + source_path("cases/bb2/manoeuvres/turn-port-20.json") +
                       " -o " + (dir / "a").string());
   ASSERT_EQ(r1.status, 0) << r1.output;
   const auto r2 = run("compare " + (dir / "a").string() + " --label fast --reference " +
-                      src("cases/bb2/marin-turning.json") + " -o " + (dir / "rep").string());
+                      source_path("cases/bb2/marin-turning.json") + " -o " + (dir / "rep").string());
   ASSERT_EQ(r2.status, 0) << r2.output;
   EXPECT_TRUE(fs::exists(dir / "rep" / "report.md"));
   const std::string cmd = browser +
@@ -179,11 +175,11 @@ TEST(Cli, PipelineRedoesOnlyWhatAChangeTouches) {
   fs::create_directories(dir / "manoeuvres");
   for (const char* f : {"vehicle.json", "coefficients-cfd-coarse.json", "coefficients-provisional.json", "programme-standard.json",
                         "marin-turning.json"})
-    fs::copy_file(src(std::string("cases/bb2/") + f), dir / f);
-  auto man = freerun::load_json_file(src("cases/bb2/manoeuvres/turn-port-20.json"));
+    fs::copy_file(source_path(std::string("cases/bb2/") + f), dir / f);
+  auto man = freerun::load_json_file(source_path("cases/bb2/manoeuvres/turn-port-20.json"));
   man["duration_s"] = 60.0;
   std::ofstream(dir / "manoeuvres" / "turn.json") << man.dump(2);
-  auto zz = freerun::load_json_file(src("cases/bb2/manoeuvres/zigzag-20-20.json"));
+  auto zz = freerun::load_json_file(source_path("cases/bb2/manoeuvres/zigzag-20-20.json"));
   zz["duration_s"] = 60.0;
   std::ofstream(dir / "manoeuvres" / "zigzag.json") << zz.dump(2);
   nlohmann::json p = {{"freerun", "pipeline"}, {"name", "t"}, {"vehicle", "vehicle.json"}, {"reference", "marin-turning.json"},

@@ -13,17 +13,13 @@
 namespace fs = std::filesystem;
 
 namespace {
-std::string src(const std::string& p) { return std::string(FREERUN_SOURCE_DIR) + "/" + p; }
-fs::path fresh_dir(const std::string& name) {
-  fs::path d = fs::path(testing::TempDir()) / name;
-  fs::remove_all(d);
-  return d;
-}
+using freerun::test_support::fresh_dir;
+using freerun::test_support::source_path;
 }  // namespace
 
 TEST(PropellerCli, GeometryWritesNamedClosedSolidsAndTheReport) {
   const auto out = fresh_dir("prop-geometry");
-  const auto r = freerun::test_support::run_cli("propeller geometry " + src("cases/propellers/p4119.json") +
+  const auto r = freerun::test_support::run_cli("propeller geometry " + source_path("cases/propellers/p4119.json") +
                                                 " -o " + out.string() + " --chordwise 16 --spanwise 12");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("A_E/A_0"), std::string::npos) << r.output;
@@ -44,7 +40,7 @@ TEST(PropellerCli, GeometryWritesNamedClosedSolidsAndTheReport) {
 TEST(PropellerCli, BadBladeTableExitsTwoNamesFileRowAndValueAndWritesNothing) {
   const auto dir = fresh_dir("prop-bad");
   fs::create_directories(dir);
-  auto j = freerun::load_json_file(src("cases/propellers/b5-75.json"));
+  auto j = freerun::load_json_file(source_path("cases/propellers/b5-75.json"));
   j["blade"][2]["r_over_R"] = 0.25;
   j["blade"][4]["section"] = "b-series";
   std::ofstream(dir / "bad.json") << j.dump(2);
@@ -57,8 +53,8 @@ TEST(PropellerCli, BadBladeTableExitsTwoNamesFileRowAndValueAndWritesNothing) {
   EXPECT_NE(r.output.find("bad.json: /blade/4/section"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("b-series"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out));
-  const auto c = freerun::test_support::run_cli("check " + src("cases/propellers/p4119.json") + " " +
-                                                src("cases/propellers/b5-75.json"));
+  const auto c = freerun::test_support::run_cli("check " + source_path("cases/propellers/p4119.json") + " " +
+                                                source_path("cases/propellers/b5-75.json"));
   EXPECT_EQ(c.status, 0) << c.output;
   EXPECT_NE(c.output.find("(propeller)"), std::string::npos) << c.output;
 }

@@ -1,9 +1,12 @@
 #pragma once
 // Running the freerun executable from a test: its exit status and everything it printed
-// (stdout and stderr together). FREERUN_BINARY is defined by the test's CMake target.
+// (stdout and stderr together). FREERUN_BINARY (and FREERUN_SOURCE_DIR where the cases
+// are read) is defined by the test's CMake target.
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <sstream>
 #include <string>
@@ -26,6 +29,18 @@ inline CliResult run_cli(const std::string& args) {
   const int rc = ::pclose(p);
   r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;  // -1: killed by a signal
   return r;
+}
+
+#ifdef FREERUN_SOURCE_DIR
+/// PATH (relative to the source tree, e.g. "cases/bb2/vehicle.json") as an absolute path.
+inline std::string source_path(const std::string& path) { return std::string(FREERUN_SOURCE_DIR) + "/" + path; }
+#endif
+
+/// NAME under gtest's temporary directory, removed if it exists (the run makes it).
+inline std::filesystem::path fresh_dir(const std::string& name) {
+  std::filesystem::path d = std::filesystem::path(testing::TempDir()) / name;
+  std::filesystem::remove_all(d);
+  return d;
 }
 
 /// The stage lines of `freerun pipeline` ("[k/N] <stage> ran in ..." or "[k/N] <stage>
