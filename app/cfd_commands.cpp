@@ -34,12 +34,10 @@ void add_cfd_commands(CLI::App& app) {
 #ifdef FREERUN_HAVE_CFD
   {
     auto* cmd = app.add_subcommand("mesh", "Generate a body-of-revolution mesh (polyMesh, VTK, quality report)");
-    auto spec = std::make_shared<std::string>();
+    const auto [spec, out] = add_file_to_folder(cmd, "VEHICLE", "mesh specification file (\"freerun\": \"cfd_mesh\")",
+                                                "output case directory (polyMesh in DIR/constant/polyMesh)");
     auto level = std::make_shared<std::string>("medium");
-    auto out = std::make_shared<std::string>();
-    cmd->add_option("VEHICLE", *spec, "mesh specification file (\"freerun\": \"cfd_mesh\")")->required();
     cmd->add_option("--level", *level, "coarse | medium | fine")->required();
-    cmd->add_option("-o,--output", *out, "output case directory (polyMesh in DIR/constant/polyMesh)")->required();
     set_action(cmd, [spec, level, out] {
       using namespace freerun::cfd;
       const auto s = at_level(read_revolution_mesh_spec(*spec), mesh_level_from_string(*level, *spec));

@@ -12,6 +12,7 @@
 // and nothing else (CLI11's own parse errors, 105 and the like, are mapped to 2).
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -35,6 +36,15 @@ const CLI::Validator& readable_file();
 
 /// Register a subcommand's action; errors are mapped to exit codes by main().
 void set_action(CLI::App* cmd, std::function<void()> action);
+
+/// The options of a command that turns one input file into one output folder: the
+/// required positional `name` and the required -o,--output.
+struct FileToFolder {
+  std::shared_ptr<std::string> input = std::make_shared<std::string>();
+  std::shared_ptr<std::string> output = std::make_shared<std::string>();
+};
+FileToFolder add_file_to_folder(CLI::App* cmd, const std::string& name, const std::string& input_help,
+                                const std::string& output_help);
 
 void add_simulate_commands(CLI::App& app);  // simulate, sweep, check, main-job
 void add_identification_commands(CLI::App& app);  // captive --model rom, identify

@@ -15,6 +15,8 @@
 #include "app/commands.hpp"
 #include "freerun/input_error.hpp"
 #include "freerun/json_input.hpp"
+#include "freerun/output_dir.hpp"
+#include "freerun/trajectory.hpp"
 #include "freerun/version.hpp"
 
 #ifdef FREERUN_HAVE_CFD
@@ -26,12 +28,10 @@ namespace freerun::cli {
 void add_geometry_command(CLI::App& app) {
 #ifdef FREERUN_HAVE_CFD
   auto* cmd = app.add_subcommand("geometry", "Write the closed part surfaces (ASCII STL) and mesher offsets of a geometry file");
-  auto file = std::make_shared<std::string>();
-  auto out = std::make_shared<std::string>();
+  const auto [file, out] = add_file_to_folder(cmd, "GEOMETRY", "geometry file (\"freerun\": \"body_geometry\")",
+                                              "output directory (DIR/<part>.stl)");
   auto resolution = std::make_shared<double>(0.01);
   auto deflections = std::make_shared<std::vector<std::string>>();
-  cmd->add_option("GEOMETRY", *file, "geometry file (\"freerun\": \"body_geometry\")")->required();
-  cmd->add_option("-o,--output", *out, "output directory (DIR/<part>.stl)")->required();
   cmd->add_option("--resolution", *resolution, "target edge length along the surfaces, m (generated scale; default 0.01)");
   cmd->add_option("--deflection", *deflections, "plane deflection NAME=DEG (repeatable; e.g. down_stbd=10)");
   set_action(cmd, [file, out, resolution, deflections] {
@@ -63,10 +63,10 @@ void add_geometry_command(CLI::App& app) {
       else o.deflection[name] = deg * 3.14159265358979323846 / 180.0;
     }
     d.throw_if_any();
+    OutputDir dir(*out, OutputDir::Mode::staged);
     const auto solids = make_body_surfaces(g, o);
     const auto table = revolution_offset_table(g);
     const auto m = measure_assembly(solids, std::max(0.2 * *resolution, 5e-4));
-    std::filesystem::create_directories(*out);
     nlohmann::json summary;
     summary["freerun_version"] = version();
     summary["geometry"] = *file;
@@ -79,7 +79,7 @@ void add_geometry_command(CLI::App& app) {
     summary["odd_rays"] = m.odd_rays;
     std::cout << "geometry " << *file << " (scale 1:" << g.scale_ratio << "), resolution " << *resolution << " m\n";
     for (const auto& s : solids) {
-      write_stl_ascii({s}, *out + "/" + s.name + ".stl");
+      write_stl_ascii({s}, dir.path() + "/" + s.name + ".stl");
       const auto e = check_edges(s);
       summary["parts"][s.name] = {{"triangles", s.triangles.size()},
                                   {"enclosed_volume_m3", m.part_volume.at(s.name)},
@@ -90,13 +90,14 @@ void add_geometry_command(CLI::App& app) {
                   m.part_volume.at(s.name), m.part_wetted_area.at(s.name));
     }
     std::printf("  assembly: volume %.6f m^3 (union), wetted area %.4f m^2\n", m.volume, m.wetted_area);
-    std::ofstream(*out + "/geometry_summary.json") << summary.dump(2) << "\n";
+    write_text_atomic(dir.path() + "/geometry_summary.json", summary.dump(2) + "\n");
     nlohmann::json off;
     off["freerun_version"] = version();
     off["geometry"] = *file;
     off["note"] = "the revolution mesher's hull profile (hull and hub), x from the nose tip, m";
     off["offsets"] = {{"x_m", table.x}, {"r_m", table.r}};
-    std::ofstream(*out + "/offsets.json") << off.dump(1) << "\n";
+    write_text_atomic(dir.path() + "/offsets.json", off.dump(1) + "\n");
+    dir.commit();
   });
 #else
   (void)app;

@@ -20,6 +20,14 @@ void set_action(CLI::App* cmd, std::function<void()> action) {
   cmd->callback([action] { pending_action = action; });
 }
 
+FileToFolder add_file_to_folder(CLI::App* cmd, const std::string& name, const std::string& input_help,
+                                const std::string& output_help) {
+  FileToFolder o;
+  cmd->add_option(name, *o.input, input_help)->required();
+  cmd->add_option("-o,--output", *o.output, output_help)->required();
+  return o;
+}
+
 const CLI::Validator& readable_file() {
   static const CLI::Validator v(
       [](std::string& path) -> std::string {

@@ -12,6 +12,7 @@
 #include "app/commands.hpp"
 #include "freerun/input_error.hpp"
 #include "freerun/json_input.hpp"
+#include "freerun/output_dir.hpp"
 #include "freerun/trajectory.hpp"
 #include "freerun/version.hpp"
 
@@ -100,9 +101,10 @@ void geometry_action(const std::string& file, const std::string& out, int chordw
        << "  A_P/A_0 " << surf.projected << " from the surface, " << table.projected
        << " from the table's c cos(phi)\n";
 
-  std::filesystem::create_directories(out);
-  cfd::write_stl_ascii(solids, out + "/propeller.stl");
-  write_json_atomic(out + "/propeller.json", report);
+  OutputDir dir(out, OutputDir::Mode::staged);
+  cfd::write_stl_ascii(solids, dir.path() + "/propeller.stl");
+  write_json_atomic(dir.path() + "/propeller.json", report);
+  dir.commit();
   std::cout << "propeller " << p.name << " (" << file << "): " << p.blades << " blades, D = " << p.diameter
             << " m, " << chordwise << " x " << spanwise << "\n"
             << text.str() << "  largest section error " << std::setprecision(4) << worst << " % of D\n"
@@ -117,12 +119,10 @@ void add_propeller_commands(CLI::App& app) {
   auto* group = app.add_subcommand("propeller", "Propellers from a radial blade table");
   group->require_subcommand(1);
   auto* cmd = group->add_subcommand("geometry", "Closed blade and hub surfaces (ASCII STL) from a propeller case");
-  auto file = std::make_shared<std::string>();
-  auto out = std::make_shared<std::string>();
+  const auto [file, out] = add_file_to_folder(cmd, "CASE", "propeller case file (\"freerun\": \"propeller\")",
+                                              "output directory");
   auto chordwise = std::make_shared<int>(40);
   auto spanwise = std::make_shared<int>(30);
-  cmd->add_option("CASE", *file, "propeller case file (\"freerun\": \"propeller\")")->required();
-  cmd->add_option("-o,--output", *out, "output directory")->required();
   cmd->add_option("--chordwise", *chordwise, "points per section side (default 40)");
   cmd->add_option("--spanwise", *spanwise, "sections from root to tip, the table's radii added (default 30)");
   set_action(cmd, [file, out, chordwise, spanwise] { geometry_action(*file, *out, *chordwise, *spanwise); });
