@@ -92,7 +92,7 @@ TEST(Cli, CheckReportsEveryErrorOfEveryFile) {
 TEST(Cli, CheckRefusesAProgrammeBeyondTheVehiclesPlaneLimits) {
   const auto dir = fresh_dir("check-prog-limit");
   fs::create_directories(dir);
-  auto p = freerun::load_json_file(src("cases/bb2/programme-standard.json"));
+  auto p = freerun::load_json_file(source_path("cases/bb2/programme-standard.json"));
   nlohmann::json kept = nlohmann::json::array();
   for (const auto& t : p["tests"])
     if (t["name"] == "rudder") kept.push_back(t);
@@ -100,7 +100,7 @@ TEST(Cli, CheckRefusesAProgrammeBeyondTheVehiclesPlaneLimits) {
   kept[0]["rudder_deg"] = {10, 90};
   p["tests"] = kept;
   std::ofstream(dir / "programme.json") << p.dump();
-  auto r = run("check " + (dir / "programme.json").string() + " --vehicle " + src("cases/bb2/vehicle.json"));
+  auto r = run("check " + (dir / "programme.json").string() + " --vehicle " + source_path("cases/bb2/vehicle.json"));
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("programme.json: /tests (run rudder_dr90)"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("+/- 30 deg"), std::string::npos) << r.output;
@@ -108,7 +108,7 @@ TEST(Cli, CheckRefusesAProgrammeBeyondTheVehiclesPlaneLimits) {
   kept[0]["rudder_deg"] = {10, 30};
   p["tests"] = kept;
   std::ofstream(dir / "programme.json") << p.dump();
-  r = run("check " + (dir / "programme.json").string() + " --vehicle " + src("cases/bb2/vehicle.json"));
+  r = run("check " + (dir / "programme.json").string() + " --vehicle " + source_path("cases/bb2/vehicle.json"));
   EXPECT_EQ(r.status, 0) << r.output;
 }
 
