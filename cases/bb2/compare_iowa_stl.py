@@ -3,7 +3,7 @@
 used only as a check) to the surfaces freerun generates from cases/bb2/geometry.json.
 
     build/freerun geometry cases/bb2/geometry.json -o /tmp/bb2-stl --resolution 0.01
-    python3 cases/bb2/compare_iowa_stl.py /tmp/bb2-stl /work/shared/data/bb2-iowa-stl
+    python3 cases/bb2/compare_iowa_stl.py /tmp/bb2-stl ../shared/data/bb2-iowa-stl
 
 Every vertex of each published file (coordinates x L = 70.2 m, full scale, x from the data
 origin) is moved to freerun's generated axes (x from the nose tip 0.096 m aft of the data

@@ -3,9 +3,9 @@
 
 The nested family 35 x 25, 69 x 49, 137 x 97 is the Turbulence Modeling Resource's own
 (turbmodels.larc.nasa.gov/flatplate_grids.html; the two coarse ones in tests/cfd/data/tmr-flatplate,
-the 137 x 97 read from /work/shared/data/tmr-flatplate, the resource's GitHub mirror TMBWG/turbmodels
+the 137 x 97 read from ../shared/data/tmr-flatplate, the resource's GitHub mirror TMBWG/turbmodels
 at c3966dd). The y+ study's 225 x 97 grids are made from the resource's recipe
-(flatplate_val_ypluseffect.html, /work/shared/data/tmr-flatplate/README.md): x from -0.24 to 2 at
+(flatplate_val_ypluseffect.html, ../shared/data/tmr-flatplate/README.md): x from -0.24 to 2 at
 dx = 0.01, y_j = dy1 (r^j - 1) / (r - 1) with the listed first spacing dy1 and constant ratio r.
 Wall-function grids (y+ 30 to 100) are the same recipe with dy1 chosen for the target y+ and
 r for y(96) = 1; they are not the resource's (it has none).
@@ -21,7 +21,8 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
-SHARED = "/work/shared/data/tmr-flatplate"
+# the resource's files beside the project (../shared/data/tmr-flatplate), or FREERUN_TMR_DATA
+SHARED = os.environ.get("FREERUN_TMR_DATA", os.path.join(os.path.dirname(ROOT), "shared", "data", "tmr-flatplate"))
 FAMILY = {
     "35x25": os.path.join(ROOT, "tests/cfd/data/tmr-flatplate/flatplate_clust2_4levelsdown_35x25.p2dfmt"),
     "69x49": os.path.join(ROOT, "tests/cfd/data/tmr-flatplate/flatplate_clust2_3levelsdown_69x49.p2dfmt"),

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """summary.json of the TMR flat-plate runs in RUN_DIR (results/tmr-flatplate/run.sh): c_f at x = 0.97008
 (family) and x = 1.5 (y+ study), C_D, the average first-cell y+ on the plate, against the resource's
-tables (/work/shared/data/tmr-flatplate: cf_convergence_sstv.dat, cf_incomp_results_sstv.dat,
+tables (../shared/data/tmr-flatplate: cf_convergence_sstv.dat, cf_incomp_results_sstv.dat,
 effect_yplus.dat); the family's observed order and extrapolated value by freerun's GCI (Celik et
 al. 2008, `freerun cfd gci`). Usage: summarise.py RUN_DIR [FREERUN]"""
 import csv
@@ -70,7 +70,7 @@ def main():
     run = sys.argv[1]
     freerun = sys.argv[2] if len(sys.argv) > 2 else os.path.join(os.path.dirname(os.path.dirname(HERE)), "build/app/freerun")
     s = {"freerun": "tmr_flatplate_summary", "source": "NASA TMR 2DZP flat plate (turbmodels.larc.nasa.gov/flatplate.html), "
-         "data in /work/shared/data/tmr-flatplate (mirror TMBWG/turbmodels at c3966dd)", "family": {}, "yplus": {}, "wallfn": {}}
+         "data in ../shared/data/tmr-flatplate (mirror TMBWG/turbmodels at c3966dd)", "family": {}, "yplus": {}, "wallfn": {}}
     for js in sorted(glob.glob(os.path.join(run, "*.json"))):
         name = os.path.basename(js)[:-5]
         kind = name.split("-")[0]
