@@ -199,7 +199,7 @@ TEST(Cli, CompareReportRendersInHeadlessChromium) {
 TEST(Cli, PipelineRedoesOnlyWhatAChangeTouches) {
   const auto dir = fresh_dir("pipeline");
   fs::create_directories(dir / "manoeuvres");
-  for (const char* f : {"vehicle.json", "coefficients-cfd-coarse.json", "coefficients-provisional.json", "programme-standard.json",
+  for (const char* f : {"vehicle.json", "geometry.json", "coefficients-cfd-coarse.json", "coefficients-provisional.json", "programme-standard.json",
                         "marin-turning.json"})
     fs::copy_file(source_path(std::string("cases/bb2/") + f), dir / f);
   auto man = freerun::load_json_file(source_path("cases/bb2/manoeuvres/turn-port-20.json"));

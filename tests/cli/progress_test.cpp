@@ -22,7 +22,7 @@ TEST(CliProgress, PipelinePrintsStagesReportAndHeadline) {
   const fs::path dir = fs::path(testing::TempDir()) / "pipeline-progress";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  for (const char* f : {"vehicle.json", "coefficients-cfd-coarse.json", "coefficients-provisional.json", "programme-standard.json",
+  for (const char* f : {"vehicle.json", "geometry.json", "coefficients-cfd-coarse.json", "coefficients-provisional.json", "programme-standard.json",
                         "marin-turning.json"})
     fs::copy_file(src(std::string("cases/bb2/") + f), dir / f);
   auto man = freerun::load_json_file(src("cases/bb2/manoeuvres/turn-port-20.json"));
