@@ -132,7 +132,7 @@ void Mesh::update_geometry() {
   }
 }
 
-Diagnostics check_mesh(const Mesh& m, const std::string& src) {
+Diagnostics check_mesh_topology(const Mesh& m, const std::string& src) {
   Diagnostics d;
   const int nf = m.n_faces(), ni = m.n_internal_faces(), np = static_cast<int>(m.points.size());
   auto face_name = [](int f) { return "face " + std::to_string(f); };
@@ -196,7 +196,16 @@ Diagnostics check_mesh(const Mesh& m, const std::string& src) {
       d.add(src, "boundary", "patches covering boundary faces " + std::to_string(ni) + ".." + std::to_string(nf - 1),
             "patches end at face " + std::to_string(next));
   }
-  if (!topology_ok || !d.empty()) return d;
+  if (!topology_ok && d.empty()) d.add(src, "topology", "valid face, owner and neighbour labels", "invalid");
+  return d;
+}
+
+Diagnostics check_mesh(const Mesh& m, const std::string& src) {
+  Diagnostics d = check_mesh_topology(m, src);
+  if (!d.empty()) return d;
+  const int nf = m.n_faces(), ni = m.n_internal_faces();
+  auto face_name = [](int f) { return "face " + std::to_string(f); };
+  const std::size_t max_reports = 20;
   if (static_cast<int>(m.V.size()) != m.n_cells) {
     d.add(src, "geometry", "update_geometry() before check_mesh", "no geometry");
     return d;

@@ -80,6 +80,9 @@ class Mesh {
 /// faces, cells without faces. Requires update_geometry() to have been called unless the
 /// topology itself is broken (then geometry checks are skipped).
 Diagnostics check_mesh(const Mesh& mesh, const std::string& source);
+/// The labels alone (face sizes, point, owner and neighbour labels, patch tiling): what
+/// must hold before update_geometry() may run on a mesh read from a file.
+Diagnostics check_mesh_topology(const Mesh& mesh, const std::string& source);
 /// check_mesh, then throw InputError if anything was found.
 void validate_mesh(const Mesh& mesh, const std::string& source);
 

@@ -254,6 +254,7 @@ Mesh read_polymesh(const std::string& dir) {
       m.patches.push_back(p);
     }
   }
+  check_mesh_topology(m, dir).throw_if_any();  // labels first: geometry indexes by them
   m.update_geometry();
   validate_mesh(m, dir);
   return m;
