@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <iomanip>
 #include <sstream>
 
@@ -130,7 +131,14 @@ void read_list(FoamTokens& t, const char* what, F&& element) {
 std::vector<int> read_label_list(const std::string& file) {
   FoamTokens t(file);
   std::vector<int> out;
-  read_list(t, "a list size", [&](long) { out.push_back(static_cast<int>(t.integer("a cell label"))); });
+  read_list(t, "a list size", [&](long) {
+    const long label = t.integer("a cell label");
+    if (label < 0 || label > std::numeric_limits<int>::max())
+      throw InputError(file, "entry " + std::to_string(out.size()),
+                       "a cell label in [0, " + std::to_string(std::numeric_limits<int>::max()) + "]",
+                       std::to_string(label));
+    out.push_back(static_cast<int>(label));
+  });
   return out;
 }
 
@@ -199,9 +207,20 @@ Mesh read_polymesh(const std::string& dir) {
     std::vector<int> pts;
     read_list(t, "a face count", [&](long) {
       const long n = t.integer("a face size");
+      // a face of a polyhedral mesh has a few to a few hundred points
+      if (n < 0 || n > 100000)
+        throw InputError(dir + "/faces", "face " + std::to_string(m.n_faces()), "a face size in [0, 100000]",
+                         std::to_string(n));
       t.expect("(");
       pts.resize(n);
-      for (long k = 0; k < n; ++k) pts[k] = static_cast<int>(t.integer("a point label"));
+      for (long k = 0; k < n; ++k) {
+        const long label = t.integer("a point label");
+        if (label < 0 || label > std::numeric_limits<int>::max())
+          throw InputError(dir + "/faces", "face " + std::to_string(m.n_faces()),
+                           "point labels in [0, " + std::to_string(std::numeric_limits<int>::max()) + "]",
+                           std::to_string(label));
+        pts[k] = static_cast<int>(label);
+      }
       t.expect(")");
       m.add_face(pts);
     });
