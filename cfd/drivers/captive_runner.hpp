@@ -152,7 +152,7 @@ struct CaptiveRunReport {
   std::string name;
   CaptiveRunStatus status = CaptiveRunStatus::failed;
   std::string message;
-  double wall_time_s = 0;  ///< this session's wall time for the run
+  double wall_time_s = 0;  ///< wall time of the run in this process
   int iterations = 0;      ///< SIMPLE iterations or PIMPLE steps at the end
   bool resumed = false;    ///< continued from a checkpoint
   std::string record;      ///< sidecar path (done or skipped)

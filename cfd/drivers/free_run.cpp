@@ -412,7 +412,7 @@ CfdFreeRunSummary run_cfd_free_run(const CfdFreeRunSettings& s, const Vehicle& v
     if (step % s.checkpoint_interval == 0) checkpoint(step);
     if (!o.quiet && (step % 10 == 0 || stepper->finished())) {
       const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_loop0).count();
-      const double done = (step - start_step) * s.coupling.dt;  // simulated in this session
+      const double done = (step - start_step) * s.coupling.dt;  // simulated by this process
       const double left = done > 0 ? el / done * (T - stepper->time()) : 0.0;
       std::printf("  t = %7.3f of %g s  u = %.5f m/s  heading %.2f deg  depth %.4f m  sub-its %d  left %.0f s\n",
                   stepper->time(), T, stepper->state().nu(0), to_deg(stepper->state().euler().psi), stepper->state().p_N.z(),

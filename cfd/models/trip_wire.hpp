@@ -9,8 +9,8 @@
 // upstream face), over the frontal area that the cells crossed by the plane within a wall
 // distance d hold. A bluff body's C_d refers to the approach stream. A sink on the cell's
 // own velocity acts like a screen, which the flow partly bypasses, and so gives less than
-// C_d times the approach dynamic pressure (results/suboff-resistance/README.md, session 20,
-// has both on SUBOFF).
+// C_d times the approach dynamic pressure (results/suboff-resistance/trip-wire-local-velocity.md
+// and docs/validation/suboff-resistance.md have both on SUBOFF).
 //
 // A cell belongs to the wire if the wall-normal range of its points, measured from the
 // nearest wall face that the plane cuts, overlaps [0, d], and its extent along that wall
