@@ -62,15 +62,13 @@ CfdCase read_cfd_case(const std::string& file) {
                                                   file_problem(c.mesh_path).value_or("not a directory"));
     if (c.mesh_kind == "generate") c.mesh_level = m.choice("level", {"coarse", "medium", "fine"});
     // optional quality limits (mesh_quality.hpp QualityLimits; checkMesh's when absent)
-    auto limit = [&](const char* key, double& v, double hi) {
-      if (const auto x = m.optional_number(key)) {
-        if (*x > 0 && *x <= hi) v = *x;
-        else m.error(key, "a number in (0, " + format_number(hi) + "]", format_number(*x));
-      }
+    // their domains are the key table's, checked by the reader
+    auto limit = [&](const char* key, double& v) {
+      if (const auto x = m.optional_number(key)) v = *x;
     };
-    limit("max_non_orthogonality_deg", c.quality_limits.max_non_orthogonality_deg, 90);
-    limit("max_skewness", c.quality_limits.max_skewness, 1e6);
-    limit("max_boundary_skewness", c.quality_limits.max_boundary_skewness, 1e6);
+    limit("max_non_orthogonality_deg", c.quality_limits.max_non_orthogonality_deg);
+    limit("max_skewness", c.quality_limits.max_skewness);
+    limit("max_boundary_skewness", c.quality_limits.max_boundary_skewness);
     // a PLOT3D grid (cfd/mesh/plot3d_io.hpp): its patches from a named layout
     if (c.mesh_kind == "plot3d") c.mesh_layout = m.choice("layout", {"tmr_flat_plate"});
     m.finish();
