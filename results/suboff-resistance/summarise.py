@@ -12,7 +12,9 @@ import csv, json, math, os, re, subprocess, sys
 FR = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else "build/freerun")
 HERE = os.path.dirname(os.path.abspath(__file__))
 RUNS = os.path.join(HERE, "runs")
-MEASURED = {5.92: 87.40, 10.0: 242.2, 11.84: 332.9, 13.92: 451.5, 16.0: 576.9, 17.78: 697.0}  # reference.md 2.1
+MEASURED = {5.92: 87.40, 10.0: 242.2, 11.84: 332.9, 13.92: 451.5, 16.0: 576.9, 17.78: 697.0}  # reference.md 2.1, as first read
+# the corrected table (reference.md 2.1, "Correction"): the sixth bare-hull point is at 17.99 kn
+MEASURED_CORRECTED = {5.92: 87.40, 10.0: 242.2, 11.84: 332.9, 13.92: 451.5, 16.0: 576.9, 17.99: 697.0}
 WINDOW = 500
 
 
@@ -99,6 +101,7 @@ def main():
             old_rows[(None, lev, r["speed_kn"])] = r
     for r in old.get("wall_resolved_at_top_speed", {}).get("rows", []):
         old_rows[("wallres-", r["level"], r["speed_kn"])] = {k: v for k, v in r.items() if k != "level"}
+    current = current_series(old.get("current", {}).get("rows", []))
     for name in sorted(os.listdir(RUNS)):
         m = re.fullmatch(r"(wallres-)?(coarse|medium|fine)-([0-9.]+)kn", name)
         d = os.path.join(RUNS, name)
@@ -186,6 +189,10 @@ def main():
             "gci": wallres_gcis,
             "gci_by_component": wallres_parts,
         }
+    if current:
+        summary["current"] = current
+        versions = sorted(set(versions) | {r["version"] for r in current["rows"]})
+        summary["versions"] = versions
     json.dump(summary, open(os.path.join(HERE, "summary.json"), "w"), indent=1)
     print(json.dumps({lev: [(r["speed_kn"], r["resistance_N"], r.get("error_pct"), r["status"]) for r in rows] for lev, rows in summary["levels"].items()}, indent=0))
     print(json.dumps(gcis, indent=0))
@@ -194,6 +201,69 @@ def main():
         print(r["speed_kn"], "pressure p", r["pressure"].get("apparent_order_p"), "viscous p",
               (r["viscous"] or {}).get("apparent_order_p"), "extrapolated total", r.get("extrapolated_total_N"),
               r.get("extrapolated_total_error_pct"))
+
+
+def current_series(old_rows):
+    """The series the project stands behind (make_current_cases.py): runs `current-<T>C-<level>-<speed>kn`,
+    the corrected table's speeds, the plate-verified `standard` wall treatment, water at 15 and 20 deg C.
+    Rows keep the keys of the other series, with `water_temperature_C`; the ITTC-57 line uses each run's
+    own water. GCI per temperature and speed, of the total and of each part."""
+    kept = {(r["water_temperature_C"], r["level"], r["speed_kn"]): r for r in old_rows}
+    rows = []
+    for name in sorted(os.listdir(RUNS)):
+        m = re.fullmatch(r"current-([0-9]+)C-(coarse|medium|fine)-([0-9.]+)kn", name)
+        if not m:
+            continue
+        temp, level, kn = int(m.group(1)), m.group(2), float(m.group(3))
+        d = os.path.join(RUNS, name)
+        r = read_run(d) if os.path.exists(os.path.join(d, "forces.csv")) else None
+        if r is None:
+            if (temp, level, kn) in kept:
+                rows.append(kept[(temp, level, kn)])
+            continue
+        meta = json.load(open(os.path.join(d, "forces.json")))
+        fluid = meta["case"]["fluid"]
+        rho, nu = fluid["density_kgpm3"], fluid["kinematic_viscosity_m2ps"]
+        r = {"level": level, "water_temperature_C": temp, "density_kgpm3": rho, "kinematic_viscosity_m2ps": nu,
+             "wall_treatment": meta["case"]["turbulence"].get("wall_treatment", "cell_blended"),
+             "speed_kn": kn, **r, "measured_N": MEASURED_CORRECTED.get(kn)}
+        if r["measured_N"] and r["resistance_N"] is not None:
+            r["error_pct"] = round(100 * (r["resistance_N"] / r["measured_N"] - 1), 2)
+        if r["viscous_N"] is not None:
+            U = r["speed_mps"]
+            cf57 = 0.075 / (math.log10(U * 4.356 / nu) - 2) ** 2
+            r["ittc57_friction_N"] = round(0.5 * rho * U * U * 5.9883 * cf57, 3)
+            r["viscous_vs_ittc57_pct"] = round(100 * (r["viscous_N"] / r["ittc57_friction_N"] - 1), 2)
+        rows.append(r)
+    if not rows:
+        return None
+    order = {"coarse": 0, "medium": 1, "fine": 2}
+    rows.sort(key=lambda r: (r["water_temperature_C"], r["speed_kn"], order[r["level"]]))
+    gcis = []
+    for temp in sorted({r["water_temperature_C"] for r in rows}):
+        for kn in sorted(MEASURED_CORRECTED):
+            by = {r["level"]: r for r in rows if r["water_temperature_C"] == temp and r["speed_kn"] == kn
+                  and r["resistance_N"] is not None}
+            if len(by) < 3:
+                continue
+            lv = ("fine", "medium", "coarse")
+            g = {"water_temperature_C": temp, "speed_kn": kn, "measured_N": MEASURED_CORRECTED[kn]}
+            for part in ("resistance_N", "pressure_N", "viscous_N"):
+                g[part] = {"f": [by[l][part] for l in lv], **gci([by[l]["cells"] for l in lv], [by[l][part] for l in lv])}
+            ext = [g[p].get("extrapolated_f") for p in ("pressure_N", "viscous_N")]
+            if None not in ext:
+                g["extrapolated_parts_N"] = round(sum(ext), 3)
+                g["extrapolated_parts_error_pct"] = round(100 * (g["extrapolated_parts_N"] / MEASURED_CORRECTED[kn] - 1), 2)
+            gcis.append(g)
+    return {
+        "produced_by": "results/suboff-resistance/make_current_cases.py (cases), results/run_cases.sh (runs), summarise.py",
+        "mesh_spec": json.load(open(os.path.join(HERE, "..", "..", "cases", "suboff", "cfd-mesh-wall-top-speed.json"))),
+        "note": "the corrected table's speeds (17.99 kn for the sixth point), k-omega SST with the `standard` wall treatment "
+                "(verified on the TMR flat plate, docs/validation/flat-plate.md), fresh water at 15 and 20 deg C "
+                "(ITTC 7.5-02-01-03; the tests' water temperature is not known), every speed on the same mesh of each level",
+        "rows": rows,
+        "gci": gcis,
+    }
 
 
 THESIS_SPHEROID = {0.5: 0.646, 1.0: 2.325, 1.2: 3.251, 2.0: 8.455, 2.5: 12.851}  # spec section 8, thesis Table I-1 (CFX)

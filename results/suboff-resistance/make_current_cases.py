@@ -1,0 +1,45 @@
+#!/usr/bin/env python3
+"""Write the case files of the SUBOFF bare-hull series the project stands behind
+(`current` in summary.json): every tank speed of the corrected table (reference.md 2.1:
+the sixth point at 17.99 kn), the three levels of cases/suboff/cfd-mesh-wall-top-speed.json,
+k-omega SST with the wall treatment verified on the TMR flat plate (`standard`,
+docs/validation/flat-plate.md), and fresh water at 15 and at 20 deg C, since the table's
+water temperature is not known.
+
+Water properties: ITTC Recommended Procedure 7.5-02-01-03 (2011), fresh water:
+15 deg C rho 999.10 kg/m^3, nu 1.1386e-6 m^2/s; 20 deg C rho 998.20, nu 1.0034e-6.
+
+Usage: python3 results/suboff-resistance/make_current_cases.py
+(writes cases/current-<T>C-<level>-<speed>kn.json from cases/wallres-medium-16kn.json).
+"""
+import copy, json, os
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SPEEDS_KN = (5.92, 10.0, 11.84, 13.92, 16.0, 17.99)
+WATER = {15: (999.10, 1.1386e-6), 20: (998.20, 1.0034e-6)}
+LEVELS = ("coarse", "medium", "fine")
+
+
+def speed_label(kn):
+    return ("%g" % kn)
+
+
+def main():
+    template = json.load(open(os.path.join(HERE, "cases", "wallres-medium-16kn.json")))
+    for temp, (rho, nu) in WATER.items():
+        for level in LEVELS:
+            for kn in SPEEDS_KN:
+                c = copy.deepcopy(template)
+                name = "current-%dC-%s-%skn" % (temp, level, speed_label(kn))
+                c["mesh"]["level"] = level
+                c["fluid"] = {"density_kgpm3": rho, "kinematic_viscosity_m2ps": nu}
+                c["flow"]["speed_kn"] = kn
+                c["turbulence"]["wall_treatment"] = "standard"
+                c["output"]["directory"] = "../runs/" + name
+                with open(os.path.join(HERE, "cases", name + ".json"), "w") as f:
+                    json.dump(c, f, indent=2)
+                    f.write("\n")
+
+
+if __name__ == "__main__":
+    main()
