@@ -102,6 +102,7 @@ def main():
     for r in old.get("wall_resolved_at_top_speed", {}).get("rows", []):
         old_rows[("wallres-", r["level"], r["speed_kn"])] = {k: v for k, v in r.items() if k != "level"}
     current = current_series(old.get("current", {}).get("rows", []))
+    wall_standard = current_series(old.get("wall_standard", {}).get("rows", []), "wallstd")
     for name in sorted(os.listdir(RUNS)):
         m = re.fullmatch(r"(wallres-)?(coarse|medium|fine)-([0-9.]+)kn", name)
         d = os.path.join(RUNS, name)
@@ -189,10 +190,10 @@ def main():
             "gci": wallres_gcis,
             "gci_by_component": wallres_parts,
         }
-    if current:
-        summary["current"] = current
-        versions = sorted(set(versions) | {r["version"] for r in current["rows"]})
-        summary["versions"] = versions
+    for key, series in (("current", current), ("wall_standard", wall_standard)):
+        if series:
+            summary[key] = series
+            summary["versions"] = sorted(set(summary["versions"]) | {r["version"] for r in series["rows"]})
     json.dump(summary, open(os.path.join(HERE, "summary.json"), "w"), indent=1)
     print(json.dumps({lev: [(r["speed_kn"], r["resistance_N"], r.get("error_pct"), r["status"]) for r in rows] for lev, rows in summary["levels"].items()}, indent=0))
     print(json.dumps(gcis, indent=0))
@@ -203,15 +204,16 @@ def main():
               r.get("extrapolated_total_error_pct"))
 
 
-def current_series(old_rows):
-    """The series the project stands behind (make_current_cases.py): runs `current-<T>C-<level>-<speed>kn`,
-    the corrected table's speeds, the plate-verified `standard` wall treatment, water at 15 and 20 deg C.
+def current_series(old_rows, prefix="current"):
+    """A series of make_current_cases.py: runs `<prefix>-<T>C-<level>-<speed>kn` (`current`: the
+    `automatic` wall treatment, the series the project stands behind; `wallstd`: `standard`),
+    the corrected table's speeds, water at 15 and 20 deg C.
     Rows keep the keys of the other series, with `water_temperature_C`; the ITTC-57 line uses each run's
     own water. GCI per temperature and speed, of the total and of each part."""
     kept = {(r["water_temperature_C"], r["level"], r["speed_kn"]): r for r in old_rows}
     rows = []
     for name in sorted(os.listdir(RUNS)):
-        m = re.fullmatch(r"current-([0-9]+)C-(coarse|medium|fine)-([0-9.]+)kn", name)
+        m = re.fullmatch(prefix + r"-([0-9]+)C-(coarse|medium|fine)-([0-9.]+)kn", name)
         if not m:
             continue
         temp, level, kn = int(m.group(1)), m.group(2), float(m.group(3))
@@ -258,9 +260,10 @@ def current_series(old_rows):
     return {
         "produced_by": "results/suboff-resistance/make_current_cases.py (cases), results/run_cases.sh (runs), summarise.py",
         "mesh_spec": json.load(open(os.path.join(HERE, "..", "..", "cases", "suboff", "cfd-mesh-wall-top-speed.json"))),
-        "note": "the corrected table's speeds (17.99 kn for the sixth point), k-omega SST with the `standard` wall treatment "
-                "(verified on the TMR flat plate, docs/validation/flat-plate.md), fresh water at 15 and 20 deg C "
-                "(ITTC 7.5-02-01-03; the tests' water temperature is not known), every speed on the same mesh of each level",
+        "note": "the corrected table's speeds (17.99 kn for the sixth point), k-omega SST with the `%s` wall treatment "
+                "(docs/validation/flat-plate.md), fresh water at 15 and 20 deg C "
+                "(ITTC 7.5-02-01-03; the tests' water temperature is not known), every speed on the same mesh of each level"
+                % ("automatic" if prefix == "current" else "standard"),
         "rows": rows,
         "gci": gcis,
     }
