@@ -55,10 +55,67 @@ std::vector<double> wall_distance(const Mesh& m) {
   return y;
 }
 
+namespace {
+/// Closest point of triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
+Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+  const double den = 1 / (va + vb + vc);
+  return a + ab * (vb * den) + ac * (vc * den);
+}
+}  // namespace
+
+std::vector<double> wall_surface_distance(const Mesh& m) {
+  std::vector<int> wall_faces;
+  for (const auto& p : m.patches)
+    if (p.kind == PatchKind::wall)
+      for (int f = p.start; f < p.start + p.size; ++f) wall_faces.push_back(f);
+  std::vector<double> y(m.n_cells, 1e30);
+  if (wall_faces.empty()) return y;
+  std::vector<double> radius(wall_faces.size(), 0.0);  // of each face about its centre
+  for (std::size_t i = 0; i < wall_faces.size(); ++i) {
+    const int f = wall_faces[i];
+    for (const int* q = m.face_begin(f); q != m.face_begin(f + 1); ++q)
+      radius[i] = std::max(radius[i], (m.points[*q] - m.Cf[f]).norm());
+  }
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int c = 0; c < m.n_cells; ++c) {
+    double best = 1e300;
+    for (std::size_t i = 0; i < wall_faces.size(); ++i) {
+      const int f = wall_faces[i];
+      if ((m.C[c] - m.Cf[f]).norm() - radius[i] >= best) continue;
+      // the face as a fan of triangles about its centre
+      const int* b = m.face_begin(f);
+      const int n = static_cast<int>(m.face_begin(f + 1) - b);
+      for (int j = 0; j < n; ++j) {
+        const Vec3 q = closest_on_triangle(m.C[c], m.Cf[f], m.points[b[j]], m.points[b[(j + 1) % n]]);
+        best = std::min(best, (m.C[c] - q).norm());
+      }
+    }
+    y[c] = std::max(best, 1e-300);
+  }
+  return y;
+}
+
 SstModel::SstModel(const FvMesh& fm, SstSettings s, ScalarField k, ScalarField omega)
     : fm_(fm), s_(std::move(s)), k_(std::move(k)), omega_(std::move(omega)) {
   const Mesh& m = fm.mesh();
   y_ = cfd::wall_distance(m);
+  if (s_.wall == SstWallTreatment::sublayer_corrected || s_.wall == SstWallTreatment::automatic)
+    d_surface_ = wall_surface_distance(m);
   nut_.assign(m.n_cells, 0.0);
   for (int c = 0; c < m.n_cells; ++c) nut_[c] = k_.c[c] / std::max(omega_.c[c], 1e-300);
   F1_.assign(m.n_cells, 1.0);
@@ -199,7 +256,8 @@ void SstModel::add_sublayer_correction(const std::vector<double>& gamma, std::ve
   const double cmu25 = std::pow(betaStar, 0.25);
   std::vector<double> phi(m.n_cells);
   for (int c = 0; c < m.n_cells; ++c) {
-    const double wv = A / (y_[c] * y_[c]), wl = std::sqrt(std::max(k_.c[c], 0.0)) / (cmu25 * kappa * y_[c]);
+    const double d = d_surface_[c];
+    const double wv = A / (d * d), wl = std::sqrt(std::max(k_.c[c], 0.0)) / (cmu25 * kappa * d);
     phi[c] = wv * wv / (wv * wv + wl * wl);
   }
   std::vector<double> exact_out(m.n_cells, 0.0);
@@ -207,7 +265,7 @@ void SstModel::add_sublayer_correction(const std::vector<double>& gamma, std::ve
     const int P = m.owner[f], N = m.neighbour[f];
     const Vec3 d = m.C[N] - m.C[P];
     const double D = s_.nu * m.Sf[f].squaredNorm() / d.dot(m.Sf[f]);
-    const double yP = y_[P], yN = y_[N], w = m.weight[f];
+    const double yP = d_surface_[P], yN = d_surface_[N], w = m.weight[f];
     const double yf = w * yP + (1 - w) * yN;
     const double exact = D * (-2 * A / (yf * yf * yf)) * (yN - yP);  // nu grad(omega_vis) . S_f
     const double discrete = D * (A / (yN * yN) - A / (yP * yP));

@@ -97,6 +97,7 @@ class SstModel final : public TurbulenceModel {
   /// automatic: which wall faces take the wall function (from U of the last iteration)
   void update_wall_function_faces(const FlowState& s);
   std::vector<char> wall_function_face_;  // per boundary face
+  std::vector<double> d_surface_;  // sublayer_corrected, automatic: wall_surface_distance
   const FvMesh& fm_;
   SstSettings s_;
   ScalarField k_, omega_;
@@ -106,7 +107,14 @@ class SstModel final : public TurbulenceModel {
   std::unique_ptr<LinearSolver> solver_;
 };
 
-/// Distance of every cell centre to the nearest wall face (patches of kind wall).
+/// Distance of every cell centre to the nearest wall face (patches of kind wall): the normal
+/// distance to the plane of the face whose centre is nearest (at most the centre distance).
+/// Beyond the edge of a wall (ahead of a plate's leading edge) this is the distance to the
+/// wall's plane extended, not to the wall.
 std::vector<double> wall_distance(const Mesh& m);
+/// Distance of every cell centre to the nearest point of the wall surface (wall faces as fans
+/// of triangles about their centres): wall_distance where the wall's normal through the centre
+/// meets a wall face, the distance to the wall's edge beyond it.
+std::vector<double> wall_surface_distance(const Mesh& m);
 
 }  // namespace freerun::cfd
