@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <string>
 
 #include "cfd/mesh/plot3d_io.hpp"
@@ -35,6 +36,8 @@ struct PlateSolution {
   std::vector<std::pair<double, double>> uplus_yplus;  ///< (y+, u+) above the face nearest x = 0.97
   double u_tau = 0;
   int iterations = 0;
+  double omega_residual = 0;  ///< initial residual of the last omega solve
+  double omega_min = 0;
   double cf_at(double x0) const {
     for (std::size_t i = 1; i < cf.size(); ++i)
       if (cf[i].first >= x0) {
@@ -114,6 +117,9 @@ PlateSolution solve_plate(const Mesh& m, SstWallTreatment wall) {
     }
   }
   update_cf();
+  for (const auto& [name, r] : sst.residuals())
+    if (name == "omega") sol.omega_residual = r;
+  sol.omega_min = *std::min_element(sst.omega().c.begin(), sst.omega().c.end());
   int best = -1;
   for (int f = m.patches[pi].start; f < m.patches[pi].start + m.patches[pi].size; ++f)
     if (best < 0 || std::abs(m.Cf[f].x() - 0.97) < std::abs(m.Cf[best].x() - 0.97)) best = f;
@@ -157,6 +163,15 @@ const PlateSolution& plate_yplus_grid_standard() {
   static const PlateSolution s = solve_plate(tmr_flat_plate_mesh(yplus_study_grid(2e-6, 1.12157, 0.08), "y+ study grid"),
                                              SstWallTreatment::standard);
   return s;
+}
+
+const PlateSolution& plate_35x25(SstWallTreatment wall) {
+  static std::map<SstWallTreatment, PlateSolution> s;
+  if (!s.count(wall)) {
+    const std::string f = grid_dir + "flatplate_clust2_4levelsdown_35x25.p2dfmt";
+    s[wall] = solve_plate(tmr_flat_plate_mesh(read_plot3d(f, 2), f), wall);
+  }
+  return s[wall];
 }
 
 const PlateSolution& plate_69x49_standard() {
@@ -236,4 +251,36 @@ TEST(FlatPlate, LawOfTheWallAtTheSkinFrictionStationAgainstTheResourcesSstAndSpa
   EXPECT_GE(n, 10);
   EXPECT_LT(worst_t, 0.02);
   EXPECT_LT(worst_s, 0.035);
+}
+
+// The sublayer correction of `automatic` (sst_model.cpp) takes omega_vis = 6 nu / (beta1 d^2) at the
+// distance d to the wall surface. Ahead of the plate the distance to the wall's plane (wall_distance)
+// is the height above the symmetry line: with it the correction put a wall there, drove omega below
+// zero in the cells above the symmetry line (clipped at 1e-10) and stalled the omega residual at 0.33
+// on this grid. The surface distance there is the distance to the leading edge.
+TEST(FlatPlate, WallSurfaceDistanceIsTheDistanceToThePlateNotToItsPlane) {
+  const Mesh m = tmr_flat_plate_mesh(yplus_study_grid(2e-6, 1.12157, 0.08), "y+ study grid");
+  const auto d = wall_surface_distance(m);
+  const auto y = wall_distance(m);
+  for (int c = 0; c < m.n_cells; ++c) {
+    const double x0 = std::max(0.0, std::min(2.0, m.C[c].x()));  // nearest point of the plate 0 <= x <= 2, y = 0
+    EXPECT_NEAR(d[c], std::hypot(m.C[c].x() - x0, m.C[c].y()), 1e-12 * (1 + d[c]));
+    if (m.C[c].x() > 0) EXPECT_NEAR(d[c], y[c], 1e-12 * (1 + d[c]));
+  }
+}
+
+// automatic (sublayer_corrected below y+ 11.53) on the resource's 35 x 25 grid, first-cell y+ 1.64:
+// converges (it did not before the surface distance: residual 0.33, omega clipped ahead of the
+// plate) and c_f(0.97008) lies within the five codes' range on that grid, 0.00250388 (GHOST) to
+// 0.00264699 (SC/Tetra); FUN3D incompressible 0.0025793. Measured 0.0025764 (standard 0.0025450).
+TEST(FlatPlate, SstAutomaticWallConvergesOnTheTmr35x25GridWithinTheCodesOnThatGrid) {
+  const auto& s = plate_35x25(SstWallTreatment::automatic);
+  const double cf = s.cf_at(0.97008);
+  std::printf("TMR 35x25, SST automatic wall: %d iterations, omega residual %.3g, min omega %.3g, c_f(0.97) = %.7f "
+              "(FUN3D incompressible 0.0025793: %+.2f %%)\n",
+              s.iterations, s.omega_residual, s.omega_min, cf, 100 * (cf / 0.0025793 - 1));
+  EXPECT_LT(s.omega_residual, 1e-6);
+  EXPECT_GT(s.omega_min, 1.0);  // the freestream's 125 decays; never the clip value 1e-10
+  EXPECT_GE(cf, 0.00250388);
+  EXPECT_LE(cf, 0.00264699);
 }
