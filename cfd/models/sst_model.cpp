@@ -232,56 +232,59 @@ void SstModel::update_wall_function_faces(const FlowState& st) {
   }
 }
 
-void SstModel::add_sublayer_correction(const std::vector<double>& gamma, std::vector<double>& source) const {
+void SstModel::add_sublayer_correction(std::vector<double>& source) const {
   // omega_vis = A / d^2, A = 6 nu / beta1, solves nu omega'' = beta1 omega^2 (the viscous
-  // sublayer's balance of the omega equation) exactly, but the two-point face flux
-  // D (omega_N - omega_P) misses the steep 1/d^2 profile by tens of percent where the cells
-  // are not small against d (the first ten cells above the wall on any stretched grid; they
-  // lie in the buffer layer when the first cell's y+ is near 1). The difference between the
-  // exact flux of omega_vis and its discrete flux is added as an explicit source on every
-  // internal face; it is a truncation-error correction, vanishing as the grid is refined.
-  // The wall-adjacent cell gets the wall-face flux that makes omega_vis satisfy its point
-  // balance there (beta1 omega_P^2 V = wall flux + exact fluxes through its other faces).
+  // sublayer's balance of the omega equation) exactly, but not the discrete balance: the
+  // two-point face flux D (omega_N - omega_P) misses the steep 1/d^2 profile by tens of percent
+  // where the cells are not small against d (the first ten cells above the wall on any
+  // stretched grid; they lie in the buffer layer when the first cell's y+ is near 1). Each cell
+  // gets, as an explicit source, the residual of omega_vis in the discrete sublayer balance,
+  //   R_P = beta1 omega_vis,P^2 V_P - sum_f D_f (omega_vis,N - omega_vis,P) - wall flux,
+  // so that the point values omega_vis(d_P) solve the discrete sublayer equation exactly (a
+  // defect correction by the known near-wall solution; it vanishes as the grid is refined). The
+  // residual is taken with the point value of the destruction, beta1 omega_P^2 V_P, as the
+  // equation has it: with the exact face fluxes of omega_vis instead (whose sum is the cell
+  // integral of beta1 omega_vis^2, 1.6 times the point value in the second cell of a grid
+  // stretched by 1.1), omega in the cells above the wall cell stayed 10 to 25 % above omega_vis.
+  // d is the distance to the wall surface (wall_surface_distance): the distance to the wall's
+  // plane put a sublayer under the symmetry line ahead of the plate, drove omega there below
+  // zero and stalled the omega residual at 0.2 to 0.33.
   const Mesh& m = fm_.mesh();
   const int ni = m.n_internal_faces();
   const double A = 6 * s_.nu / b1;
-  // molecular diffusivity only: nu omega'' = beta1 omega^2 is the balance where nu_t << nu,
-  // and a correction free of nu_t has no feedback through nu_t (with the face's
-  // nu + sigma nu_t it did not converge at a first-cell y+ of 0.8 and 1.5). Weighted per cell
-  // by the sublayer's share of Menter's blended omega, phi = omega_vis^2 / (omega_vis^2 +
-  // omega_log^2), omega_log = sqrt(k) / (C_mu^1/4 kappa d): 1 in the sublayer, 0.5 at y+ ~ 10,
-  // under 0.02 in the log layer, so that a wall cell in the log layer (wall functions) and the
-  // cells above it are left as they are.
-  (void)gamma;
+  // molecular diffusivity only: nu omega'' = beta1 omega^2 is the balance where nu_t << nu.
+  // Weighted per cell by the sublayer's share of Menter's blended omega, phi = omega_vis^2 /
+  // (omega_vis^2 + omega_log^2), omega_log = sqrt(k) / (C_mu^1/4 kappa d): 1 in the sublayer,
+  // 0.5 at y+ ~ 10, under 0.02 in the log layer, so that a wall cell in the log layer (wall
+  // functions) and the cells above it are left as they are.
   const double cmu25 = std::pow(betaStar, 0.25);
-  std::vector<double> phi(m.n_cells);
+  std::vector<double> wv(m.n_cells), R(m.n_cells);
   for (int c = 0; c < m.n_cells; ++c) {
     const double d = d_surface_[c];
-    const double wv = A / (d * d), wl = std::sqrt(std::max(k_.c[c], 0.0)) / (cmu25 * kappa * d);
-    phi[c] = wv * wv / (wv * wv + wl * wl);
+    wv[c] = A / (d * d);
+    R[c] = b1 * wv[c] * wv[c] * m.V[c];
   }
-  std::vector<double> exact_out(m.n_cells, 0.0);
   for (int f = 0; f < ni; ++f) {
     const int P = m.owner[f], N = m.neighbour[f];
     const Vec3 d = m.C[N] - m.C[P];
-    const double D = s_.nu * m.Sf[f].squaredNorm() / d.dot(m.Sf[f]);
-    const double yP = d_surface_[P], yN = d_surface_[N], w = m.weight[f];
-    const double yf = w * yP + (1 - w) * yN;
-    const double exact = D * (-2 * A / (yf * yf * yf)) * (yN - yP);  // nu grad(omega_vis) . S_f
-    const double discrete = D * (A / (yN * yN) - A / (yP * yP));
-    const double share = 0.5 * (phi[P] + phi[N]);
-    source[P] += share * (exact - discrete);
-    source[N] -= share * (exact - discrete);
-    exact_out[P] += exact;
-    exact_out[N] -= exact;
+    const double flux = s_.nu * m.Sf[f].squaredNorm() / d.dot(m.Sf[f]) * (wv[N] - wv[P]);  // into P
+    R[P] -= flux;
+    R[N] += flux;
   }
+  std::vector<char> wall_function_cell(m.n_cells, 0);
   for (int f = ni; f < m.n_faces(); ++f) {
-    if (!is_wall_face_[f - ni] || wall_function_face_[f - ni]) continue;
+    if (!is_wall_face_[f - ni]) continue;
     const int P = m.owner[f];
-    const double yP = fm_.boundary_distance()[f - ni], wP = A / (yP * yP);
-    const double D = s_.nu * m.magSf[f] / yP;
-    const double needed = b1 * wP * wP * m.V[P] - exact_out[P];  // flux in through the wall
-    source[P] += phi[P] * (needed - D * (omega_.fixed[f - ni] - wP));
+    if (wall_function_face_[f - ni]) {
+      wall_function_cell[P] = 1;  // omega fixed there
+      continue;
+    }
+    R[P] -= s_.nu * m.magSf[f] / fm_.boundary_distance()[f - ni] * (omega_.fixed[f - ni] - wv[P]);
+  }
+  for (int c = 0; c < m.n_cells; ++c) {
+    if (wall_function_cell[c]) continue;
+    const double wl = std::sqrt(std::max(k_.c[c], 0.0)) / (cmu25 * kappa * d_surface_[c]);
+    source[c] += wv[c] * wv[c] / (wv[c] * wv[c] + wl * wl) * R[c];
   }
 }
 
@@ -373,7 +376,7 @@ void SstModel::correct(const FlowState& st, const std::vector<Mat3>& gradU) {
       wEqn.source[c] += (std::max(src, 0.0) + (CD[c] > 0 ? (1 - F1_[c]) * CD[c] : 0.0)) * m.V[c];
     }
     if (s_.wall == SstWallTreatment::sublayer_corrected || s_.wall == SstWallTreatment::automatic)
-      add_sublayer_correction(gamma_w, wEqn.source);
+      add_sublayer_correction(wEqn.source);
     wEqn.relax(m, s_.alpha, omega_.c);
     if (s_.wall == SstWallTreatment::standard || s_.wall == SstWallTreatment::sublayer_corrected) {
       const auto perf = wEqn.solve(fm_, omega_.c, *solver_);

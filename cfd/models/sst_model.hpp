@@ -25,20 +25,20 @@
 //     cell centre (the "next point away from the wall" of a cell-centred code); nu_t,w = 0.
 //     Low-Re only: the wall cell must lie in the viscous sublayer.
 //   sublayer_corrected (y+-robust, low-Re): the standard wall values, and the omega
-//     equation's diffusion corrected by the analytic sublayer solution (see sst_model.cpp):
-//     on every internal face the difference between the exact molecular flux of
-//     omega_vis(d) = 6 nu/(beta1 d^2) and its two-point discrete flux is added as an explicit
-//     source, so that omega_vis, which solves nu omega'' = beta1 omega^2 exactly, also
-//     solves the discrete equation; where omega_vis is small against omega (y+ above about
-//     10) the correction vanishes.
+//     equation corrected by the analytic sublayer solution (see sst_model.cpp): each cell gets
+//     as an explicit source the residual of omega_vis(d) = 6 nu/(beta1 d^2), d the distance to
+//     the wall surface, in the discrete sublayer balance (two-point molecular fluxes, the wall
+//     flux, beta1 omega_P^2 V), so that omega_vis, which solves nu omega'' = beta1 omega^2
+//     exactly, also solves the discrete equation; weighted by the sublayer's share of
+//     Menter's blend, omega_vis^2 / (omega_vis^2 + omega_log^2), it vanishes where omega_vis
+//     is small against omega_log (y+ above about 10).
 //   automatic: per wall face, sublayer_corrected where the wall cell lies below y+ 11.53 and a
 //     wall function above it, y+ taken as sqrt(|u_P| y_P / nu) (exact in the sublayer, u+ y+ =
 //     y+^2, and above y+ in the log layer, so a wall cell in the log layer is recognised from
 //     the start). The wall function: omega fixed in the wall cell as cell_blended, the wall
 //     shear from Spalding's law (kappa 0.41, B 5.0) through the wall cell, k's production there
 //     tau_w C_mu^1/4 sqrt(k_P) / (kappa y_P), k zero gradient (its wall value the cell's,
-//     lagged). Measured on the TMR plate (docs/validation/flat-plate.md): within 1.1 % from
-//     y+ 30 to 100; the low-Re branch does not converge at a first-cell y+ of 0.37 and above.
+//     lagged). Measured on the TMR plate: docs/validation/flat-plate.md section 2(b).
 #include <string>
 #include <vector>
 
@@ -93,7 +93,7 @@ class SstModel final : public TurbulenceModel {
  private:
   void update_nut(const std::vector<Mat3>& gradU);
   void update_wall_nut();
-  void add_sublayer_correction(const std::vector<double>& gamma, std::vector<double>& source) const;
+  void add_sublayer_correction(std::vector<double>& source) const;
   /// automatic: which wall faces take the wall function (from U of the last iteration)
   void update_wall_function_faces(const FlowState& s);
   std::vector<char> wall_function_face_;  // per boundary face

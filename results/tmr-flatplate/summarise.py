@@ -116,8 +116,9 @@ def main():
                 r["cf_change_from_%s_0.09_percent" % t] = 100 * (r["cf"] / ref["cf"] - 1)
     s["note"] = ("y+ and wall-function grids: the resource's wall-normal recipe (97 points) with x thinned to dx = 0.08 "
                  "(make_cases.py --dx 0.08), run on a loaded shared machine; y+ is the resource's (first spacing in wall "
-                 "units). 'stopped_unconverged': runs stopped by hand after the drag kept swinging (automatic at first-cell "
-                 "y+ 0.37 and above). The version is the working tree of the commit that adds this file (-dirty).")
+                 "units). automatic below y+ 11.53 is sublayer_corrected (the same equations), so it is not run separately. "
+                 "'stopped_unconverged' (when present): runs stopped by hand before the drag settled. Each run carries the "
+                 "version that made it (-dirty: the working tree of the commit that adds this file).")
     json.dump(s, open(os.path.join(HERE, "summary.json"), "w"), indent=1)
     print(json.dumps({k: v for k, v in s.items() if k != "configuration"}, indent=1)[:6000])
 

@@ -270,17 +270,18 @@ TEST(FlatPlate, WallSurfaceDistanceIsTheDistanceToThePlateNotToItsPlane) {
 }
 
 // automatic (sublayer_corrected below y+ 11.53) on the resource's 35 x 25 grid, first-cell y+ 1.64:
-// converges (it did not before the surface distance: residual 0.33, omega clipped ahead of the
-// plate) and c_f(0.97008) lies within the five codes' range on that grid, 0.00250388 (GHOST) to
-// 0.00264699 (SC/Tetra); FUN3D incompressible 0.0025793. Measured 0.0025764 (standard 0.0025450).
-TEST(FlatPlate, SstAutomaticWallConvergesOnTheTmr35x25GridWithinTheCodesOnThatGrid) {
+// converges (it did not with the distance to the wall's plane: residual 0.33, omega clipped ahead
+// of the plate), and with omega_vis solving the discrete sublayer balance the coarsest grid's c_f
+// is the fine grids': within 0.5 % of the resource's finest (545 x 385) FUN3D incompressible value,
+// 0.00271736 (the incompressible codes there 0.0027109 to 0.0027212). Measured 0.0027176 (+0.01 %);
+// the five codes on this grid give 0.0025039 to 0.0026470, freerun's standard treatment 0.0025450.
+TEST(FlatPlate, SstAutomaticWallOnTheTmr35x25GridGivesTheFinestGridsSkinFriction) {
   const auto& s = plate_35x25(SstWallTreatment::automatic);
   const double cf = s.cf_at(0.97008);
   std::printf("TMR 35x25, SST automatic wall: %d iterations, omega residual %.3g, min omega %.3g, c_f(0.97) = %.7f "
-              "(FUN3D incompressible 0.0025793: %+.2f %%)\n",
-              s.iterations, s.omega_residual, s.omega_min, cf, 100 * (cf / 0.0025793 - 1));
+              "(FUN3D incompressible on 545 x 385 0.00271736: %+.2f %%)\n",
+              s.iterations, s.omega_residual, s.omega_min, cf, 100 * (cf / 0.00271736 - 1));
   EXPECT_LT(s.omega_residual, 1e-6);
   EXPECT_GT(s.omega_min, 1.0);  // the freestream's 125 decays; never the clip value 1e-10
-  EXPECT_GE(cf, 0.00250388);
-  EXPECT_LE(cf, 0.00264699);
+  EXPECT_NEAR(cf / 0.00271736, 1.0, 0.005);
 }
