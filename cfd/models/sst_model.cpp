@@ -243,9 +243,10 @@ void SstModel::add_sublayer_correction(std::vector<double>& source) const {
   // so that the point values omega_vis(d_P) solve the discrete sublayer equation exactly (a
   // defect correction by the known near-wall solution; it vanishes as the grid is refined). The
   // residual is taken with the point value of the destruction, beta1 omega_P^2 V_P, as the
-  // equation has it: with the exact face fluxes of omega_vis instead (whose sum is the cell
-  // integral of beta1 omega_vis^2, 1.6 times the point value in the second cell of a grid
-  // stretched by 1.1), omega in the cells above the wall cell stayed 10 to 25 % above omega_vis.
+  // equation has it. The exact face fluxes of omega_vis in place of the discrete ones are not
+  // the same: they sum to the cell integral of beta1 omega_vis^2 (1.56 times the point value
+  // in the second cell of a grid stretched by 1.1), and with them c_f on the TMR plate still
+  // lost 2 % at a first spacing of y+ 1.46 (none with the residual form).
   // d is the distance to the wall surface (wall_surface_distance): the distance to the wall's
   // plane put a sublayer under the symmetry line ahead of the plate, drove omega there below
   // zero and stalled the omega residual at 0.2 to 0.33.
