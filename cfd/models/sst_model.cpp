@@ -93,10 +93,14 @@ std::vector<double> wall_surface_distance(const Mesh& m) {
   }
 #pragma omp parallel for schedule(dynamic, 256)
   for (int c = 0; c < m.n_cells; ++c) {
+    // the nearest face centre bounds the distance; faces farther than that by more than their
+    // radius cannot hold a nearer point
     double best = 1e300;
+    for (const int f : wall_faces) best = std::min(best, (m.C[c] - m.Cf[f]).squaredNorm());
+    best = std::sqrt(best);
     for (std::size_t i = 0; i < wall_faces.size(); ++i) {
       const int f = wall_faces[i];
-      if ((m.C[c] - m.Cf[f]).norm() - radius[i] >= best) continue;
+      if ((m.C[c] - m.Cf[f]).norm() - radius[i] > best) continue;
       // the face as a fan of triangles about its centre
       const int* b = m.face_begin(f);
       const int n = static_cast<int>(m.face_begin(f + 1) - b);
