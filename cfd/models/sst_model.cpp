@@ -55,10 +55,71 @@ std::vector<double> wall_distance(const Mesh& m) {
   return y;
 }
 
+namespace {
+/// Closest point of triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
+Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+  const double den = 1 / (va + vb + vc);
+  return a + ab * (vb * den) + ac * (vc * den);
+}
+}  // namespace
+
+std::vector<double> wall_surface_distance(const Mesh& m) {
+  std::vector<int> wall_faces;
+  for (const auto& p : m.patches)
+    if (p.kind == PatchKind::wall)
+      for (int f = p.start; f < p.start + p.size; ++f) wall_faces.push_back(f);
+  std::vector<double> y(m.n_cells, 1e30);
+  if (wall_faces.empty()) return y;
+  std::vector<double> radius(wall_faces.size(), 0.0);  // of each face about its centre
+  for (std::size_t i = 0; i < wall_faces.size(); ++i) {
+    const int f = wall_faces[i];
+    for (const int* q = m.face_begin(f); q != m.face_begin(f + 1); ++q)
+      radius[i] = std::max(radius[i], (m.points[*q] - m.Cf[f]).norm());
+  }
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int c = 0; c < m.n_cells; ++c) {
+    // the nearest face centre bounds the distance; faces farther than that by more than their
+    // radius cannot hold a nearer point
+    double best = 1e300;
+    for (const int f : wall_faces) best = std::min(best, (m.C[c] - m.Cf[f]).squaredNorm());
+    best = std::sqrt(best);
+    for (std::size_t i = 0; i < wall_faces.size(); ++i) {
+      const int f = wall_faces[i];
+      if ((m.C[c] - m.Cf[f]).norm() - radius[i] > best) continue;
+      // the face as a fan of triangles about its centre
+      const int* b = m.face_begin(f);
+      const int n = static_cast<int>(m.face_begin(f + 1) - b);
+      for (int j = 0; j < n; ++j) {
+        const Vec3 q = closest_on_triangle(m.C[c], m.Cf[f], m.points[b[j]], m.points[b[(j + 1) % n]]);
+        best = std::min(best, (m.C[c] - q).norm());
+      }
+    }
+    y[c] = std::max(best, 1e-300);
+  }
+  return y;
+}
+
 SstModel::SstModel(const FvMesh& fm, SstSettings s, ScalarField k, ScalarField omega)
     : fm_(fm), s_(std::move(s)), k_(std::move(k)), omega_(std::move(omega)) {
   const Mesh& m = fm.mesh();
   y_ = cfd::wall_distance(m);
+  if (s_.wall == SstWallTreatment::sublayer_corrected || s_.wall == SstWallTreatment::automatic)
+    d_surface_ = wall_surface_distance(m);
   nut_.assign(m.n_cells, 0.0);
   for (int c = 0; c < m.n_cells; ++c) nut_[c] = k_.c[c] / std::max(omega_.c[c], 1e-300);
   F1_.assign(m.n_cells, 1.0);
@@ -175,55 +236,60 @@ void SstModel::update_wall_function_faces(const FlowState& st) {
   }
 }
 
-void SstModel::add_sublayer_correction(const std::vector<double>& gamma, std::vector<double>& source) const {
+void SstModel::add_sublayer_correction(std::vector<double>& source) const {
   // omega_vis = A / d^2, A = 6 nu / beta1, solves nu omega'' = beta1 omega^2 (the viscous
-  // sublayer's balance of the omega equation) exactly, but the two-point face flux
-  // D (omega_N - omega_P) misses the steep 1/d^2 profile by tens of percent where the cells
-  // are not small against d (the first ten cells above the wall on any stretched grid; they
-  // lie in the buffer layer when the first cell's y+ is near 1). The difference between the
-  // exact flux of omega_vis and its discrete flux is added as an explicit source on every
-  // internal face; it is a truncation-error correction, vanishing as the grid is refined.
-  // The wall-adjacent cell gets the wall-face flux that makes omega_vis satisfy its point
-  // balance there (beta1 omega_P^2 V = wall flux + exact fluxes through its other faces).
+  // sublayer's balance of the omega equation) exactly, but not the discrete balance: the
+  // two-point face flux D (omega_N - omega_P) misses the steep 1/d^2 profile by tens of percent
+  // where the cells are not small against d (the first ten cells above the wall on any
+  // stretched grid; they lie in the buffer layer when the first cell's y+ is near 1). Each cell
+  // gets, as an explicit source, the residual of omega_vis in the discrete sublayer balance,
+  //   R_P = beta1 omega_vis,P^2 V_P - sum_f D_f (omega_vis,N - omega_vis,P) - wall flux,
+  // so that the point values omega_vis(d_P) solve the discrete sublayer equation exactly (a
+  // defect correction by the known near-wall solution; it vanishes as the grid is refined). The
+  // residual is taken with the point value of the destruction, beta1 omega_P^2 V_P, as the
+  // equation has it. The exact face fluxes of omega_vis in place of the discrete ones are not
+  // the same: they sum to the cell integral of beta1 omega_vis^2 (1.56 times the point value
+  // in the second cell of a grid stretched by 1.1), and with them c_f on the TMR plate still
+  // lost 2 % at a first spacing of y+ 1.46 (none with the residual form).
+  // d is the distance to the wall surface (wall_surface_distance): the distance to the wall's
+  // plane put a sublayer under the symmetry line ahead of the plate, drove omega there below
+  // zero and stalled the omega residual at 0.2 to 0.33.
   const Mesh& m = fm_.mesh();
   const int ni = m.n_internal_faces();
   const double A = 6 * s_.nu / b1;
-  // molecular diffusivity only: nu omega'' = beta1 omega^2 is the balance where nu_t << nu,
-  // and a correction free of nu_t has no feedback through nu_t (with the face's
-  // nu + sigma nu_t it did not converge at a first-cell y+ of 0.8 and 1.5). Weighted per cell
-  // by the sublayer's share of Menter's blended omega, phi = omega_vis^2 / (omega_vis^2 +
-  // omega_log^2), omega_log = sqrt(k) / (C_mu^1/4 kappa d): 1 in the sublayer, 0.5 at y+ ~ 10,
-  // under 0.02 in the log layer, so that a wall cell in the log layer (wall functions) and the
-  // cells above it are left as they are.
-  (void)gamma;
+  // molecular diffusivity only: nu omega'' = beta1 omega^2 is the balance where nu_t << nu.
+  // Weighted per cell by the sublayer's share of Menter's blended omega, phi = omega_vis^2 /
+  // (omega_vis^2 + omega_log^2), omega_log = sqrt(k) / (C_mu^1/4 kappa d): 1 in the sublayer,
+  // 0.5 at y+ ~ 10, under 0.02 in the log layer, so that a wall cell in the log layer (wall
+  // functions) and the cells above it are left as they are.
   const double cmu25 = std::pow(betaStar, 0.25);
-  std::vector<double> phi(m.n_cells);
+  std::vector<double> wv(m.n_cells), R(m.n_cells);
   for (int c = 0; c < m.n_cells; ++c) {
-    const double wv = A / (y_[c] * y_[c]), wl = std::sqrt(std::max(k_.c[c], 0.0)) / (cmu25 * kappa * y_[c]);
-    phi[c] = wv * wv / (wv * wv + wl * wl);
+    const double d = d_surface_[c];
+    wv[c] = A / (d * d);
+    R[c] = b1 * wv[c] * wv[c] * m.V[c];
   }
-  std::vector<double> exact_out(m.n_cells, 0.0);
   for (int f = 0; f < ni; ++f) {
     const int P = m.owner[f], N = m.neighbour[f];
     const Vec3 d = m.C[N] - m.C[P];
-    const double D = s_.nu * m.Sf[f].squaredNorm() / d.dot(m.Sf[f]);
-    const double yP = y_[P], yN = y_[N], w = m.weight[f];
-    const double yf = w * yP + (1 - w) * yN;
-    const double exact = D * (-2 * A / (yf * yf * yf)) * (yN - yP);  // nu grad(omega_vis) . S_f
-    const double discrete = D * (A / (yN * yN) - A / (yP * yP));
-    const double share = 0.5 * (phi[P] + phi[N]);
-    source[P] += share * (exact - discrete);
-    source[N] -= share * (exact - discrete);
-    exact_out[P] += exact;
-    exact_out[N] -= exact;
+    const double flux = s_.nu * m.Sf[f].squaredNorm() / d.dot(m.Sf[f]) * (wv[N] - wv[P]);  // into P
+    R[P] -= flux;
+    R[N] += flux;
   }
+  std::vector<char> wall_function_cell(m.n_cells, 0);
   for (int f = ni; f < m.n_faces(); ++f) {
-    if (!is_wall_face_[f - ni] || wall_function_face_[f - ni]) continue;
+    if (!is_wall_face_[f - ni]) continue;
     const int P = m.owner[f];
-    const double yP = fm_.boundary_distance()[f - ni], wP = A / (yP * yP);
-    const double D = s_.nu * m.magSf[f] / yP;
-    const double needed = b1 * wP * wP * m.V[P] - exact_out[P];  // flux in through the wall
-    source[P] += phi[P] * (needed - D * (omega_.fixed[f - ni] - wP));
+    if (wall_function_face_[f - ni]) {
+      wall_function_cell[P] = 1;  // omega fixed there
+      continue;
+    }
+    R[P] -= s_.nu * m.magSf[f] / fm_.boundary_distance()[f - ni] * (omega_.fixed[f - ni] - wv[P]);
+  }
+  for (int c = 0; c < m.n_cells; ++c) {
+    if (wall_function_cell[c]) continue;
+    const double wl = std::sqrt(std::max(k_.c[c], 0.0)) / (cmu25 * kappa * d_surface_[c]);
+    source[c] += wv[c] * wv[c] / (wv[c] * wv[c] + wl * wl) * R[c];
   }
 }
 
@@ -315,7 +381,7 @@ void SstModel::correct(const FlowState& st, const std::vector<Mat3>& gradU) {
       wEqn.source[c] += (std::max(src, 0.0) + (CD[c] > 0 ? (1 - F1_[c]) * CD[c] : 0.0)) * m.V[c];
     }
     if (s_.wall == SstWallTreatment::sublayer_corrected || s_.wall == SstWallTreatment::automatic)
-      add_sublayer_correction(gamma_w, wEqn.source);
+      add_sublayer_correction(wEqn.source);
     wEqn.relax(m, s_.alpha, omega_.c);
     if (s_.wall == SstWallTreatment::standard || s_.wall == SstWallTreatment::sublayer_corrected) {
       const auto perf = wEqn.solve(fm_, omega_.c, *solver_);
