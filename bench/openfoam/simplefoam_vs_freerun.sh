@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 4 benchmark: OpenFOAM's simpleFoam beside freerun's own solver on the same SUBOFF
+# Issue 4 and 24 benchmark: OpenFOAM's simpleFoam beside freerun's own solver on the same SUBOFF
 # polyMesh, with the same model (k-omega SST) and equivalent schemes (Gauss linear
 # gradients, linear-upwind U, upwind k and omega, non-orthogonal correction): both drags,
 # the wall time each needs to bring the drag within 0.1 % of its final value (and keep it
@@ -18,7 +18,12 @@
 # load. The OpenFOAM case is the one `freerun cfd captive --engine openfoam` writes for a
 # straight tow (bench/openfoam/tow-programme.json) with the settings of
 # bench/openfoam/openfoam-settings.json; the freerun case is bench/openfoam/native-tow.json
-# with the mesh level of the command line.
+# with the mesh level of the command line: `freestream` far field, the `standard` SST wall
+# treatment (OpenFOAM's case has omegaWallFunction), and SIMPLE relaxation U 0.9, p 0.1, k and
+# omega 0.7, the recommended steady setting (results/openfoam-crosscheck/
+# benchmark-simplefoam-17.99kn.md: at 0.7 / 0.3 / 0.5 the drag needs over twice the
+# iterations). Both codes run 1500 iterations at most. The issue 24 reports use
+# MESH_SPEC=cases/suboff/cfd-mesh-wall-top-speed.json at SPEED_MPS 3.046 and 9.255.
 set -u
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
@@ -62,11 +67,17 @@ conv_iter() { awk -v tol=0.001 '{ it[NR] = $1; d[NR] = $2 } END {
   if (NR == 0) { print "nan nan nan"; exit } last = d[NR]; k = NR;
   for (i = NR; i >= 1; --i) { if (d[i] - last > tol * last || last - d[i] > tol * last) break; k = i }
   print it[k], it[NR], last }'; }
+# peak-to-peak drag over the last 500 iterations, % of the final value (a force oscillation
+# such as the far_field condition's flux switching shows here)
+swing() { tail -n 500 | awk '{ if (NR == 1 || $2 > hi) hi = $2; if (NR == 1 || $2 < lo) lo = $2; last = $2 }
+  END { if (NR > 0 && last > 0) printf "%.3f", 100 * (hi - lo) / last; else print "nan" }'; }
 # OpenFOAM: force.dat mesh x (drag) of the wedge times 360 / wedge angle
 wedge=$(grep -o '"wedge_angle_deg": [0-9.e+-]*' "$case_dir/case.json" | grep -o '[0-9.e+-]*$')
 scale=$(awk -v a="$wedge" 'BEGIN { print (a > 0 ? 360 / a : 1) }')
-of_conv=$(grep -v '^#' "$case_dir"/postProcessing/forces/0/force.dat 2>/dev/null | tr -d '()' |
-  awk -v s="$scale" '{ print $1, $2 * s }' | conv_iter)
+of_drag_history() { grep -v '^#' "$case_dir"/postProcessing/forces/0/force.dat 2>/dev/null | tr -d '()' |
+  awk -v s="$scale" '{ print $1, $2 * s }'; }
+of_conv=$(of_drag_history | conv_iter)
+of_swing=$(of_drag_history | swing)
 # the ExecutionTime of simpleFoam at an iteration
 of_time_at() { awk -v n="$1" '/^Time = / { t = $3 } /^ExecutionTime/ { if (t == n) { print $3; exit } }' "$case_dir/log.simpleFoam"; }
 read -r of_it of_last of_drag <<< "$of_conv"
@@ -75,6 +86,7 @@ of_t_conv=$(of_time_at "$of_it"); of_t_all=$(of_time_at "$of_last")
 nat_csv="$out/native/forces.csv"
 col=$(head -1 "$nat_csv" 2>/dev/null | tr ',' '\n' | grep -n '^hull_total_X_N$' | cut -d: -f1)
 nat_conv=$( [ -n "$col" ] && tail -n +2 "$nat_csv" | awk -F, -v c="$col" '{ print $1, -$c }' | conv_iter || echo "nan nan nan")
+nat_swing=$( [ -n "$col" ] && tail -n +2 "$nat_csv" | awk -F, -v c="$col" '{ print $1, -$c }' | swing || echo "nan")
 read -r nat_it nat_last nat_drag <<< "$nat_conv"
 nat_wall=$(wall_s "$out/native.time"); of_wall=$(wall_s "$out/openfoam.time")
 nat_cpu=$(cpu_s "$out/native.time"); of_cpu=$(cpu_s "$out/openfoam.time")
@@ -100,6 +112,7 @@ of_kb=$(peak_kb "$out/openfoam.time"); nat_kb=$(peak_kb "$out/native.time")
   echo "| drag at the end, N | $of_drag | $nat_drag |"
   echo "| iterations run | $of_last | $nat_last |"
   echo "| iteration from which the drag stays within 0.1 % of its final value | $of_it | $nat_it |"
+  echo "| drag peak to peak over the last 500 iterations, % of the final drag | $of_swing | $nat_swing |"
   echo "| CPU time to that iteration, s | $of_t_conv (simpleFoam ExecutionTime) | $nat_t_conv (CPU x fraction of iterations) |"
   echo "| CPU time (user + system) of the whole run, s | $of_cpu | $nat_cpu |"
   echo "| wall time of the whole run, s (machine shared, see the note) | $of_wall | $nat_wall |"
@@ -108,6 +121,7 @@ of_kb=$(peak_kb "$out/openfoam.time"); nat_kb=$(peak_kb "$out/native.time")
   echo "| peak memory per cell, kB | $(awk -v k="$of_kb" -v c="$cells" 'BEGIN { printf "%.2f", k / c }') | $(awk -v k="$nat_kb" -v c="$cells" 'BEGIN { printf "%.2f", k / c }') |"
   echo
   echo "Drag difference (freerun - simpleFoam) / simpleFoam: $(awk -v a="$nat_drag" -v b="$of_drag" 'BEGIN { if (a == a + 0 && b > 0) printf "%.2f %%", 100 * (a - b) / b; else print "n/a (no freerun drag)" }')."
+  echo "CPU time to the settled drag, simpleFoam / freerun: $(awk -v a="$of_t_conv" -v b="$nat_t_conv" 'BEGIN { if (a == a + 0 && b == b + 0 && b > 0) printf "%.2f", a / b; else print "n/a" }') (above 1: freerun faster)."
   echo "simpleFoam's cell-iterations per CPU second use its own ExecutionTime of all iterations (solver loop only);"
   echo "freerun's use the CPU time of the whole process (mesh generation included)."
   echo "Peak memory includes each program's fixed footprint (libraries, MPI for simpleFoam), which dominates on small meshes."

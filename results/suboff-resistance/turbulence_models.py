@@ -4,7 +4,7 @@ wall-resolved SUBOFF mesh.
 
 For each speed, `freerun cfd captive --engine openfoam --write-only` writes the straight tow
 of bench/openfoam (the mesh `cases/suboff/cfd-mesh-wall-top-speed.json`, medium, the same
-case as results/openfoam-crosscheck/benchmark-simplefoam-17.78kn-wallres.md). The case runs
+case as the 17.78 kn archive of results/openfoam-crosscheck/benchmark-simplefoam-17.99kn.md). The case runs
 as written (kOmegaSST) and as a copy with Spalart-Allmaras: constant/turbulenceProperties
 RASModel SpalartAllmaras; nuTilda = 3 nu at the inlet and in the field (the usual free
 stream of the model, nu_t/nu about 0.2), 0 on the hull; nut on the hull
