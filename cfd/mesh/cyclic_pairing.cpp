@@ -35,6 +35,7 @@ CyclicPairing pair_cyclic_patches(const Mesh& m, const std::string& a, const std
     throw InputError(source, "patches " + a + " and " + b, "the same number of faces on both sides of a cyclic pair",
                      std::to_string(A.size) + " and " + std::to_string(B.size));
   c.R = rotation_about(axis, alpha);
+  c.axis_point = axis_point;
   // bucket B's centres on a grid of the typical face size for the nearest-face search
   double h = 0;
   for (int i = 0; i < B.size; ++i) h = std::max(h, std::sqrt(m.magSf[B.start + i]));
@@ -86,6 +87,32 @@ CyclicPairing pair_cyclic_patches(const Mesh& m, const std::string& a, const std
     c.max_area_mismatch = std::max(c.max_area_mismatch, area);
   }
   return c;
+}
+
+void couple_cyclic(Mesh& m, const CyclicPairing& c) {
+  const int ni = m.n_internal_faces(), nb = m.n_faces() - ni;
+  CyclicCoupling& cc = m.cyclic;
+  if (!cc.any()) {
+    cc.partner.assign(nb, -1);
+    cc.R.assign(nb, Eigen::Matrix3d::Identity());
+    cc.neighbour_centre.assign(nb, Vec3::Zero());
+    cc.weight.assign(nb, 0.5);
+  }
+  auto couple = [&](int f, int partner, const Eigen::Matrix3d& R_to_here) {
+    const int k = f - ni;
+    cc.partner[k] = partner;
+    cc.R[k] = R_to_here;
+    // the partner's cell centre turned to this side: x' = R (x - x_0) + x_0
+    const Vec3 xN = R_to_here * (m.C[m.owner[partner]] - c.axis_point) + c.axis_point;
+    cc.neighbour_centre[k] = xN;
+    const Vec3 n = m.Sf[f] / std::max(m.magSf[f], 1e-300);
+    const double dP = std::abs(n.dot(m.Cf[f] - m.C[m.owner[f]])), dN = std::abs(n.dot(xN - m.Cf[f]));
+    cc.weight[k] = dP + dN > 0 ? dN / (dP + dN) : 0.5;
+  };
+  const Patch& A = m.patches[c.patch_a];
+  const Patch& B = m.patches[c.patch_b];
+  for (int i = 0; i < A.size; ++i) couple(A.start + i, c.partner_of_a[i], c.R.transpose());
+  for (int i = 0; i < B.size; ++i) couple(B.start + i, c.partner_of_b[i], c.R);
 }
 
 }  // namespace freerun::cfd

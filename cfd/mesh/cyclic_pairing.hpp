@@ -23,6 +23,7 @@ namespace freerun::cfd {
 struct CyclicPairing {
   int patch_a = -1, patch_b = -1;
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  ///< vectors on side A to side B
+  Vec3 axis_point = Vec3::Zero();                   ///< m, a point of the rotation axis
   std::vector<int> partner_of_a;  ///< global face of B for each face of A (patch order)
   std::vector<int> partner_of_b;  ///< global face of A for each face of B
   double max_centre_mismatch = 0;  ///< m, after the rotation
@@ -36,6 +37,13 @@ struct CyclicPairing {
 CyclicPairing pair_cyclic_patches(const Mesh& m, const std::string& a, const std::string& b,
                                   const Vec3& axis_point, const Vec3& axis, double alpha,
                                   const std::string& source, double tolerance = 1e-6);
+
+/// Couple the two patches of `c` in `m.cyclic` (mesh.hpp): each face of A gets its
+/// partner on B with the rotation R^T (B's vectors to A), each face of B its partner on A
+/// with R, the partner cells' centres turned accordingly, and the interpolation weights
+/// from the face-normal distances of both cells. Several pairs may be coupled one after
+/// the other. Call after update_geometry and before an FvMesh is built on `m`.
+void couple_cyclic(Mesh& m, const CyclicPairing& c);
 
 /// The rotation by alpha about the unit vector `axis` (Rodrigues).
 Eigen::Matrix3d rotation_about(const Vec3& axis, double alpha);

@@ -30,6 +30,22 @@ enum class PatchKind { patch, wall, symmetry, wedge, empty };
 std::string to_string(PatchKind k);
 PatchKind patch_kind_from_string(const std::string& s, bool* ok = nullptr);
 
+/// Rotationally periodic coupling of boundary faces (cyclic_pairing.hpp, couple_cyclic):
+/// per boundary face (index f - n_internal_faces), the partner face on the other side of
+/// the pair, the rotation that brings the partner side's vectors to this side, the centre
+/// of the partner's cell seen from this side (turned back by the pair's rotation), and
+/// the owner's linear interpolation weight across the coupled face. Empty without
+/// cyclic patches. Geometry-dependent: set after update_geometry, before an FvMesh is made
+/// on the mesh.
+struct CyclicCoupling {
+  std::vector<int> partner;                ///< global partner face, -1: not coupled
+  std::vector<Eigen::Matrix3d> R;          ///< partner-side vectors -> this side
+  std::vector<Vec3> neighbour_centre;      ///< m, partner cell centre in this side's coordinates
+  std::vector<double> weight;              ///< owner weight w: phi_f = w phi_P + (1 - w) R phi_N
+  bool any() const { return !partner.empty(); }
+  bool coupled(int k) const { return !partner.empty() && partner[k] >= 0; }
+};
+
 struct Patch {
   std::string name;
   PatchKind kind = PatchKind::patch;
@@ -65,6 +81,8 @@ class Mesh {
   std::vector<double> weight;  ///< linear interpolation weight of the owner, internal faces
   /// CSR cell -> faces (every face of the cell), for cell-parallel gathers.
   std::vector<int> cell_face_offsets, cell_faces;
+  /// Rotationally periodic boundary faces (empty: none).
+  CyclicCoupling cyclic;
 
   /// Compute face and cell geometry and the cell-face lists. Cheap to call after motion.
   void update_geometry();

@@ -14,6 +14,10 @@
 //   freestream_pressure  zero gradient where the free stream enters, fixed value
 //                  elsewhere (OpenFOAM freestreamPressure)
 //   empty          no contribution (kept for imported 2-D meshes)
+//   cyclic         rotationally periodic (mesh.hpp, CyclicCoupling): the face couples its
+//                  owner P with the partner face's cell N as an internal face does, with
+//                  N's vectors turned to this side, phi_b = w phi_P + (1 - w) R phi_N
+//                  (scalars: R = 1); the operators couple P and N implicitly
 // The freestream kinds switch on the direction of the free stream relative to the mesh,
 // which the flow solver sets per face in `enters` (IncompressibleFlow::update_freestream),
 // not on the current face flux: a face to which the free stream is tangent (a far-field
@@ -26,7 +30,7 @@
 
 namespace freerun::cfd {
 
-enum class BcKind { fixed_value, zero_gradient, symmetry, inlet_outlet, freestream_velocity, freestream_pressure, empty };
+enum class BcKind { fixed_value, zero_gradient, symmetry, inlet_outlet, freestream_velocity, freestream_pressure, empty, cyclic };
 
 template <class T>
 struct Field {
@@ -72,6 +76,13 @@ template <class T>
 constexpr int n_components() {
   return std::is_same_v<T, double> ? 1 : 3;
 }
+/// A value of the partner side of a cyclic face turned to this side by R (scalars: as is).
+inline double rotate(const Eigen::Matrix3d&, double v) { return v; }
+inline Vec3 rotate(const Eigen::Matrix3d& R, const Vec3& v) { return R * v; }
+/// A gradient turned by R: scalars' R g, vectors' R G R^T.
+inline Vec3 rotate_grad(const Eigen::Matrix3d& R, const Vec3& g) { return R * g; }
+inline Eigen::Matrix3d rotate_grad(const Eigen::Matrix3d& R, const Eigen::Matrix3d& G) { return R * G * R.transpose(); }
+
 template <class T>
 T zero() {
   if constexpr (std::is_same_v<T, double>) {
@@ -109,6 +120,11 @@ void update_boundary(const Mesh& m, const std::vector<int>& face_patch, Field<T>
         break;
       case BcKind::freestream_velocity: fld.b[k] = fld.free_stream_enters(k) ? fld.fixed[k] : cp; break;
       case BcKind::freestream_pressure: fld.b[k] = fld.free_stream_enters(k) ? cp : fld.fixed[k]; break;
+      case BcKind::cyclic: {
+        const double w = m.cyclic.weight[k];
+        fld.b[k] = w * cp + (1 - w) * rotate(m.cyclic.R[k], fld.c[m.owner[m.cyclic.partner[k]]]);
+        break;
+      }
     }
   }
 }

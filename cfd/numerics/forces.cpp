@@ -68,4 +68,24 @@ PatchForces patch_forces(const FvMesh& fm, const FlowState& s, const std::vector
   return out;
 }
 
+PropellerLoads propeller_loads(const PatchForces& f, const Vec3& thrust_direction, const Vec3& rotation_axis) {
+  const Vec3 eT = thrust_direction.normalized(), eW = rotation_axis.normalized();
+  PropellerLoads out;
+  out.patch = f.patch;
+  out.thrust_N = f.total_N().dot(eT);
+  out.torque_Nm = -f.total_moment_Nm().dot(eW);
+  out.viscous_thrust_N = f.viscous_N.dot(eT);
+  out.viscous_torque_Nm = -f.viscous_moment_Nm.dot(eW);
+  return out;
+}
+
+OpenWaterPoint open_water_point(double T, double Q, double rho, double n, double D, double V) {
+  OpenWaterPoint o;
+  o.J = V / (n * D);
+  o.KT = T / (rho * n * n * std::pow(D, 4));
+  o.KQ = Q / (rho * n * n * std::pow(D, 5));
+  o.eta0 = o.KQ != 0 ? o.J * o.KT / (2 * 3.14159265358979323846 * o.KQ) : 0.0;
+  return o;
+}
+
 }  // namespace freerun::cfd

@@ -60,4 +60,26 @@ struct ForceReference {
 PatchForces patch_forces(const FvMesh& fm, const FlowState& s, const std::vector<double>& nu_eff_faces, int patch,
                          const ForceReference& ref, const FrameState* frame = nullptr);
 
+/// Thrust and torque of one patch of a propeller (a blade, the hub), for the whole wheel:
+/// with the passage of one blade of Z (cyclic sides), the patch forces are those of
+/// `ForceReference::wedge` with sectors = Z (the axial force and the moment about the axis
+/// times Z). Thrust T = F . e_T, e_T the direction the propeller pushes (against the
+/// inflow); torque Q = -M . e_Omega about the axis, e_Omega the rotation's direction: the
+/// torque the shaft supplies, positive for a propeller working.
+struct PropellerLoads {
+  std::string patch;
+  double thrust_N = 0, torque_Nm = 0;
+  double viscous_thrust_N = 0, viscous_torque_Nm = 0;  ///< the friction parts
+};
+/// `forces` from patch_forces with the moment reference point on the axis.
+PropellerLoads propeller_loads(const PatchForces& forces, const Vec3& thrust_direction, const Vec3& rotation_axis);
+
+/// Open-water coefficients K_T = T / (rho n^2 D^4), K_Q = Q / (rho n^2 D^5), advance ratio
+/// J = V_A / (n D) and efficiency eta_0 = J K_T / (2 pi K_Q).
+struct OpenWaterPoint {
+  double J = 0, KT = 0, KQ = 0, eta0 = 0;
+};
+OpenWaterPoint open_water_point(double thrust_N, double torque_Nm, double rho, double n_rps, double D_m,
+                                double V_A_m_s);
+
 }  // namespace freerun::cfd

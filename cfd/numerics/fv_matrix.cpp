@@ -23,6 +23,7 @@ void FvMatrix<T>::relax(const Mesh& m, double alpha, const std::vector<T>& cur) 
     for (int k = m.cell_face_offsets[c]; k < m.cell_face_offsets[c + 1]; ++k) {
       const int f = m.cell_faces[k];
       if (f < ni) off += std::abs(m.owner[f] == c ? upper[f] : lower[f]);
+      else if (!coupled.empty()) off += std::abs(coupled[f - ni]);
     }
     const double d0 = diag[c];
     // diagonal dominance first (OpenFOAM fvMatrix::relax), then Patankar relaxation
@@ -44,6 +45,12 @@ void FvMatrix<T>::set_values(const Mesh& m, const std::vector<int>& cells, const
     if (fixed[N] >= 0 && fixed[P] < 0) source[P] -= upper[f] * values[fixed[N]];
     upper[f] = lower[f] = 0.0;
   }
+  for (std::size_t k = 0; k < coupled.size(); ++k) {
+    if (!m.cyclic.coupled(static_cast<int>(k))) continue;
+    const int f = ni + static_cast<int>(k), P = m.owner[f], N = m.owner[m.cyclic.partner[k]];
+    if (fixed[P] < 0 && fixed[N] >= 0) source[P] -= coupled[k] * rotate(m.cyclic.R[k], values[fixed[N]]);
+    if (fixed[P] >= 0 || fixed[N] >= 0) coupled[k] = 0.0;
+  }
   for (std::size_t i = 0; i < cells.size(); ++i) {
     const int c = cells[i];
     bdiag[c] = zero<T>();
@@ -60,7 +67,11 @@ std::vector<T> FvMatrix<T>::H(const Mesh& m, const std::vector<T>& phi) const {
     T s = source[c];
     for (int k = m.cell_face_offsets[c]; k < m.cell_face_offsets[c + 1]; ++k) {
       const int f = m.cell_faces[k];
-      if (f >= ni) continue;
+      if (f >= ni) {
+        if (!coupled.empty() && m.cyclic.coupled(f - ni))
+          s -= coupled[f - ni] * rotate(m.cyclic.R[f - ni], phi[m.owner[m.cyclic.partner[f - ni]]]);
+        continue;
+      }
       if (m.owner[f] == c) s -= upper[f] * phi[m.neighbour[f]];
       else s -= lower[f] * phi[m.owner[f]];
     }
@@ -71,6 +82,22 @@ std::vector<T> FvMatrix<T>::H(const Mesh& m, const std::vector<T>& phi) const {
     h[c] = s;
   }
   return h;
+}
+
+template <class T>
+void FvMatrix<T>::add_cyclic_explicit(const Mesh& m, int i, const std::vector<T>& phi, std::vector<double>& b) const {
+  if constexpr (std::is_same_v<T, Vec3>) {
+    const int ni = m.n_internal_faces();
+    for (std::size_t k = 0; k < coupled.size(); ++k) {
+      if (!m.cyclic.coupled(static_cast<int>(k))) continue;
+      const Eigen::Matrix3d& R = m.cyclic.R[k];
+      const Vec3& uN = phi[m.owner[m.cyclic.partner[k]]];
+      double off = 0;
+      for (int j = 0; j < 3; ++j)
+        if (j != i) off += R(i, j) * uN[j];
+      b[m.owner[ni + static_cast<int>(k)]] -= coupled[k] * off;
+    }
+  }
 }
 
 template <class T>
@@ -85,6 +112,8 @@ SolverPerformance FvMatrix<T>::solve(const FvMesh& fm, std::vector<T>& phi, Line
       x[c] = component(phi[c], i);
       b[c] = component(source[c], i);
     }
+    // the components solved before this one enter with their new values
+    add_cyclic_explicit(m, i, phi, b);
     const SolverPerformance p = solver.solve(A, x, b);
     for (int c = 0; c < m.n_cells; ++c) component(phi[c], i) = x[c];
     if (i == 0 || p.initial_residual > worst.initial_residual) {

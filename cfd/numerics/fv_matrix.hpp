@@ -4,7 +4,12 @@
 // upper[f] is the coefficient of the neighbour in the owner's row, lower[f] that of the
 // owner in the neighbour's row. Coefficients are shared by the components of a vector
 // equation; bdiag carries the component-dependent implicit part of boundary conditions
-// (symmetry planes). Equations are assembled from fvm:: terms (fv_operators.hpp) and
+// (symmetry planes). coupled[k] is the coefficient, in the owner's row, of the partner
+// cell N of cyclic boundary face k (mesh.hpp, CyclicCoupling), multiplying N's value turned
+// to this side, R phi_N: implicit in the matrix for scalars; for vectors the component i
+// keeps coupled R_ii phi_N,i in the matrix and the rest, coupled sum_{j != i} R_ij phi_N,j,
+// goes to the source with the latest phi (OpenFOAM's cyclic transform for segregated
+// components). Equations are assembled from fvm:: terms (fv_operators.hpp) and
 // relaxed and solved here.
 #include <vector>
 
@@ -18,12 +23,14 @@ class FvMesh;
 template <class T>
 struct FvMatrix {
   std::vector<double> diag, upper, lower;
+  std::vector<double> coupled;  ///< per boundary face (empty without cyclic faces)
   std::vector<T> bdiag, source;
 
   explicit FvMatrix(const Mesh& m) {
     diag.assign(m.n_cells, 0.0);
     upper.assign(m.n_internal_faces(), 0.0);
     lower.assign(m.n_internal_faces(), 0.0);
+    if (m.cyclic.any()) coupled.assign(m.n_faces() - m.n_internal_faces(), 0.0);
     bdiag.assign(m.n_cells, zero<T>());
     source.assign(m.n_cells, zero<T>());
   }
@@ -37,6 +44,7 @@ struct FvMatrix {
       upper[f] += o.upper[f];
       lower[f] += o.lower[f];
     }
+    for (std::size_t k = 0; k < coupled.size(); ++k) coupled[k] += o.coupled[k];
     return *this;
   }
   /// Implicit under-relaxation (Patankar): diag / alpha, with the lost part to the source
@@ -54,6 +62,9 @@ struct FvMatrix {
   double A(int c) const;
   /// H(phi) = source - sum_N a_N phi_N - (bdiag_i - mean bdiag) phi_P,i.
   std::vector<T> H(const Mesh& m, const std::vector<T>& phi) const;
+  /// b -= the explicit part of the cyclic coupling of component i: coupled sum_{j != i}
+  /// R_ij phi_N,j per cyclic face (nothing for scalars).
+  void add_cyclic_explicit(const Mesh& m, int i, const std::vector<T>& phi, std::vector<double>& b) const;
   /// Solve for `phi` component by component; returns the largest initial residual.
   SolverPerformance solve(const FvMesh& fm, std::vector<T>& phi, LinearSolver& solver) const;
 };

@@ -80,6 +80,8 @@ void FvMesh::update_geometry() {
       Vec3 d;
       if (f < ni) {
         d = m.C[m.owner[f] == c ? m.neighbour[f] : m.owner[f]] - m.C[c];
+      } else if (m.cyclic.coupled(f - ni)) {
+        d = m.cyclic.neighbour_centre[f - ni] - m.C[c];
       } else {
         d = m.Cf[f] - m.C[c];
       }
@@ -131,6 +133,9 @@ std::vector<Grad<T>> grad(const FvMesh& fm, const Field<T>& fld, const GradientS
           const int o = own ? m.neighbour[f] : m.owner[f];
           d = m.C[o] - m.C[c];
           dv = fld.c[o] - pc;
+        } else if (m.cyclic.coupled(f - ni) && fld.patch_bc[fm.face_patch()[f - ni]] == BcKind::cyclic) {
+          d = m.cyclic.neighbour_centre[f - ni] - m.C[c];
+          dv = rotate(m.cyclic.R[f - ni], fld.c[m.owner[m.cyclic.partner[f - ni]]]) - pc;
         } else {
           d = m.Cf[f] - m.C[c];
           dv = fld.b[f - ni] - pc;
@@ -400,6 +405,36 @@ FvMatrix<T> div(const FvMesh& fm, const std::vector<double>& phi, const Field<T>
       case BcKind::zero_gradient: M.diag[P] += F; break;
       case BcKind::symmetry:
       case BcKind::empty: break;
+      case BcKind::cyclic: {
+        // as an internal face between P and the partner's cell N (turned to this side)
+        const int N = m.owner[m.cyclic.partner[k]];
+        const Mat3& R = m.cyclic.R[k];
+        const double w = m.cyclic.weight[k];
+        const Vec3& xN = m.cyclic.neighbour_centre[k];
+        if (F >= 0) M.diag[P] += F;
+        else M.coupled[k] += F;
+        if (s == ConvectionScheme::upwind) break;
+        const T phN = rotate(R, fld.c[N]);
+        const T phU = F >= 0 ? fld.c[P] : phN, phD = F >= 0 ? phN : fld.c[P];
+        const T lin = w * fld.c[P] + (1 - w) * phN;
+        T ho = lin;
+        if (s != ConvectionScheme::linear) {
+          const Grad<T> gU = F >= 0 ? grad[P] : Grad<T>(rotate_grad(R, grad[N]));
+          const Vec3 xU = F >= 0 ? m.C[P] : xN, xD = F >= 0 ? xN : m.C[P];
+          if (s == ConvectionScheme::linear_upwind) {
+            ho = phU + extrapolate(gU, m.Cf[f] - xU);
+          } else {
+            const T gd = extrapolate(gU, Vec3(xD - xU));
+            for (int i = 0; i < nc; ++i) {
+              const double dd = component(phD, i) - component(phU, i);
+              const double r = std::abs(dd) > 1e-300 ? 2.0 * component(gd, i) / dd - 1.0 : 1.0;
+              component(ho, i) = component(phU, i) + psi_limiter(s, r) * (component(lin, i) - component(phU, i));
+            }
+          }
+        }
+        M.source[P] -= F * (ho - phU);
+        break;
+      }
     }
   }
   return M;
@@ -445,6 +480,20 @@ FvMatrix<T> laplacian(const FvMesh& fm, const std::vector<double>& gamma, const 
       M.diag[P] -= D;
       M.source[P] -= D * fld.fixed[k];
       if (bnonorth) M.source[P] -= gamma[f] * extrapolate(grad[P], boundary_nonorthogonal_part(m, f));
+    } else if (bc == BcKind::cyclic) {
+      // as an internal face between P and the partner's cell N (turned to this side)
+      const Vec3 d = m.cyclic.neighbour_centre[k] - m.C[P];
+      const Vec3& S = m.Sf[f];
+      const double dS = d.dot(S);
+      const double Dc = gamma[f] * S.squaredNorm() / dS;
+      M.diag[P] -= Dc;
+      M.coupled[k] += Dc;
+      if (nonorth && has_grad) {
+        const int N = m.owner[m.cyclic.partner[k]];
+        const double w = m.cyclic.weight[k];
+        const Grad<T> gf = w * grad[P] + (1 - w) * Grad<T>(rotate_grad(m.cyclic.R[k], grad[N]));
+        M.source[P] -= gamma[f] * extrapolate(gf, Vec3(S - d * (S.squaredNorm() / dS)));
+      }
     } else if (bc == BcKind::symmetry) {
       if constexpr (std::is_same_v<T, Vec3>) {
         const Vec3 n = m.Sf[f] / m.magSf[f];
@@ -489,9 +538,16 @@ void to_csr(const FvMesh& fm, const FvMatrix<T>& M, int ci, CsrMatrix& A) {
   const Mesh& m = fm.mesh();
   for (int c = 0; c < m.n_cells; ++c) A.values[p.diag_pos[c]] = M.diag[c] + component(M.bdiag[c], ci);
   for (int f = 0; f < m.n_internal_faces(); ++f) {
-    A.values[p.upper_pos[f]] = M.upper[f];
-    A.values[p.lower_pos[f]] = M.lower[f];
+    A.values[p.upper_pos[f]] += M.upper[f];
+    A.values[p.lower_pos[f]] += M.lower[f];
   }
+  // cyclic faces: the implicit part of the coupling (FvMatrix::coupled)
+  for (std::size_t k = 0; k < M.coupled.size(); ++k)
+    if (p.coupled_pos[k] >= 0) {
+      double Rii = 1.0;
+      if constexpr (std::is_same_v<T, Vec3>) Rii = m.cyclic.R[k](ci, ci);
+      A.values[p.coupled_pos[k]] += M.coupled[k] * Rii;
+    }
 }
 template void to_csr(const FvMesh&, const FvMatrix<double>&, int, CsrMatrix&);
 template void to_csr(const FvMesh&, const FvMatrix<Vec3>&, int, CsrMatrix&);

@@ -172,6 +172,7 @@ FvMatrix<T> operator-(FvMatrix<T> a) {
   for (auto& x : a.diag) x = -x;
   for (auto& x : a.upper) x = -x;
   for (auto& x : a.lower) x = -x;
+  for (auto& x : a.coupled) x = -x;
   for (auto& x : a.bdiag) x = -x;
   for (auto& x : a.source) x = -x;
   return a;

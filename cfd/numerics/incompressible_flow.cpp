@@ -28,9 +28,23 @@ std::vector<double> laplacian_flux(const FvMesh& fm, const std::vector<double>& 
   const bool bnonorth = nonorth && fm.corrections().boundary_nonorthogonal;
   for (int i = ni; i < m.n_faces(); ++i) {
     const int k = i - ni;
-    if (f.dirichlet(f.patch_bc[fm.face_patch()[k]], k)) {
+    const BcKind bc = f.patch_bc[fm.face_patch()[k]];
+    if (f.dirichlet(bc, k)) {
       flux[i] = gamma[i] * m.magSf[i] / fm.boundary_distance()[k] * (f.fixed[k] - f.c[m.owner[i]]);
       if (bnonorth) flux[i] += gamma[i] * grad[m.owner[i]].dot(boundary_nonorthogonal_part(m, i));
+    } else if (bc == BcKind::cyclic) {
+      // as fvm::laplacian's cyclic face: the partner's cell N turned to this side
+      const int P = m.owner[i], N = m.owner[m.cyclic.partner[k]];
+      const Vec3 d = m.cyclic.neighbour_centre[k] - m.C[P];
+      const Vec3& S = m.Sf[i];
+      const double dS = d.dot(S);
+      double fl = gamma[i] * S.squaredNorm() / dS * (f.c[N] - f.c[P]);
+      if (nonorth) {
+        const double w = m.cyclic.weight[k];
+        const Vec3 gf = w * grad[P] + (1 - w) * rotate_grad(m.cyclic.R[k], grad[N]);
+        fl += gamma[i] * gf.dot(S - d * (S.squaredNorm() / dS));
+      }
+      flux[i] = fl;
     }
   }
   return flux;
@@ -132,6 +146,10 @@ FvMatrix<Vec3> IncompressibleFlow::momentum_predictor(FlowState& s, double alpha
       if (f < ni) {
         const double w = m.weight[f];
         G = w * gradU[m.owner[f]] + (1 - w) * gradU[m.neighbour[f]];
+      } else if (s.U.patch_bc[fm_.face_patch()[f - ni]] == BcKind::cyclic) {
+        const int k = f - ni;
+        const double w = m.cyclic.weight[k];
+        G = w * gradU[m.owner[f]] + (1 - w) * rotate_grad(m.cyclic.R[k], gradU[m.owner[m.cyclic.partner[k]]]);
       } else {
         G = gradU[m.owner[f]];
       }
@@ -179,6 +197,7 @@ FvMatrix<Vec3> IncompressibleFlow::momentum_predictor(FlowState& s, double alpha
         x[c] = s.U.c[c][i];
         b[c] = withP.source[c][i];
       }
+      withP.add_cyclic_explicit(m, i, s.U.c, b);
       A.multiply(x, Ax);
       double res = 0;
       for (int c = 0; c < m.n_cells; ++c) res += std::abs(b[c] - Ax[c]);
@@ -214,6 +233,10 @@ void IncompressibleFlow::pressure_corrector(FlowState& s, const FvMatrix<Vec3>& 
   for (int f = ni; f < m.n_faces(); ++f) {
     const int k = f - ni;
     rAUf[f] = rAU[m.owner[f]];
+    if (m.cyclic.coupled(k) && s.p.patch_bc[fm_.face_patch()[k]] == BcKind::cyclic) {
+      const double w = m.cyclic.weight[k];
+      rAUf[f] = w * rAU[m.owner[f]] + (1 - w) * rAU[m.owner[m.cyclic.partner[k]]];
+    }
     const BcKind bc = s.U.patch_bc[fm_.face_patch()[k]];
     const bool prescribed = bc == BcKind::fixed_value || (bc == BcKind::inlet_outlet && s.phi[f] < 0) ||
                             (bc == BcKind::freestream_velocity && s.U.free_stream_enters(k));

@@ -11,35 +11,36 @@
 namespace freerun::cfd {
 
 CsrPattern::CsrPattern(const Mesh& m) {
-  const int n = m.n_cells, ni = m.n_internal_faces();
-  row_offsets.assign(n + 1, 0);
-  for (int c = 0; c < n; ++c) row_offsets[c + 1] = 1;
-  for (int f = 0; f < ni; ++f) {
-    ++row_offsets[m.owner[f] + 1];
-    ++row_offsets[m.neighbour[f] + 1];
-  }
-  for (int c = 0; c < n; ++c) row_offsets[c + 1] += row_offsets[c];
-  // per row: collect (col, slot) then sort
-  std::vector<std::vector<std::pair<int, int>>> rows(n);  // (col, code): code -1 diag, 2f upper, 2f+1 lower
+  const int n = m.n_cells, ni = m.n_internal_faces(), nb = m.n_faces() - ni;
+  // per row: (col, code) with code -1 diag, 2f upper, 2f+1 lower, -2 - k cyclic face k
+  std::vector<std::vector<std::pair<int, int>>> rows(n);
   for (int c = 0; c < n; ++c) rows[c].push_back({c, -1});
   for (int f = 0; f < ni; ++f) {
     rows[m.owner[f]].push_back({m.neighbour[f], 2 * f});
     rows[m.neighbour[f]].push_back({m.owner[f], 2 * f + 1});
   }
-  cols.resize(row_offsets[n]);
+  coupled_pos.assign(nb, -1);
+  if (m.cyclic.any())
+    for (int k = 0; k < nb; ++k)
+      if (m.cyclic.coupled(k)) rows[m.owner[ni + k]].push_back({m.owner[m.cyclic.partner[k]], -2 - k});
+  row_offsets.assign(n + 1, 0);
   diag_pos.resize(n);
   upper_pos.resize(ni);
   lower_pos.resize(ni);
+  cols.clear();
   for (int c = 0; c < n; ++c) {
     std::sort(rows[c].begin(), rows[c].end());
-    int k = row_offsets[c];
+    int last_col = -1;
     for (auto [col, code] : rows[c]) {
-      cols[k] = col;
-      if (code < 0) diag_pos[c] = k;
+      if (col != last_col) cols.push_back(col);
+      last_col = col;
+      const int k = static_cast<int>(cols.size()) - 1;
+      if (code == -1) diag_pos[c] = k;
+      else if (code <= -2) coupled_pos[-2 - code] = k;
       else if (code % 2 == 0) upper_pos[code / 2] = k;
       else lower_pos[code / 2] = k;
-      ++k;
     }
+    row_offsets[c + 1] = static_cast<int>(cols.size());
   }
 }
 

@@ -25,6 +25,11 @@ struct CsrPattern {
   std::vector<int> diag_pos;    ///< position of the diagonal in each row
   std::vector<int> upper_pos;   ///< position of upper[f] (row owner, col neighbour)
   std::vector<int> lower_pos;   ///< position of lower[f] (row neighbour, col owner)
+  /// per boundary face: position of the cyclic coupling (row owner, col the partner
+  /// face's cell), -1 where the face is not cyclic (mesh.hpp, CyclicCoupling); a column that
+  /// occurs twice in a row (a cell coupled to the same cell through an internal and a
+  /// cyclic face, or to itself) shares one position
+  std::vector<int> coupled_pos;
   explicit CsrPattern(const Mesh& m);
   int n() const { return static_cast<int>(row_offsets.size()) - 1; }
 };
