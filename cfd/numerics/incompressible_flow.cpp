@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace freerun::cfd {
 
@@ -108,6 +109,12 @@ void IncompressibleFlow::update_freestream(FlowState& s) const {
 
 void IncompressibleFlow::initialise(FlowState& s) {
   const Mesh& m = fm_.mesh();
+  // a cyclic patch kind needs the mesh's coupling (couple_cyclic) on every face of the patch
+  for (std::size_t p = 0; p < m.patches.size(); ++p)
+    if (s.U.patch_bc[p] == BcKind::cyclic || s.p.patch_bc[p] == BcKind::cyclic)
+      for (int f = m.patches[p].start; f < m.patches[p].start + m.patches[p].size; ++f)
+        if (!m.cyclic.coupled(f - m.n_internal_faces()))
+          throw std::logic_error("patch " + m.patches[p].name + " is cyclic in U or p but its faces are not coupled");
   bool fixed_p = false;
   for (auto bc : s.p.patch_bc) fixed_p = fixed_p || bc == BcKind::fixed_value || bc == BcKind::freestream_pressure;
   p_ref_cell_ = fixed_p ? -1 : 0;

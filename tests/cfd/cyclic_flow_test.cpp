@@ -8,6 +8,8 @@
 //    (relative velocity, Coriolis and centrifugal sources) matches the exact velocity
 //    profile with second-order convergence, and the torque on each cylinder, integrated
 //    patch by patch and multiplied by the number of sectors, the exact torque;
+//  - the open-water coefficients of P4119's measured thrust and torque at J = 0.833 give
+//    the efficiency recomputed in dtmb4119.md;
 //  - fluid at rest in the earth frame, seen from the turning frame (U_r = -Omega x r),
 //    stays at rest to round-off: the Coriolis and centrifugal sources balance the
 //    convection of the solid-body U_r exactly.
@@ -293,4 +295,15 @@ TEST(CyclicFlow, FluidAtRestSeenFromTheTurningFrameStaysAtRest) {
               c.iterations, c.u_r_max, c.u_rms_error);
   EXPECT_LT(c.u_rms_error, 1e-12);
   EXPECT_LT(c.u_r_max, 1e-12);
+}
+
+TEST(CyclicFlow, OpenWaterCoefficientsOfP4119AtTheDesignPoint) {
+  // dtmb4119.md section C: J = 0.833, K_T = 0.146, 10 K_Q = 0.280, eta_0 = 0.6913 (recomputed)
+  const double rho = 998.2, n = 10, D = 0.3048, J = 0.833;
+  const double T = 0.146 * rho * n * n * std::pow(D, 4), Q = 0.0280 * rho * n * n * std::pow(D, 5);
+  const OpenWaterPoint o = open_water_point(T, Q, rho, n, D, J * n * D);
+  EXPECT_NEAR(o.J, 0.833, 1e-12);
+  EXPECT_NEAR(o.KT, 0.146, 1e-12);
+  EXPECT_NEAR(o.KQ, 0.0280, 1e-12);
+  EXPECT_NEAR(o.eta0, 0.6913, 5e-5);
 }
