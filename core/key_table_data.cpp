@@ -657,6 +657,11 @@ const std::vector<Kind>& rows() {
            {"/blade/*/thickness_over_chord", "number", "required", "(0, 0.5)", "maximum thickness over chord"},
            {"/blade/*/camber_over_chord", "number", "with naca66-dtrc-a0.8", "(-0.2, 0.2)", "maximum camber over chord"},
            {"/blade/*/thickness_position_over_chord", "number", "with wageningen-b", "(0, 1)", "position of the maximum thickness over chord"},
+           {"/open_water", "object", "", "", "the open-water series of the propeller"},
+           {"/open_water/J", "number_array", "required", ">= 0", "advance ratios J = V_A/(n D) to run, within [J_min, J_max]"},
+           {"/open_water/J_min", "number", "required", ">= 0", "smallest advance ratio the case allows"},
+           {"/open_water/J_max", "number", "required", "> 0", "largest advance ratio the case allows (above J_min)"},
+           {"/open_water/reynolds_07R", "number", "required", "> 0", "chord Reynolds number at 0.7 R of the test"},
        }},
       {"sweep", "A set of fast-model runs over parameter values",
        {

@@ -113,6 +113,26 @@ PropellerDefinition parse_propeller_definition(const nlohmann::json& j, const st
     row.finish();
     p.stations.push_back(s);
   }
+  if (auto ow = r.optional_object("open_water")) {
+    OpenWaterSeries o;
+    o.J_min = ow->number("J_min");
+    o.J_max = ow->number("J_max");
+    ow->require(o.J_min >= 0, "J_min", "a smallest advance ratio >= 0", format_number(o.J_min));
+    ow->require(o.J_max > o.J_min, "J_max", "a largest advance ratio above J_min = " + format_number(o.J_min),
+                format_number(o.J_max));
+    o.J = ow->number_array("J");
+    ow->require(!o.J.empty(), "J", "at least one advance ratio", "an empty list");
+    for (std::size_t i = 0; i < o.J.size(); ++i)
+      ow->require(o.J[i] >= o.J_min && o.J[i] <= o.J_max, "J",
+                  "advance ratios within the case's range [" + format_number(o.J_min) + ", " +
+                      format_number(o.J_max) + "] (entry " + std::to_string(i) + ")",
+                  format_number(o.J[i]));
+    o.reynolds_07R = ow->number("reynolds_07R");
+    ow->require(o.reynolds_07R > 0, "reynolds_07R", "a chord Reynolds number at 0.7 R > 0",
+                format_number(o.reynolds_07R));
+    ow->finish();
+    p.open_water = o;
+  }
   r.finish();
   return p;
 }
@@ -142,6 +162,11 @@ nlohmann::json to_json(const PropellerDefinition& p) {
     else row["thickness_position_over_chord"] = s.section.thickness_position;
     j["blade"].push_back(row);
   }
+  if (p.open_water)
+    j["open_water"] = {{"J", p.open_water->J},
+                       {"J_min", p.open_water->J_min},
+                       {"J_max", p.open_water->J_max},
+                       {"reynolds_07R", p.open_water->reynolds_07R}};
   return j;
 }
 

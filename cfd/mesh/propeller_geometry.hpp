@@ -65,6 +65,16 @@ struct HubSpec {
   double cap_length_over_D = 0;         ///< axial semi-axis of each ellipsoidal end cap
 };
 
+/// The open-water series of a propeller case (`open_water`): the advance ratios to run
+/// and the range of J the case allows (where its measured or reference curve holds), and
+/// the chord Reynolds number at 0.7 R of the test, Re = c_0.7 sqrt(V_A^2 + (0.7 pi n D)^2)
+/// / nu. Every J of the series lies within [J_min, J_max].
+struct OpenWaterSeries {
+  std::vector<double> J;
+  double J_min = 0, J_max = 0;
+  double reynolds_07R = 0;
+};
+
 struct PropellerDefinition {
   std::string file;
   std::string name;
@@ -73,6 +83,7 @@ struct PropellerDefinition {
   Handedness rotation = Handedness::right;
   HubSpec hub;
   std::vector<BladeStation> stations;
+  std::optional<OpenWaterSeries> open_water;
 
   double radius() const { return 0.5 * diameter; }
   double hub_radius() const { return 0.5 * hub.diameter_ratio * diameter; }
@@ -81,7 +92,9 @@ struct PropellerDefinition {
 
 /// Read a "propeller" case file strictly; InputError names the file, the row's JSON path
 /// (/blade/N/key) and the value for radii out of order, a chord or pitch that is not
-/// positive inside the blade, an unknown section form, and every other bad key.
+/// positive inside the blade, an unknown section form, an advance ratio of the open-water
+/// series outside the case's range (/open_water/J, its entry and value), and every other
+/// bad key.
 PropellerDefinition read_propeller_definition(const std::string& file);
 PropellerDefinition parse_propeller_definition(const nlohmann::json& j, const std::string& file,
                                                Diagnostics& diag);

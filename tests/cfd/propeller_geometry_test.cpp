@@ -245,6 +245,16 @@ TEST(PropellerGeometry, BadBladeTablesNameTheFileTheRowAndTheValue) {
   m = bad_case_message("key", [](auto& j) { j["blade"][1]["camber_over_D"] = 0.01; });
   EXPECT_NE(m.find("/blade/1/camber_over_D"), std::string::npos) << m;
 
+  // an advance ratio of the open-water series outside the case's range
+  m = bad_case_message("J-high", [](auto& j) { j["open_water"]["J"][4] = 1.3; });
+  EXPECT_NE(m.find("J-high.json: /open_water/J"), std::string::npos) << m;
+  EXPECT_NE(m.find("entry 4"), std::string::npos) << m;
+  EXPECT_NE(m.find("1.3"), std::string::npos) << m;
+  m = bad_case_message("J-low", [](auto& j) { j["open_water"]["J"][0] = 0.2; });
+  EXPECT_NE(m.find("/open_water/J"), std::string::npos) << m;
+  EXPECT_NE(m.find("[0.5, 1.1]"), std::string::npos) << m;
+  EXPECT_NE(m.find("0.2"), std::string::npos) << m;
+
   // a hub too short for the blade root
   auto j = load_json_file(src("cases/propellers/p4119.json"));
   j["hub"]["upstream_length_over_D"] = 0.15;

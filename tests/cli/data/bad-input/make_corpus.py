@@ -622,6 +622,27 @@ def main(binary):
     ]:
         case(f"{g}/{stem}", args, expect)
 
+    # ---- propeller: blade tables and the open-water series (issue 25)
+    g = "propeller"
+    pr = load("cases/propellers/p4119.json")
+    geo = lambda f: ["propeller", "geometry", f, "-o", "{out}"]
+    generic(g, pr, "propeller", geo, "blades")
+    for stem, path, value, expect in [
+        ("radii-out-of-order", "/blade/3/r_over_R", 0.28, ["/blade/3/r_over_R", "0.28"]),
+        ("radius-repeated", "/blade/6/r_over_R", 0.6, ["/blade/6/r_over_R", "0.6"]),
+        ("chord-negative", "/blade/2/chord_over_D", -0.1, ["/blade/2/chord_over_D", "-0.1"]),
+        ("chord-zero", "/blade/7/chord_over_D", 0.0, ["/blade/7/chord_over_D", "0"]),
+        ("pitch-zero", "/blade/5/pitch_over_D", 0.0, ["/blade/5/pitch_over_D", "0"]),
+        ("pitch-negative", "/blade/0/pitch_over_D", -1.105, ["/blade/0/pitch_over_D", "-1.105"]),
+        ("section-unknown", "/blade/4/section", "naca4412", ["/blade/4/section", "naca4412"]),
+        ("J-above-range", "/open_water/J/4", 1.3, ["/open_water/J", "entry 4", "1.3"]),
+        ("J-below-range", "/open_water/J/0", 0.2, ["/open_water/J", "entry 0", "0.2"]),
+        ("J-range-empty", "/open_water/J_max", 0.4, ["/open_water/J_max", "0.4"]),
+        ("reynolds-zero", "/open_water/reynolds_07R", 0.0, ["/open_water/reynolds_07R", "0"]),
+    ]:
+        f = write(g, f"{stem}.json", mutate(pr, path, value))
+        case(f"{g}/{stem}", geo(f), [f"{stem}.json"] + expect)
+
     with open(os.path.join(ROOT, "index.json"), "w") as fh:
         json.dump({"freerun": "bad_input_corpus",
                    "note": "written by make_corpus.py; each case: freerun ARGS must exit 2 with a message holding every "
