@@ -2,7 +2,7 @@
 #   mesh/      the mesh, its builders, readers and quality checks, surface generators
 #   numerics/  fields, finite-volume operators and matrices, linear solvers, the
 #              incompressible flow (SIMPLE/PISO, moving frame), force integration
-#   models/    turbulence (SST), actuator disk and surfaces, trip wire
+#   models/    turbulence (SST, SSG/LRR-omega), actuator disk and surfaces, trip wire
 #   drivers/   the case file, steady/unsteady runs, the captive runner, free runs, GCI
 # openfoam/ (its own library, freerun::openfoam) stands on all four.
 file(GLOB cfd_sources CONFIGURE_DEPENDS

@@ -9,3 +9,9 @@ add_executable(bench_cfd_pressure pressure_solver_bench.cpp)
 target_link_libraries(bench_cfd_pressure PRIVATE freerun::cfd)
 target_compile_definitions(bench_cfd_pressure PRIVATE FREERUN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(bench_cfd_pressure PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+
+# bench_cfd_turbulence: SSG/LRR-omega against k-omega SST on one case, per cell-iteration and
+# per converged run (issue 28)
+add_executable(bench_cfd_turbulence turbulence_model_bench.cpp)
+target_link_libraries(bench_cfd_turbulence PRIVATE freerun::cfd)
+set_target_properties(bench_cfd_turbulence PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

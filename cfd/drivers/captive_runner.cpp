@@ -682,6 +682,9 @@ CaptiveCfdSettings read_captive_cfd_settings(const std::string& file) {
   s.flow_case = read_cfd_case(case_path);
   if (s.flow_case.trip_wire)
     throw InputError(case_path, "/trip_wire", "no trip wire (only `freerun cfd run` models one)", "a trip_wire object");
+  if (s.flow_case.turbulence == "SSGLRR-omega")
+    throw InputError(case_path, "/turbulence/model", "laminar or kOmegaSST (only `freerun cfd run` has the Reynolds-stress model)",
+                     "\"SSGLRR-omega\"");
   if (s.flow_case.transient)
     throw InputError(case_path, "/schemes/ddt", "\"steady\" (the static runs are steady; PMM time stepping is set in " + file + ")",
                      "a transient scheme");

@@ -91,13 +91,20 @@ CfdCase read_cfd_case(const std::string& file) {
   }
   {
     auto t = r.object("turbulence");
-    c.turbulence = t.choice("model", {"laminar", "kOmegaSST"});
+    // optional; k-omega SST (the model of every case before the Reynolds-stress model) when absent
+    c.turbulence = t.has("model") ? t.choice("model", {"laminar", "kOmegaSST", "SSGLRR-omega"}) : "kOmegaSST";
     if (c.turbulence != "laminar") {
       c.turbulence_intensity = t.number("intensity");
       c.viscosity_ratio = t.number("viscosity_ratio");
-      // optional; cell_blended (the treatment of every result before the key) when absent
-      if (t.has("wall_treatment"))
+      if (c.turbulence == "SSGLRR-omega") {
+        // the Reynolds-stress model has Menter's wall values only (ssg_lrr_model.hpp)
+        c.wall_treatment = "standard";
+        if (t.has("wall_treatment"))
+          t.choice("wall_treatment", {"standard"});
+      } else if (t.has("wall_treatment")) {
+        // optional; cell_blended (the treatment of every result before the key) when absent
         c.wall_treatment = t.choice("wall_treatment", {"cell_blended", "standard", "sublayer_corrected", "automatic"});
+      }
     }
     t.finish();
   }

@@ -14,7 +14,8 @@
 //                    omega inlet-outlet. The switch follows the free stream, not the face
 //                    flux, so it does not flip on a far-field cylinder (field.hpp)
 //   no_slip_wall     U = 0; p zero gradient; k and omega by the SST wall treatment, the
-//                    optional key turbulence.wall_treatment (sst_model.hpp; cell_blended if absent)
+//                    optional key turbulence.wall_treatment (sst_model.hpp; cell_blended if absent);
+//                    SSGLRR-omega: R_ij = 0 and Menter's omega (ssg_lrr_model.hpp; "standard" only)
 //   slip / symmetry / wedge   symmetry condition for every field
 #include <optional>
 #include <string>
@@ -42,7 +43,7 @@ struct CfdCase {
   // fluid and flow
   double rho = 0, nu = 0, speed = 0;
   Vec3 flow_direction = Vec3::UnitX();  ///< mesh axes
-  std::string turbulence;               ///< laminar | kOmegaSST
+  std::string turbulence;               ///< laminar | kOmegaSST | SSGLRR-omega (ssg_lrr_model.hpp)
   double turbulence_intensity = 0, viscosity_ratio = 0;
   /// turbulence.wall_treatment: cell_blended | standard | sublayer_corrected | automatic (sst_model.hpp)
   std::string wall_treatment = "cell_blended";

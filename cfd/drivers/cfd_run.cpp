@@ -82,6 +82,17 @@ CaseFields make_case_fields(const CfdCase& c, const FvMesh& fm, bool earth_frame
     auto m = std::make_unique<SstModel>(fm, ss, k, w);
     out.sst = m.get();
     out.turbulence = std::move(m);
+  } else if (c.turbulence == "SSGLRR-omega") {
+    SsgLrrSettings rs;
+    rs.nu = c.nu;
+    rs.div_scheme = c.div_turbulence;
+    rs.grad = c.grad_turbulence;
+    rs.alpha = c.alpha_turbulence;
+    rs.solver = c.turbulence_solver;
+    rs.nonorthogonal_correction = c.flow.nonorthogonal_correction;
+    auto m = std::make_unique<SsgLrrModel>(fm, rs, k, w);
+    out.rsm = m.get();
+    out.turbulence = std::move(m);
   } else {
     out.turbulence = std::make_unique<LaminarModel>(mesh, c.nu);
   }
@@ -103,6 +114,7 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
   FlowState& st = fields.state;
   std::unique_ptr<TurbulenceModel>& turb = fields.turbulence;
   SstModel* sst = fields.sst;
+  SsgLrrModel* rsm = fields.rsm;
   IncompressibleFlow flow(fm, c.flow, *turb);
   std::unique_ptr<TripWire> trip;
   if (c.trip_wire) {
@@ -135,6 +147,10 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
       ok = get(in, sst->k().c, mesh.n_cells) && get(in, sst->omega().c, mesh.n_cells) && get(in, tmp, mesh.n_cells);
       if (ok) sst->set_nut(tmp);
     }
+    if (ok && rsm) {
+      for (auto& r : rsm->R()) ok = ok && get(in, r.c, mesh.n_cells);
+      ok = ok && get(in, rsm->omega().c, mesh.n_cells);
+    }
     if (ok && c.transient) ok = get(in, st.U_old, st.U_old.size()) || true;
     if (!ok) throw InputError(ckp, "", "a checkpoint of this case and mesh", "an unreadable or mismatched file");
     st.iteration = static_cast<int>(it);
@@ -143,6 +159,7 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
     update_boundary(mesh, fm.face_patch(), st.U, st.phi);
     update_boundary(mesh, fm.face_patch(), st.p, st.phi);
     if (sst) sst->refresh_boundaries(st);
+    if (rsm) rsm->refresh(st);
   }
   // histories (restart: keep rows up to the checkpoint)
   auto trim = [&](const std::string& path) {
@@ -182,7 +199,7 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
   } else {
     res_csv.open(c.output_dir + "/residuals.csv");
     frc_csv.open(c.output_dir + "/forces.csv");
-    res_csv << (c.transient ? "iteration,time_s," : "iteration,") << "Ux,Uy,Uz,p,continuity" << (sst ? ",omega,k" : "") << '\n';
+    res_csv << (c.transient ? "iteration,time_s," : "iteration,") << "Ux,Uy,Uz,p,continuity" << (sst ? ",omega,k" : rsm ? ",omega,R" : "") << '\n';
     frc_csv << (c.transient ? "iteration,time_s" : "iteration");
     for (const auto& n : c.force_patches)
       for (const char* part : {"pressure", "viscous", "total"}) {
@@ -232,6 +249,10 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
         put(out, sst->omega().c);
         put(out, sst->nut());
       }
+      if (rsm) {
+        for (const auto& r : rsm->R()) put(out, r.c);
+        put(out, rsm->omega().c);
+      }
     }
     fs::rename(tmp, ckp);
   };
@@ -248,6 +269,10 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
       if (!std::isfinite(st.U.c[cc].squaredNorm()) || st.U.c[cc].norm() > umax) bad = "U";
       else if (!std::isfinite(st.p.c[cc])) bad = "p";
       else if (sst && (!std::isfinite(sst->k().c[cc]) || !std::isfinite(sst->omega().c[cc]))) bad = "k/omega";
+      else if (rsm && (!std::isfinite(rsm->R()[0].c[cc] + rsm->R()[1].c[cc] + rsm->R()[2].c[cc] + rsm->R()[3].c[cc] +
+                                      rsm->R()[4].c[cc] + rsm->R()[5].c[cc]) ||
+                       !std::isfinite(rsm->omega().c[cc])))
+        bad = "R/omega";
       if (!bad.empty()) {
         std::ostringstream msg;
         msg << "diverged at iteration " << it << ": field " << bad << " in cell " << cc << " at (" << mesh.C[cc].x()
@@ -324,6 +349,10 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
     fl.push_back(U);
     fl.push_back(p);
     if (sst) fl.push_back({"nut", 1, sst->nut()});
+    if (rsm) {
+      fl.push_back({"nut", 1, rsm->nut()});
+      for (const auto& r : rsm->R()) fl.push_back({r.name, 1, r.c});
+    }
     write_vtk(mesh, c.output_dir + "/fields.vtk", fl);
   }
   {

@@ -18,6 +18,7 @@
 
 #include "cfd/drivers/cfd_case.hpp"
 #include "cfd/numerics/forces.hpp"
+#include "cfd/models/ssg_lrr_model.hpp"
 #include "cfd/models/sst_model.hpp"
 
 namespace freerun::cfd {
@@ -52,6 +53,7 @@ struct CaseFields {
   FlowState state;
   std::unique_ptr<TurbulenceModel> turbulence;
   SstModel* sst = nullptr;  ///< the turbulence model if it is k-omega SST
+  SsgLrrModel* rsm = nullptr;  ///< the turbulence model if it is SSG/LRR-omega
   std::vector<int> walls;   ///< no-slip wall patches
 };
 CaseFields make_case_fields(const CfdCase& c, const FvMesh& fm, bool earth_frame);

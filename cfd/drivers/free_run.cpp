@@ -125,6 +125,9 @@ CfdFreeRunSettings read_cfd_free_run_settings(const std::string& file) {
   s.flow_case = read_cfd_case(case_path);
   if (s.flow_case.trip_wire)
     throw InputError(case_path, "/trip_wire", "no trip wire (only `freerun cfd run` models one)", "a trip_wire object");
+  if (s.flow_case.turbulence == "SSGLRR-omega")
+    throw InputError(case_path, "/turbulence/model", "laminar or kOmegaSST (only `freerun cfd run` has the Reynolds-stress model)",
+                     "\"SSGLRR-omega\"");
   if (!s.flow_case.transient)
     throw InputError(case_path, "/schemes/ddt", "a transient scheme (euler or bdf2) for a free run", "\"steady\"");
   s.coupling.dt = s.flow_case.flow.dt;
@@ -135,6 +138,9 @@ CfdFreeRunSettings read_cfd_free_run_settings(const std::string& file) {
     s.steady_case = read_cfd_case(sp);
     if (s.steady_case.trip_wire)
       throw InputError(sp, "/trip_wire", "no trip wire (only `freerun cfd run` models one)", "a trip_wire object");
+    if (s.steady_case.turbulence == "SSGLRR-omega")
+      throw InputError(sp, "/turbulence/model", "laminar or kOmegaSST (only `freerun cfd run` has the Reynolds-stress model)",
+                       "\"SSGLRR-omega\"");
     s.have_steady_start = true;
     if (s.steady_case.transient)
       throw InputError(sp, "/schemes/ddt", "\"steady\" for the steady start of a free run", "a transient scheme");

@@ -459,6 +459,30 @@ FvMatrix<T> laplacian(const FvMesh& fm, const std::vector<double>& gamma, const 
   return M;
 }
 
+FvMatrix<double> laplacian_tensor(const FvMesh& fm, const std::vector<Mat3>& gamma, const Field<double>& fld,
+                                  const std::vector<Vec3>& grad, bool nonorth) {
+  const Mesh& m = fm.mesh();
+  const int ni = m.n_internal_faces();
+  std::vector<double> gn(m.n_faces());
+  for (int f = 0; f < m.n_faces(); ++f) gn[f] = m.Sf[f].dot(gamma[f] * m.Sf[f]) / m.Sf[f].squaredNorm();
+  FvMatrix<double> M = laplacian(fm, gn, fld, grad, nonorth);
+  // the explicit cross-diffusion flux out of the owner, grad(phi)_f . (Gamma S - gamma_n S)
+  for (int f = 0; f < ni; ++f) {
+    const int P = m.owner[f], N = m.neighbour[f];
+    const double w = m.weight[f];
+    const Vec3 t = gamma[f] * m.Sf[f] - gn[f] * m.Sf[f];
+    const double flux = (w * grad[P] + (1 - w) * grad[N]).dot(t);
+    M.source[P] -= flux;
+    M.source[N] += flux;
+  }
+  for (int f = ni; f < m.n_faces(); ++f) {
+    const int k = f - ni, P = m.owner[f];
+    if (!fld.dirichlet(fld.patch_bc[fm.face_patch()[k]], k)) continue;
+    M.source[P] -= grad[P].dot(gamma[f] * m.Sf[f] - gn[f] * m.Sf[f]);
+  }
+  return M;
+}
+
 template <class T>
 FvMatrix<T> Sp(const Mesh& m, const std::vector<double>& sp) {
   FvMatrix<T> M(m);

@@ -12,6 +12,8 @@
 //  fvm::laplacian div(Gamma grad phi): over-relaxed non-orthogonal decomposition
 //                 S = Delta + k, Delta = d |S|^2/(d.S); implicit Gamma |S|^2/(d.S) and
 //                 explicit Gamma k . (grad phi)_f (Jasak 1996)
+//  fvm::laplacian_tensor  div(Gamma grad phi), Gamma a symmetric tensor per face: its
+//                 face-normal part implicit, the rest explicit (below)
 //  fvm::Sp        implicit linear source sp phi
 //  fvc::grad      Gauss linear or weighted least squares, optional cell limiting
 //                 (Barth & Jespersen 1989)
@@ -161,6 +163,14 @@ FvMatrix<T> div(const FvMesh& fm, const std::vector<double>& phi, const Field<T>
 template <class T>
 FvMatrix<T> laplacian(const FvMesh& fm, const std::vector<double>& gamma, const Field<T>& f,
                       const std::vector<Grad<T>>& grad, bool nonorth);
+/// div(Gamma grad phi) with a symmetric tensor diffusivity Gamma per face (all faces), the
+/// generalised gradient diffusion of the Reynolds-stress model (ssg_lrr_model.hpp): the
+/// face-normal diffusivity gamma_n = S.Gamma S / |S|^2 implicitly, as fvm::laplacian, and the
+/// rest of the flux, grad(phi)_f . (Gamma S - gamma_n S), explicitly with the interpolated cell
+/// gradient (the owner's on fixed-value boundary faces; no flux through other boundary faces).
+/// For Gamma = gamma I it is fvm::laplacian. Second order on smooth meshes (mms_test.cpp).
+FvMatrix<double> laplacian_tensor(const FvMesh& fm, const std::vector<Mat3>& gamma, const Field<double>& f,
+                                  const std::vector<Vec3>& grad, bool nonorth);
 /// sp phi (per unit volume coefficient sp per cell).
 template <class T>
 FvMatrix<T> Sp(const Mesh& m, const std::vector<double>& sp);

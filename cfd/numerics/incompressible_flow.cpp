@@ -144,6 +144,7 @@ FvMatrix<Vec3> IncompressibleFlow::momentum_predictor(FlowState& s, double alpha
       if (f < ni) UEqn.source[m.neighbour[f]] -= face_flux[f];
     }
   }
+  turb_.add_explicit_stress(s, gradU, s_.nonorthogonal_correction, s_.include_transpose_stress, UEqn.source);
   if (!sources_.empty()) {
     std::vector<Vec3> su(m.n_cells, Vec3::Zero());
     std::vector<double> sp(m.n_cells, 0.0);

@@ -68,6 +68,15 @@ class TurbulenceModel {
   virtual std::vector<double> nu_eff_cells() const = 0;
   /// Solve the model's transport equations for the current flow.
   virtual void correct(const FlowState& s, const std::vector<Mat3>& gradU) = 0;
+  /// The explicit part of the turbulent stress in the momentum equation, added to `source`
+  /// (per cell, integrated over the cell, right-hand side): a Reynolds-stress model's
+  /// -div(R) less the effective-viscosity terms it reports through nu_eff_faces (the flow's
+  /// Laplacian with gradient `gradU`, non-orthogonal correction `nonorth`, and its transpose
+  /// stress if `transpose`). Eddy-viscosity models have none.
+  virtual void add_explicit_stress(const FlowState& s, const std::vector<Mat3>& gradU, bool nonorth, bool transpose,
+                                   std::vector<Vec3>& source) const {
+    (void)s, (void)gradU, (void)nonorth, (void)transpose, (void)source;
+  }
   /// Initial residuals of the last correct(), by equation name.
   virtual std::vector<std::pair<std::string, double>> residuals() const { return {}; }
 };

@@ -10,7 +10,9 @@ dx = 0.01, y_j = dy1 (r^j - 1) / (r - 1) with the listed first spacing dy1 and c
 Wall-function grids (y+ 30 to 100) are the same recipe with dy1 chosen for the target y+ and
 r for y(96) = 1; they are not the resource's (it has none).
 
-Usage: make_cases.py RUN_DIR [--dx DX] [study...]   study: family | yplus | wallfn (default all)
+Usage: make_cases.py RUN_DIR [--dx DX] [study...]   study: family | yplus | wallfn | rsm (default the
+first three; rsm: the nested family with the SSG/LRR-omega Reynolds-stress model, cfd/models/ssg_lrr_model.hpp,
+its standard wall values)
 --dx: the y+ and wall-function grids' x spacing (default 0.01, the resource's 225 x 97; 0.08 gives
 29 x 97, the same wall-normal distribution with every eighth x point, for a loaded machine)
 """
@@ -57,14 +59,14 @@ def write_grid(path, dy1, r, dx):
             f.write(" ".join("%.17g" % v for v in vals[i:i + 4]) + "\n")
 
 
-def case(grid, out_dir, treatment, iterations):
+def case(grid, out_dir, treatment, iterations, model="kOmegaSST"):
     return {
         "freerun": "cfd_case",
         "mesh": {"kind": "plot3d", "path": grid, "layout": "tmr_flat_plate"},
         "fluid": {"density_kgpm3": 1.0, "kinematic_viscosity_m2ps": NU},
         "flow": {"speed_mps": 1.0, "direction": [1.0, 0.0, 0.0], "initial_field": "uniform"},
         # k = 1.125 U^2 / Re_L (intensity sqrt(k / 1.5) / U), omega = k / (0.009 nu) = 125 U / L
-        "turbulence": {"model": "kOmegaSST", "intensity": math.sqrt(1.125 * NU / 1.5), "viscosity_ratio": 0.009,
+        "turbulence": {"model": model, "intensity": math.sqrt(1.125 * NU / 1.5), "viscosity_ratio": 0.009,
                        "wall_treatment": treatment},
         "boundaries": {"inflow": {"type": "velocity_inlet"}, "outflow": {"type": "pressure_outlet"},
                        "top": {"type": "pressure_outlet"}, "plate": {"type": "no_slip_wall"},
@@ -111,11 +113,20 @@ def main():
                 g = os.path.join(run, "wallfn_%syp%d.p2dfmt" % (tag, yp))
                 write_grid(g, dy1, ratio_for(dy1, 96, 1.0), dx)
                 cases.append(("wallfn-%syp%d-%s" % (tag, yp, t), g, t, 40000))
+    if "rsm" in studies:
+        # the same freestream: R_ij = (2/3) k delta_ij from the intensity, omega = 125 U / L
+        for name, grid in FAMILY.items():
+            cases.append(("rsm-%s-standard" % name, grid, "standard", 40000, "SSGLRR-omega"))
     names = []
-    for name, grid, t, its in cases:
+    for entry in cases:
+        name, grid, t, its = entry[:4]
+        model = entry[4] if len(entry) > 4 else "kOmegaSST"
         path = os.path.join(run, name + ".json")
+        c = case(grid, os.path.join(run, name), t, its, model)
+        if model != "kOmegaSST":
+            c["output"]["vtk"] = True  # the u+ profile at x = 0.97 (uplus_profile.py)
         with open(path, "w") as f:
-            json.dump(case(grid, os.path.join(run, name), t, its), f, indent=1)
+            json.dump(c, f, indent=1)
         names.append(path)
     print("\n".join(names))
 

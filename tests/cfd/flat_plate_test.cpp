@@ -18,9 +18,11 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <string>
 
 #include "cfd/mesh/plot3d_io.hpp"
+#include "cfd/models/ssg_lrr_model.hpp"
 #include "cfd/models/sst_model.hpp"
 #include "test_util.hpp"
 
@@ -45,7 +47,8 @@ struct PlateSolution {
   }
 };
 
-PlateSolution solve_plate(const Mesh& m, SstWallTreatment wall) {
+/// rsm: the SSG/LRR-omega Reynolds-stress model (its standard wall values; `wall` unused)
+PlateSolution solve_plate(const Mesh& m, SstWallTreatment wall, bool rsm = false) {
   const double U = 1.0, nu = 2e-7;
   FvMesh fm(m);
   FlowState st;
@@ -88,7 +91,19 @@ PlateSolution solve_plate(const Mesh& m, SstWallTreatment wall) {
   ss.grad = GradientSettings{GradScheme::least_squares, false};
   ss.alpha = 0.5;
   ss.solver = test::solver("pbicgstab", 1e-30, 0.01, 100);
-  SstModel sst(fm, ss, k, w);
+  std::unique_ptr<TurbulenceModel> model;
+  if (rsm) {
+    SsgLrrSettings rs;
+    rs.nu = nu;
+    rs.div_scheme = ss.div_scheme;
+    rs.grad = ss.grad;
+    rs.alpha = ss.alpha;
+    rs.solver = ss.solver;
+    model = std::make_unique<SsgLrrModel>(fm, rs, k, w);
+  } else {
+    model = std::make_unique<SstModel>(fm, ss, k, w);
+  }
+  TurbulenceModel& sst = *model;
   IncompressibleFlow flow(fm, fs, sst);
   flow.initialise(st);
   const int pi = m.find_patch("plate");
@@ -168,6 +183,20 @@ const PlateSolution& plate_69x49_standard() {
 }
 
 }  // namespace
+
+// The SSG/LRR-omega Reynolds-stress model on the resource's coarsest grid, 35 x 25: the resource's
+// two codes for this model give c_f(0.97) = 0.0026255 (CFL3D) and 0.0025547 (TAU) there
+// (cf_convergence_ssglrrrsm.dat); the finer grids are in results/tmr-flatplate and
+// docs/validation/ssg-lrr-omega.md.
+TEST(FlatPlate, SsgLrrOmegaSkinFrictionOnTheTmr35x25GridWithinTheResourcesCodesOnThatGrid) {
+  const std::string f = grid_dir + "flatplate_clust2_4levelsdown_35x25.p2dfmt";
+  const auto s = solve_plate(tmr_flat_plate_mesh(read_plot3d(f, 2), f), SstWallTreatment::standard, true);
+  const double cf = s.cf_at(0.97008);
+  std::printf("TMR 35x25, SSG/LRR-omega: %d iterations, c_f(0.97) = %.7f (CFL3D 0.0026255 %+.2f %%, TAU 0.0025547 %+.2f %%)\n",
+              s.iterations, cf, 100 * (cf / 0.0026255 - 1), 100 * (cf / 0.0025547 - 1));
+  EXPECT_GE(cf, 0.0025547);
+  EXPECT_LE(cf, 0.0026255);
+}
 
 TEST(FlatPlate, SstStandardWallSkinFrictionOnTheTmr69x49GridWithinTheCodesOnThatGrid) {
   const auto& s = plate_69x49_standard();
