@@ -10,9 +10,9 @@ dx = 0.01, y_j = dy1 (r^j - 1) / (r - 1) with the listed first spacing dy1 and c
 Wall-function grids (y+ 30 to 100) are the same recipe with dy1 chosen for the target y+ and
 r for y(96) = 1; they are not the resource's (it has none).
 
-Usage: make_cases.py RUN_DIR [--dx DX] [study...]   study: family | yplus | wallfn | rsm (default the
-first three; rsm: the nested family with the SSG/LRR-omega Reynolds-stress model, cfd/models/ssg_lrr_model.hpp,
-its standard wall values)
+Usage: make_cases.py RUN_DIR [--dx DX] [study...]   study: family | yplus | wallfn | rsm | rsm_yplus
+(default the first three; rsm and rsm_yplus: the nested family and the y+ study with the SSG/LRR-omega
+Reynolds-stress model, cfd/models/ssg_lrr_model.hpp, and its standard wall values)
 --dx: the y+ and wall-function grids' x spacing (default 0.01, the resource's 225 x 97; 0.08 gives
 29 x 97, the same wall-normal distribution with every eighth x point, for a loaded machine)
 """
@@ -117,6 +117,11 @@ def main():
         # the same freestream: R_ij = (2/3) k delta_ij from the intensity, omega = 125 U / L
         for name, grid in FAMILY.items():
             cases.append(("rsm-%s-standard" % name, grid, "standard", 40000, "SSGLRR-omega"))
+    if "rsm_yplus" in studies:
+        for dy1, r in YPLUS:
+            g = os.path.join(run, "yplus_%sdy%.1e.p2dfmt" % (tag, dy1))
+            write_grid(g, dy1, r, dx)
+            cases.append(("rsm-yplus-%s%.1e-standard" % (tag, dy1), g, "standard", 40000, "SSGLRR-omega"))
     names = []
     for entry in cases:
         name, grid, t, its = entry[:4]
