@@ -544,12 +544,21 @@ def main(binary):
         ("case-gmsh-missing", mutate(mutate(cc, "/mesh/kind", "gmsh"), "/mesh/path", "no-such.msh"), ["/mesh/path", "no-such.msh"], None),
         ("case-viscosity-negative", mutate(cc, "/fluid/kinematic_viscosity_m2ps", -1e-6), ["/fluid/kinematic_viscosity_m2ps"], None),
         ("case-density-text", mutate(cc, "/fluid/density_kgpm3", "water"), ["/fluid/density_kgpm3"], None),
+        ("case-turbulence-model", mutate(cc, "/turbulence/model", "EBRSM"), ["/turbulence/model"], None),
         ("case-mesh-level", mutate(cc, "/mesh/level", "ultra"), ["/mesh/level"], None),
         ("case-wrong-type", mutate(cc, "/freerun", "cfd_mesh"), ["freerun"], None),
         ("case-huge-mesh", mutate(cc, "/mesh/path", "mesh-huge.json"), ["mesh-huge.json", "cells_normal", "estimated"], None),
     ]:
         f = write(g, stem + ".json", obj)
         case(f"{g}/{stem}", run(f), [stem + ".json"] + expect if stem != "case-huge-mesh" else expect, needs=needs, absent=[never])
+    # the Reynolds-stress model with a wall treatment it does not have: from the turbulent plate case
+    # of the key-table tests (its grid relative to this folder)
+    pc = load("tests/core/data/keys/cfd-case-plot3d.json")
+    pc["mesh"]["path"] = rel_ref(g, "tests/cfd/data/tmr-flatplate/flatplate_clust2_4levelsdown_35x25.p2dfmt")
+    pc["output"]["directory"] = "never-written"
+    pc["turbulence"]["model"] = "SSGLRR-omega"
+    f = write(g, "case-rsm-wall-treatment.json", mutate(pc, "/turbulence/wall_treatment", "automatic"))
+    case(f"{g}/case-rsm-wall-treatment", run(f), ["case-rsm-wall-treatment.json", "/turbulence/wall_treatment"], absent=[never])
     fr = load(f"{sph}/cfd-freerun.json")
     f_fr = lambda f: ["cfd", "simulate", f, "cases/spheroid/vehicle.json", f"{sph}/manoeuvre-thrust.json", "-o", "{out}"]
     for stem, obj, expect in [
