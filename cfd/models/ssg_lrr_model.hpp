@@ -32,12 +32,13 @@
 // wedges: the mirror image of the tensor, R_b = (R_P + M R_P M) / 2, M = I - 2 n n (lagged one
 // iteration): on a plane normal to z, R_xz = R_yz = 0 and the others zero gradient, as the
 // resource states.
-// Realizability (after every solve, per cell): R_ii >= 1e-16 U_ref-free floor (the SST model's
-// floor of k) and |R_ij| <= sqrt(R_ii R_jj) (Schwarz), the off-diagonal clipped to the bound;
+// Realizability (after every solve, per cell): R_ii >= 1e-16 m^2/s^2 (the floor SstModel puts
+// on k) and |R_ij| <= sqrt(R_ii R_jj) (Schwarz), the off-diagonal clipped to the bound;
 // omega >= 1e-10.
-// Source linearisation: the dissipation and the return-to-isotropy part of Pi_ij,
-// -(C1 eps + C1* max(P_kk/2, 0)) R_ij / k, and the omega destruction are implicit; the rest
-// is explicit with the latest fields. Turbulence convection: the case's div_turbulence.
+// Source linearisation: (C1 C_mu omega + C1* max(P_kk/2, 0) / k + C_mu omega / 3) R_ij (the
+// return-to-isotropy part of Pi_ij and a share of the dissipation) is implicit, the same amount
+// of the previous R_ij explicit (consistent at convergence); the omega destruction is implicit;
+// the rest explicit with the latest fields. Turbulence convection: the case's div_turbulence.
 #include <array>
 #include <memory>
 #include <string>
