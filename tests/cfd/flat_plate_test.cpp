@@ -134,7 +134,10 @@ PlateSolution solve_plate(const Mesh& m, SstWallTreatment wall, bool rsm = false
   update_cf();
   for (const auto& [name, r] : sst.residuals())
     if (name == "omega") sol.omega_residual = r;
-  sol.omega_min = *std::min_element(sst.omega().c.begin(), sst.omega().c.end());
+  {
+    const ScalarField& omega = rsm ? static_cast<SsgLrrModel&>(sst).omega() : static_cast<SstModel&>(sst).omega();
+    sol.omega_min = *std::min_element(omega.c.begin(), omega.c.end());
+  }
   int best = -1;
   for (int f = m.patches[pi].start; f < m.patches[pi].start + m.patches[pi].size; ++f)
     if (best < 0 || std::abs(m.Cf[f].x() - 0.97) < std::abs(m.Cf[best].x() - 0.97)) best = f;
