@@ -105,17 +105,19 @@ std::vector<Row> loop_rows(const std::string& p, bool transient) {
 
 // The section model of actuator-surface planes (a lifting plane of cfd_captive, or the
 // common settings of cfd_freerun's planes).
-std::vector<Row> section_rows(const std::string& p) {
+std::vector<Row> section_rows(const std::string& p, bool with_planform = false) {
+  const char* req = with_planform ? "without planform" : "required";
   return {
-      {p + "/hinge_fraction", "number", "required", "[0, 1]", "hinge position as a fraction of the chord"},
-      {p + "/thickness", "quantity:length", "required", "> 0", "thickness of the actuator slab"},
+      {p + "/hinge_fraction", "number", req, "[0, 1]", "hinge position as a fraction of the chord"},
+      {p + "/thickness", "quantity:length", req, "> 0", "thickness of the actuator slab"},
       {p + "/aspect_ratio_factor", "number", "required", "> 0", "factor on the geometric aspect ratio (end plates, hull)"},
       {p + "/cd0", "number", "required", ">= 0", "zero-lift drag coefficient"},
       {p + "/oswald", "number", "required", "(0, 1]", "Oswald efficiency"},
       {p + "/alpha_stall", "quantity:angle", "required", "(0, 90] deg", "stall angle"},
       {p + "/alpha_width", "quantity:angle", "required", "> 0", "width of the stall transition"},
       {p + "/strips", "integer", "required", ">= 1", "spanwise strips"},
-      {p + "/inflow_sampling", "choice:ahead|wall_following", "ahead", "", "where the inflow of a strip is sampled"},
+      {p + "/inflow_sampling", "choice:ahead|wall_following|slender_body", "ahead", "",
+       "where the inflow of a strip is sampled (slender_body: speed where the plane stands, hull interference K_W(B))"},
   };
 }
 
@@ -125,10 +127,15 @@ std::vector<Row> lifting_plane_rows(const std::string& p) {
                    {p + "/root", "quantity3:length", "required", "", "root leading edge, mesh axes"},
                    {p + "/spanwise_direction", "number_array", "required", "", "unit vector root to tip, mesh axes"},
                    {p + "/span", "quantity:length", "required", "> 0", "span"},
-                   {p + "/root_chord", "quantity:length", "required", "> 0", "chord at the root"},
-                   {p + "/tip_chord", "quantity:length", "required", "> 0", "chord at the tip"},
+                   {p + "/root_chord", "quantity:length", "without planform", "> 0", "chord at the root"},
+                   {p + "/tip_chord", "quantity:length", "without planform", "> 0", "chord at the tip"},
+                   {p + "/planform", "object", "", "", "tabulated planform: strips with the local chord, sweep and thickness"},
+                   {p + "/planform/s_m", "number_array", "required", "", "distance from the root along the span, m: 0 to span, increasing"},
+                   {p + "/planform/leading_edge_x_m", "number_array", "required", "", "leading edge body x (forward) at s, m"},
+                   {p + "/planform/trailing_edge_x_m", "number_array", "required", "", "trailing edge body x at s, m, aft of the leading edge"},
+                   {p + "/planform/thickness_m", "number_array", "required", "", "slab thickness at s, m: > 0 and no more than a fifth of the local chord"},
                },
-               section_rows(p)});
+               section_rows(p, true)});
 }
 
 
@@ -448,6 +455,14 @@ const std::vector<Kind>& rows() {
            {"/medium/cells_normal", "integer", "required", ">= 2", "cells from the wall to the outer boundary"},
            {"/medium/cells_theta", "integer", "with full", ">= 3", "cells round the axis"},
            {"/cells_theta_even", "boolean", "false", "", "keep the cells round the axis even at every level"},
+           {"/appendage_band", "object", "", "", "wall-normal spacing capped near the wall (cells across planes and sail)"},
+           {"/appendage_band/spacing", "quantity:length", "required", "> 0", "largest normal spacing in the band at medium (scaled with the level)"},
+           {"/appendage_band/distance", "quantity:length", "required", "> 0", "distance from the wall the band reaches (above the spacing)"},
+           {"/axial_bands", "object_array", "", "", "stretches of the hull with the spacing along it capped"},
+           {"/axial_bands/*/from", "quantity:length", "required", "", "start of the band, x from the nose"},
+           {"/axial_bands/*/to", "quantity:length", "required", "", "end of the band, x from the nose, aft of from"},
+           {"/axial_bands/*/spacing", "quantity:length", "required", "> 0", "largest spacing along the hull in the band at medium"},
+           {"/sector_centre_deg", "number", "absent: first sector at +y", "", "angle from +y towards +z of a row of cell centres (full topology)"},
            {"/casing", "object", "", "", "a deck casing on the hull (full topology)"},
            {"/casing/height", "quantity:length", "required", "> 0", "casing height above the hull"},
            {"/casing/deck_half_width", "quantity:length", "required", "> 0", "half width of the deck"},

@@ -10,6 +10,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -341,6 +342,18 @@ CaptiveRunReport run_one(const Context& ctx, const CaptiveRun& run) {
                     : ("iteration " + std::to_string(st.iteration)).c_str(),
                 pmm ? ("PIMPLE dt " + format_number(dt) + " s").c_str() : "steady SIMPLE");
   say(buf);
+  if (planes) {
+    // the cell centres in each plane's undeflected strips (every strip holds at least one,
+    // or locate() refused the plane)
+    std::string line = "  " + run.name + ": actuator strips, cell centres per strip (min-max):";
+    for (std::size_t k = 0; k < planes->planes().size(); ++k) {
+      int lo = std::numeric_limits<int>::max(), hi = 0, n = 0;
+      for (const auto& ss : planes->strip_samples())
+        if (ss.plane == static_cast<int>(k)) lo = std::min(lo, ss.cells), hi = std::max(hi, ss.cells), ++n;
+      line += " " + planes->planes()[k].name + " " + std::to_string(n) + " strips " + std::to_string(lo) + "-" + std::to_string(hi);
+    }
+    say(line);
+  }
 
   const double umax = 100 * std::max(run.speed, 1e-12);
   auto diverged_cell = [&]() {
@@ -562,6 +575,18 @@ CaptiveRunReport run_one(const Context& ctx, const CaptiveRun& run) {
                                     {"force_N", {l.force.x(), l.force.y(), l.force.z()}},
                                     {"moment_Nm", {l.moment.x(), l.moment.y(), l.moment.z()}},
                                     {"mean_alpha_deg", l.mean_alpha * 180.0 / kPi}});
+      const auto& pl = planes->planes()[k];
+      if (pl.sampling == InflowSampling::slender_body) {
+        // the interference factor and the speed where the plane stands, strip by strip
+        const auto& f = planes->interference()[k];
+        nlohmann::json strips = nlohmann::json::array();
+        for (const auto& ss : planes->strip_samples())
+          if (ss.plane == static_cast<int>(k))
+            strips.push_back({{"chord_m", ss.chord}, {"thickness_m", ss.thickness}, {"cells", ss.cells},
+                              {"speed_ratio", ss.speed_ratio}});
+        producer["planes"].back()["slender_body"] = {{"body_radius_m", f.body_radius}, {"r_over_s", f.tau},
+                                                     {"K_WB", f.kwb}, {"K_BW", slender_body_kbw(f.tau)}, {"strips", strips}};
+      }
     }
   }
   if (disk)

@@ -307,6 +307,7 @@ int CfdFreeRunningFlow::start_steady(double t0, const Vec6& nu0, int hold_steps,
   if (sc.initial_field == "potential") sflow.potential_initialise(ss, U_inf, 3);
   // the self-propulsion search: the disk, planes and sail in the steady flow too (the body
   // at rest in this frame, so the planes' and the disk's own velocity is zero)
+  if (planes_) planes_->set_far_field_velocity(U_inf);  // the towed inflow (slender_body's undisturbed inflow)
   if (sp) {
     if (!disk_) throw std::invalid_argument("the self-propulsion search needs the propeller as an actuator disk");
     if (!(sp->rps > 0 && sp->tolerance > 0 && sp->interval > 0))
@@ -401,6 +402,7 @@ int CfdFreeRunningFlow::start_steady(double t0, const Vec6& nu0, int hold_steps,
                              std::to_string(sc.iterations) + " iterations");
   // into the moving frame: absolute velocity, same relative fluxes and turbulence
   FlowState& st = I.fields.state;
+  if (planes_) planes_->set_far_field_velocity(Vec3::Zero());  // the moving frame's far field at rest
   st.U.c = ss.U.c;
   for (auto& u : st.U.c) u -= U_inf;
   st.p.c = ss.p.c;

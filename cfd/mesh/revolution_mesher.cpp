@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include <optional>
 
@@ -164,6 +165,43 @@ std::vector<double> vinokur_distribution(int n, double ds0, double ds1) {
   return t;
 }
 
+double RevolutionMeshSpec::sector_offset() const {
+  if (!sector_centre_deg || topology != "full") return 0.0;
+  // centres at (k + o + 0.5) 360 / N; one of them at the angle: o = frac(angle N / 360 - 0.5)
+  const double v = *sector_centre_deg * cells_theta / 360.0 - 0.5;
+  return v - std::floor(v);
+}
+
+namespace {
+// Wall-normal distribution of one grid line of length H (fractions of H, 0 to 1) with NJ
+// cells: without a band one-sided Vinokur from h1; with a band geometric growth from h1 to
+// the band's spacing, uniform to the band's distance, one-sided Vinokur beyond.
+std::vector<double> normal_distribution(int NJ, double h1, double H, double band_spacing, double band_distance) {
+  if (!(band_spacing > 0) || !(band_distance < 0.5 * H)) return vinokur_distribution(NJ, h1 / H, 0);
+  std::vector<double> d{0.0};
+  if (h1 < band_spacing) {
+    const int n1 = static_cast<int>(std::ceil(std::log(band_spacing / h1) / std::log(1.15)));
+    const double g = std::pow(band_spacing / h1, 1.0 / n1);
+    double h = h1;
+    for (int k = 0; k < n1 && d.back() + h < band_distance; ++k, h *= g) d.push_back(d.back() + h);
+  }
+  const double rest = band_distance - d.back();
+  const int n2 = std::max(1, static_cast<int>(std::ceil(rest / band_spacing - 1e-9)));
+  const double h2 = rest / n2;
+  const double start = d.back();
+  for (int k = 1; k <= n2; ++k) d.push_back(start + k * h2);
+  const int n3 = NJ - static_cast<int>(d.size() - 1);
+  if (n3 < 2)
+    throw std::invalid_argument("cells_normal " + std::to_string(NJ) + " too few for the appendage band (it takes " +
+                                std::to_string(d.size() - 1) + " cells, and at least 2 beyond it)");
+  const auto t = vinokur_distribution(n3, h2 / (H - band_distance), 0);
+  for (int k = 1; k <= n3; ++k) d.push_back(band_distance + t[k] * (H - band_distance));
+  for (auto& v : d) v /= H;
+  d.back() = 1.0;
+  return d;
+}
+}  // namespace
+
 double CasingSpec::height_at(double x, double y, double r) const {
   if (!present()) return 0;
   if (shape) return shape->height(x, std::asin(std::min(1.0, std::abs(y) / std::max(r, 1e-300))));
@@ -243,6 +281,8 @@ RevolutionMeshSpec at_level(const RevolutionMeshSpec& m, MeshLevel level) {
   s.nose_spacing = m.nose_spacing / f;
   s.tail_spacing = m.tail_spacing / f;
   s.first_cell_height = m.first_cell_height / f;
+  s.band_spacing = m.band_spacing / f;
+  for (auto& b : s.axial_bands) b.spacing /= f;
   return s;
 }
 
@@ -315,6 +355,30 @@ RevolutionMeshSpec read_revolution_mesh_spec(const std::string& file) {
   if (s.topology == "full") s.cells_theta = med.integer("cells_theta");
   med.finish();
   s.cells_theta_even = r.optional_boolean("cells_theta_even").value_or(false);
+  if (auto band = r.optional_object("appendage_band")) {
+    s.band_spacing = band->quantity("spacing", Dimension::length);
+    s.band_distance = band->quantity("distance", Dimension::length);
+    if (!(s.band_spacing > 0)) band->error("spacing_m", "a positive spacing", format_number(s.band_spacing));
+    if (!(s.band_distance > s.band_spacing))
+      band->error("distance_m", "a distance from the wall above the band's spacing", format_number(s.band_distance));
+    band->finish();
+  }
+  if (r.has("axial_bands")) {
+    for (auto& b : r.object_array("axial_bands")) {
+      RevolutionMeshSpec::AxialBand a;
+      a.from = b.quantity("from", Dimension::length);
+      a.to = b.quantity("to", Dimension::length);
+      a.spacing = b.quantity("spacing", Dimension::length);
+      if (!(a.to > a.from)) b.error("to_m", "an end aft of from_m", format_number(a.to));
+      if (!(a.spacing > 0)) b.error("spacing_m", "a positive spacing", format_number(a.spacing));
+      b.finish();
+      s.axial_bands.push_back(a);
+    }
+  }
+  if (auto c = r.optional_number("sector_centre_deg")) {
+    s.sector_centre_deg = *c;
+    if (s.topology != "full") r.error("sector_centre_deg", "no sector_centre_deg on a wedge (a full revolution turns its sectors)", "the key");
+  }
   if (s.cells_theta_even && s.topology == "full" && s.cells_theta % 2 != 0)
     d.add(file, "/medium/cells_theta", "an even sector count (cells_theta_even is true)", std::to_string(s.cells_theta));
   if (r.has("casing") && s.hull == "geometry") r.error("casing", "no casing key (the geometry's casing: geometry.casing)", "a casing object");
@@ -338,10 +402,73 @@ RevolutionMeshSpec read_revolution_mesh_spec(const std::string& file) {
   return s;
 }
 
+namespace {
+// The body's arc-length fractions: Vinokur with cells_body, refined in the axial bands
+// (equidistribution of the larger of the two cell densities; x_of_arc maps arc length to
+// x from the nose).
+std::vector<double> body_distribution(const RevolutionMeshSpec& s, double S, const std::function<double(double)>& x_of_arc) {
+  const auto v = vinokur_distribution(s.cells_body, s.nose_spacing / S, s.tail_spacing / S);
+  if (s.axial_bands.empty()) return v;
+  const int n = 40000;
+  std::vector<double> N(n + 1, 0.0);
+  std::size_t seg = 0;
+  for (int k = 0; k < n; ++k) {
+    const double a = S * (k + 0.5) / n, t = a / S;
+    while (seg + 1 < v.size() - 1 && v[seg + 1] < t) ++seg;
+    double h = (v[seg + 1] - v[seg]) * S;
+    const double x = x_of_arc(a);
+    for (const auto& b : s.axial_bands) {
+      const double dist = x < b.from ? b.from - x : x > b.to ? x - b.to : 0.0;
+      h = std::min(h, b.spacing + 0.15 * dist);
+    }
+    N[k + 1] = N[k] + (S / n) / h;
+  }
+  const int NI = static_cast<int>(std::ceil(N[n] - 1e-9));
+  std::vector<double> t(NI + 1, 0.0);
+  t[NI] = 1.0;
+  int k = 0;
+  for (int i = 1; i < NI; ++i) {
+    const double target = N[n] * i / NI;
+    while (N[k + 1] < target) ++k;
+    t[i] = (k + (target - N[k]) / (N[k + 1] - N[k])) / n;
+  }
+  return t;
+}
+
+double arc_length_x_table(const HullForm& hull, std::vector<double>& tx, std::vector<double>& ts) {
+  const double L = hull.length();
+  const int nt = 20000;
+  tx.assign(nt + 1, 0.0), ts.assign(nt + 1, 0.0);
+  double r0 = 0;
+  for (int i = 0; i <= nt; ++i) {
+    tx[i] = 0.5 * L * (1 - std::cos(3.14159265358979 * i / nt));
+    const double r = hull.radius(tx[i]);
+    if (i) ts[i] = ts[i - 1] + std::hypot(tx[i] - tx[i - 1], r - r0);
+    r0 = r;
+  }
+  return ts.back();
+}
+
+double interp_table(const std::vector<double>& x, const std::vector<double>& y, double at) {
+  const auto it = std::lower_bound(x.begin(), x.end(), at);
+  const std::size_t k = std::clamp<std::size_t>(static_cast<std::size_t>(it - x.begin()), 1, x.size() - 1);
+  const double w = (at - x[k - 1]) / std::max(1e-300, x[k] - x[k - 1]);
+  return y[k - 1] + w * (y[k] - y[k - 1]);
+}
+}  // namespace
+
+int revolution_mesh_body_cells(const RevolutionMeshSpec& s) {
+  if (s.axial_bands.empty()) return s.cells_body;
+  const auto hull = make_mesh_hull(s);
+  std::vector<double> tx, ts;
+  const double S = arc_length_x_table(*hull, tx, ts);
+  return static_cast<int>(body_distribution(s, S, [&](double a) { return interp_table(ts, tx, a); }).size()) - 1;
+}
+
 double revolution_mesh_cells(const RevolutionMeshSpec& s) {
   const bool o_grid = s.meridian_topology == "o";
-  const double along = o_grid ? double(s.cells_body)
-                              : double(s.cells_upstream) + double(s.cells_body) + double(s.cells_downstream);
+  const double nb = s.axial_bands.empty() ? double(s.cells_body) : double(revolution_mesh_body_cells(s));
+  const double along = o_grid ? nb : double(s.cells_upstream) + nb + double(s.cells_downstream);
   const double sectors = s.topology == "wedge" ? 1.0 : double(std::max(1, s.cells_theta));
   return along * double(std::max(0, s.cells_normal)) * sectors;
 }
@@ -385,12 +512,17 @@ Mesh make_revolution_mesh(const RevolutionMeshSpec& s) {
     pr.push_back(0);
   }
   const int i_nose = static_cast<int>(px.size());
-  const auto body = vinokur_distribution(s.cells_body, s.nose_spacing / S, s.tail_spacing / S);
-  for (int i = 0; i <= s.cells_body; ++i) {
+  const auto body = body_distribution(s, S, [&](double a) {
+    double x, r;
+    at_arc(a, x, r);
+    return x;
+  });
+  const int n_body = static_cast<int>(body.size()) - 1;
+  for (int i = 0; i <= n_body; ++i) {
     double x, r;
     at_arc(body[i] * S, x, r);
     if (i == 0) x = 0, r = 0;
-    if (i == s.cells_body) x = L, r = 0;
+    if (i == n_body) x = L, r = 0;
     px.push_back(x);
     pr.push_back(r);
   }
@@ -548,7 +680,7 @@ Mesh make_revolution_mesh(const RevolutionMeshSpec& s) {
       const double blend = std::min(1.0, dist / (0.5 * L));
       h1 = std::exp(std::log(h1) + blend * (std::log(0.02 * s.radius) - std::log(h1)));
     }
-    const auto t = vinokur_distribution(NJ, h1 / H, 0);
+    const auto t = normal_distribution(NJ, h1, H, s.band_spacing, s.band_distance);
     for (int j = 0; j <= NJ; ++j) wall_dist[g(i, j)] = t[j] * H;
     for (int j = 1; j < NJ; ++j) psi[g(i, j)] = -(t[j + 1] - 2 * t[j] + t[j - 1]) / (0.5 * (t[j + 1] - t[j - 1]));
     for (int j = 0; j <= NJ; ++j) {
@@ -601,6 +733,7 @@ Mesh make_revolution_mesh(const RevolutionMeshSpec& s) {
   const int p_axis = b.add_patch("axis", PatchKind::patch);  // collapses: stays empty (last, dropped below)
   const int NK = wedge ? 1 : s.cells_theta;
   const int nplanes = wedge ? 2 : NK;
+  const double theta_offset = s.sector_offset();
   std::vector<int> pid((NI + 1) * (NJ + 1) * nplanes, -1);
   for (int j = 0; j <= NJ; ++j)
     for (int i = 0; i <= NI; ++i) {
@@ -608,7 +741,7 @@ Mesh make_revolution_mesh(const RevolutionMeshSpec& s) {
       const bool on_axis = (j == 0 && (i <= i_nose || i >= i_tail)) || (o_grid && (i == 0 || i == NI));
       int shared = -1;
       for (int k = 0; k < nplanes; ++k) {
-        const double th = wedge ? (k == 0 ? -0.5 : 0.5) * s.wedge_angle : 2 * 3.14159265358979323846 * k / NK;
+        const double th = wedge ? (k == 0 ? -0.5 : 0.5) * s.wedge_angle : 2 * 3.14159265358979323846 * (k + theta_offset) / NK;
         if (on_axis) {
           if (shared < 0) shared = b.add_point(Vec3(x, 0, 0));
           pid[g(i, j) + (NI + 1) * (NJ + 1) * k] = shared;
@@ -630,7 +763,7 @@ Mesh make_revolution_mesh(const RevolutionMeshSpec& s) {
   // the deck height
   auto on_casing = [&](int i, int k) {
     if (!casing) return false;
-    const double th = 2 * 3.14159265358979323846 * (k + 0.5) / NK;
+    const double th = 2 * 3.14159265358979323846 * (k + 0.5 + theta_offset) / NK;
     if (std::sin(th) <= 0) return false;
     const double xc = 0.5 * (px[i] + px[i + 1]), rc = 0.5 * (pr[i] + pr[i + 1]);
     return s.casing.height_at(xc, rc * std::cos(th), rc) > 1e-3 * s.casing.height;

@@ -27,6 +27,7 @@
 // every count (and the nose/tail spacings and first cell height) by the refinement ratio
 // r, rounded, so a coarse/medium/fine series has a constant ratio for the GCI.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -93,6 +94,29 @@ struct RevolutionMeshSpec {
   int smoothing_iterations = 0;  ///< elliptic smoothing sweeps of the meridian grid (0: algebraic grid)
   double wall_layer_fraction = 0;  ///< wall-normal layer kept from the wall: this fraction of the local wall spacing
   CasingSpec casing;  ///< optional key "casing"; full topology only
+  /// Optional key "appendage_band": {"spacing_m", "distance_m"}: the wall-normal spacing
+  /// grows geometrically (ratio at most 1.15) from the first cell to `spacing` (the medium
+  /// level's; scaled with the level like the first cell height), stays at most `spacing`
+  /// out to `distance` from the wall along every grid line, then stretches (one-sided
+  /// Vinokur) to the outer boundary: the cells that span actuator-surface planes and a
+  /// sail. 0: none.
+  double band_spacing = 0, band_distance = 0;
+  /// Optional key "axial_bands": [{"from_m", "to_m", "spacing_m"}]: over the hull between
+  /// from and to (x from the nose) the spacing along the hull is at most `spacing` (the
+  /// medium level's, scaled with the level), growing by at most 15 % per cell outside
+  /// the band to the Vinokur spacing of cells_body; the cells along the hull are then more
+  /// than cells_body (revolution_mesh_cells counts them).
+  struct AxialBand {
+    double from = 0, to = 0, spacing = 0;
+  };
+  std::vector<AxialBand> axial_bands;
+  /// Optional key "sector_centre_deg" (full topology): the sectors are turned so that a
+  /// row of cell centres lies at this angle from +y towards +z (45 for an X-stern's planes
+  /// at 45, 135, 225 and 315 deg when the sector count is a multiple of 4); absent: the
+  /// first sector starts at +y.
+  std::optional<double> sector_centre_deg;
+  /// The turn of the sectors, in sectors, for cells_theta (0 without sector_centre_deg).
+  double sector_offset() const;
   /// Check; one Diagnostic per bad field.
   void validate(Diagnostics& d, const std::string& file) const;
 };
@@ -114,6 +138,8 @@ RevolutionMeshSpec read_revolution_mesh_spec(const std::string& file);
 /// Cells of the meridian grid times the sectors (the casing's cells not counted): the
 /// size make_revolution_mesh checks against the memory limit before it allocates.
 double revolution_mesh_cells(const RevolutionMeshSpec& spec);
+/// Cells along the hull: cells_body, or more with axial bands.
+int revolution_mesh_body_cells(const RevolutionMeshSpec& spec);
 
 /// Memory per cell, bytes. The mesher with its polyMesh: peak resident size grows by
 /// 1.46 kB per cell from the SUBOFF medium to the fine mesh (17,600 and 35,256 cells:

@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 
 #include "cfd/mesh/mesh_builder.hpp"
+#include "freerun/json_input.hpp"
+
+#include <nlohmann/json.hpp>
 
 using namespace freerun;
 using namespace freerun::cfd;
@@ -177,4 +180,105 @@ TEST(ActuatorSurface, RotationEntersWithThePlanesOwnLeverArm) {
   // the fin moves to starboard at r x_qc: the water comes from starboard, alpha < 0 (n = +y)
   EXPECT_NEAR(a.loads()[0].mean_alpha, -std::atan2(r * x_qc, u + r * 0.0), 2e-3) << "sampled one chord ahead it would be "
                                                                                       << -std::atan2(r * (x_qc + 0.75), u);
+}
+
+// Slender-body K_W(B) (NACA Report 1307's closed form) against its definition: the lift on
+// the two fins of a circle-and-fins cross-section in a uniform cross-flow, from the
+// potential jump 2 sqrt(a^2 - zeta^2) across the slit of semispan a = s + r^2/s that the
+// Joukowski map zeta = sigma + r^2/sigma makes of it, over the lift pi (s - r)^2 of the
+// exposed fins joined (integrated here by the midpoint rule, independent of the formula).
+TEST(ActuatorSurface, SlenderBodyInterferenceFactorIsTheFinsShareOfTheCrossFlowLift) {
+  const double pi = 3.14159265358979323846;
+  for (double r : {0.1, 0.3, 0.5, 0.7}) {
+    const double s = 1, a = s + r * r / s;
+    const int n = 200000;
+    double sum = 0;
+    for (int i = 0; i < n; ++i) {
+      const double y = r + (s - r) * (i + 0.5) / n, z = y + r * r / y;
+      sum += std::sqrt(std::max(0.0, a * a - z * z)) * (s - r) / n;
+    }
+    const double k_num = 4 * sum / (pi * (s - r) * (s - r));
+    EXPECT_NEAR(slender_body_kwb(r), k_num, 1e-7) << "r/s = " << r;
+    EXPECT_NEAR(slender_body_kwb(r) + slender_body_kbw(r), (1 + r) * (1 + r), 1e-12);
+  }
+  EXPECT_DOUBLE_EQ(slender_body_kwb(0.0), 1.0);
+  EXPECT_NEAR(slender_body_kwb(0.999), 2.0, 2e-3);
+  EXPECT_THROW(slender_body_kwb(1.0), std::invalid_argument);
+}
+
+namespace {
+const char* planform_plane = R"({"name": "fin", "root_m": [0.0, 0.05, 0.0], "spanwise_direction": [0, 1, 0],
+  "span_m": 0.2, "planform": {"s_m": [0.0, 0.1, 0.2], "leading_edge_x_m": [0.05, 0.03, 0.0],
+  "trailing_edge_x_m": [-0.15, -0.14, -0.15], "thickness_m": [0.04, 0.03, 0.03]},
+  "aspect_ratio_factor": 2.0, "cd0": 0.01, "oswald": 0.9, "alpha_stall_deg": 20, "alpha_width_deg": 2, "strips": 4,
+  "inflow_sampling": "slender_body"})";
+std::string all(const Diagnostics& d) {
+  std::string out;
+  for (const auto& x : d.items()) out += x.path + ": " + x.expected + " / " + x.found + "\n";
+  return out;
+}
+LiftingPlane read_plane(const std::string& text, Diagnostics& d) {
+  const auto j = nlohmann::json::parse(text);
+  JsonObjectReader r(j, "plane.json", "/planes/0", d);
+  LiftingPlane p = read_lifting_plane(r);
+  r.finish();
+  return p;
+}
+}  // namespace
+
+// A tabulated planform gives every strip its local chord, leading edge and slab; slender_body
+// takes the body incidence times K_W(B) of the r/s found on the walls, the speed where the
+// plane stands.
+TEST(ActuatorSurface, PlanformStripsAndSlenderBodyIncidence) {
+  Diagnostics d;
+  const LiftingPlane p = read_plane(planform_plane, d);
+  ASSERT_TRUE(d.empty());
+  EXPECT_NEAR(p.area(), 0.1 * 0.5 * (0.2 + 0.17) + 0.1 * 0.5 * (0.17 + 0.15), 1e-15);
+  BoxSpec s;
+  s.lo = Vec3(-0.3, 0.02, -0.15);  // the ymin face is the wall: 0.03 m below the root
+  s.hi = Vec3(0.3, 0.35, 0.15);
+  s.nx = 30, s.ny = 22, s.nz = 30;
+  s.kinds[2] = PatchKind::wall;
+  Mesh m = make_box_mesh(s);
+  m.update_geometry();
+  ActuatorSurfaces a({p}, 1000.0);
+  a.locate(m, BodyPose{});
+  const auto& ss = a.strip_samples();
+  ASSERT_EQ(ss.size(), 4u);
+  for (int k = 0; k < 4; ++k) {
+    const double sk = (k + 0.5) * 0.05;
+    const double le = sk <= 0.1 ? 0.05 - 0.2 * sk : 0.03 - 0.3 * (sk - 0.1);
+    const double te = sk <= 0.1 ? -0.15 + 0.1 * sk : -0.14 - 0.1 * (sk - 0.1);
+    EXPECT_NEAR(ss[k].chord, le - te, 1e-12);
+    EXPECT_NEAR(ss[k].leading_edge_x, le, 1e-12);
+    EXPECT_NEAR(ss[k].thickness, sk <= 0.1 ? 0.04 - 0.1 * sk : 0.03, 1e-12);
+    EXPECT_GT(ss[k].cells, 0);
+    EXPECT_NEAR(ss[k].sample_mesh.x(), le - 0.5 * (le - te), 1e-12);  // mid-chord, where the plane stands
+  }
+  ASSERT_EQ(a.interference().size(), 1u);
+  EXPECT_NEAR(a.interference()[0].body_radius, 0.02, 1e-12);
+  EXPECT_NEAR(a.interference()[0].tau, 0.02 / 0.25, 1e-12);
+  // body moving ahead and down: incidence atan(W/U) at the plane, times K_W(B), less delta
+  const double U = 1.5, W = 0.1, delta = 4 * deg;
+  a.set_deflections({delta});
+  a.update(m, std::vector<Vec3>(m.n_cells, Vec3::Zero()), [&](const Vec3&) { return Vec3(U, 0, W); });
+  const double kwb = slender_body_kwb(0.08);
+  EXPECT_NEAR(a.loads()[0].mean_alpha, kwb * std::atan2(-W, U) - delta, 1e-12);
+  for (const auto& x : a.strip_samples()) EXPECT_NEAR(x.speed_ratio, 1.0, 1e-12);  // fluid at rest: the body's own speed
+  EXPECT_LT((a.integrated_fluid_force(m) + a.loads()[0].force).norm(), 1e-9 * a.loads()[0].force.norm());
+}
+
+TEST(ActuatorSurface, PlanformSlabThickerThanAFifthOfTheChordIsRefused) {
+  std::string text = planform_plane;
+  text.replace(text.find("[0.04, 0.03, 0.03]"), 18, "[0.04, 0.03, 0.031]");
+  Diagnostics d;
+  read_plane(text, d);
+  ASSERT_FALSE(d.empty());
+  EXPECT_NE(all(d).find("/planes/0/planform/thickness_m"), std::string::npos) << all(d);
+  EXPECT_NE(all(d).find("fifth of the local chord"), std::string::npos) << all(d);
+  Diagnostics d2;
+  std::string both = planform_plane;
+  both.replace(both.find("\"aspect_ratio_factor\""), 0, "\"root_chord_m\": 0.2, ");
+  read_plane(both, d2);
+  EXPECT_NE(all(d2).find("root_chord_m"), std::string::npos) << all(d2);
 }
