@@ -15,7 +15,6 @@ using namespace freerun;
 using namespace freerun::cfd;
 
 namespace {
-constexpr double deg = 3.14159265358979323846 / 180;
 LiftingPlane stbd_plane() {
   LiftingPlane p;
   p.name = "stbd";

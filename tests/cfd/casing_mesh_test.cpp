@@ -41,6 +41,8 @@ double casing_volume(const RevolutionMeshSpec& s) {
 // them), axial cells refined with the sectors, since the casing's tapers are axial
 RevolutionMeshSpec light(RevolutionMeshSpec s, int sectors, bool with_casing) {
   s.cells_body = 5 * sectors / 2, s.cells_normal = 8, s.cells_theta = sectors;
+  // the volume check needs no appendage resolution: no bands, sectors from +y
+  s.band_spacing = s.band_distance = 0, s.axial_bands.clear(), s.sector_centre_deg.reset();
   if (!with_casing) s.casing = CasingSpec{};
   return s;
 }
