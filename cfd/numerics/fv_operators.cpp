@@ -107,6 +107,28 @@ inline Grad<T> apply_lsq(const Grad<T>& g, const Mat3& Minv) {
     return g * Minv;
   }
 }
+
+// Whether boundary face k holds a zero normal gradient of the field (every component):
+// zero gradient; a scalar's symmetry; the freestream kinds where they are zero gradient.
+template <class T>
+bool zero_normal_gradient(const Field<T>& f, BcKind bc, int k) {
+  if (bc == BcKind::zero_gradient) return true;
+  if constexpr (std::is_same_v<T, double>) {
+    return bc == BcKind::symmetry || (bc == BcKind::freestream_pressure && f.free_stream_enters(k));
+  } else {
+    return bc == BcKind::freestream_velocity && !f.free_stream_enters(k);
+  }
+}
+// A vector's symmetry face: its normal component vanishes, its tangential components have
+// a zero normal gradient.
+template <class T>
+bool vector_symmetry(BcKind bc) {
+  if constexpr (std::is_same_v<T, double>) {
+    return false;
+  } else {
+    return bc == BcKind::symmetry;
+  }
+}
 }  // namespace
 
 namespace fvc {
@@ -149,7 +171,74 @@ std::vector<Grad<T>> grad(const FvMesh& fm, const Field<T>& fld, const GradientS
     }
     g[c] = lsq ? apply_lsq<T>(acc, fm.lsq_inverse()[c]) : Grad<T>(acc / m.V[c]);
   }
-  if (!lsq && fm.corrections().skew) {
+  if (lsq && fm.corrections().boundary_nonorthogonal) {
+    // A boundary face with a zero normal gradient says only that the gradient's component
+    // along the face normal n vanishes there: its value phi_P (update_boundary) is wrong by
+    // grad . (d - n (n . d)) wherever the cell centre is off the face normal (tetrahedra,
+    // prisms), an O(1) error of the cell's gradient. Its least-squares row becomes
+    // grad . n (n . d) = 0, the face value extrapolated along the face: the implicit form
+    // of phi_b = phi_P + grad_P . (d - n (n . d)).
+    std::vector<int> cells;
+    bool passes = false;  // a vector's symmetry face: the tangential extrapolation by passes
+    for (int f = ni; f < m.n_faces(); ++f)
+      if (const BcKind bc = fld.patch_bc[fm.face_patch()[f - ni]];
+          zero_normal_gradient(fld, bc, f - ni) || vector_symmetry<T>(bc)) {
+        const Vec3 d = m.Cf[f] - m.C[m.owner[f]];
+        if ((d - m.Sf[f] * (d.dot(m.Sf[f]) / (m.magSf[f] * m.magSf[f]))).norm() > 1e-9 * d.norm()) {
+          cells.push_back(m.owner[f]);
+          passes = passes || vector_symmetry<T>(bc);
+        }
+      }
+    std::sort(cells.begin(), cells.end());
+    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+    // a vector's symmetry face takes (I - n n)(phi_P + grad_P . d_t), d_t = d - n (n . d),
+    // with the previous pass's gradient, until it changes by less than 1e-12 (at most 30)
+    for (int pass = 0; pass < (passes ? 30 : 1); ++pass) {
+      double change = 0, size = 0;
+#pragma omp parallel for schedule(static) reduction(max : change, size)
+      for (std::size_t i = 0; i < cells.size(); ++i) {
+        const int c = cells[i];
+        Mat3 M = Mat3::Zero();
+        Grad<T> acc = GradOf<T>::zero();
+        for (int k = m.cell_face_offsets[c]; k < m.cell_face_offsets[c + 1]; ++k) {
+          const int f = m.cell_faces[k];
+          if (f < ni) {
+            const int o = m.owner[f] == c ? m.neighbour[f] : m.owner[f];
+            const Vec3 d = m.C[o] - m.C[c];
+            M += d * d.transpose() / d.squaredNorm();
+            acc += outer<T>(T(fld.c[o] - fld.c[c]), d / d.squaredNorm());
+          } else {
+            const Vec3 d = m.Cf[f] - m.C[c];
+            const Vec3 n = m.Sf[f] / m.magSf[f];
+            const BcKind bc = fld.patch_bc[fm.face_patch()[f - ni]];
+            if (zero_normal_gradient(fld, bc, f - ni)) {
+              M += n * n.transpose() * (n.dot(d) * n.dot(d) / d.squaredNorm());
+            } else {
+              T b = fld.b[f - ni];
+              if constexpr (!std::is_same_v<T, double>) {
+                if (bc == BcKind::symmetry) {
+                  const Vec3 u = fld.c[c] + g[c] * Vec3(d - n * n.dot(d));
+                  b = u - n * n.dot(u);
+                }
+              }
+              M += d * d.transpose() / d.squaredNorm();
+              acc += outer<T>(T(b - fld.c[c]), d / d.squaredNorm());
+            }
+          }
+        }
+        Eigen::FullPivLU<Mat3> lu(M);
+        if (lu.isInvertible()) {
+          const Grad<T> gn = apply_lsq<T>(acc, Mat3(lu.inverse()));
+          change = std::max(change, double((gn - g[c]).norm()));
+          size = std::max(size, double(gn.norm()));
+          g[c] = gn;
+        }
+      }
+      if (change <= 1e-12 * size) break;
+    }
+  }
+  const bool bnonorth = fm.corrections().boundary_nonorthogonal;
+  if (!lsq && (fm.corrections().skew || bnonorth)) {
     // face values moved to the face centres with the previous pass's gradient, until the
     // gradient changes by less than 1e-12 of its largest value (a linear field's gradient
     // is then exact on planar faces: the error falls by a factor 5 to 10 per pass on
@@ -162,7 +251,20 @@ std::vector<Grad<T>> grad(const FvMesh& fm, const Field<T>& fld, const GradientS
         Grad<T> acc = GradOf<T>::zero();
         for (int k = m.cell_face_offsets[c]; k < m.cell_face_offsets[c + 1]; ++k) {
           const int f = m.cell_faces[k];
-          if (f >= ni) continue;
+          if (f >= ni) {
+            // a zero normal gradient: the face value phi_P extrapolated along the face
+            const BcKind bc = fld.patch_bc[fm.face_patch()[f - ni]];
+            if (bnonorth && (zero_normal_gradient(fld, bc, f - ni) || vector_symmetry<T>(bc))) {
+              const Vec3 n = m.Sf[f] / m.magSf[f], d = m.Cf[f] - m.C[c];
+              T dv = extrapolate(g[c], Vec3(d - n * n.dot(d)));
+              if constexpr (!std::is_same_v<T, double>) {
+                if (bc == BcKind::symmetry) dv -= n * n.dot(dv);
+              }
+              acc += outer<T>(dv, Vec3(m.Sf[f]));
+            }
+            continue;
+          }
+          if (!fm.corrections().skew) continue;
           const double w = m.weight[f];
           const Grad<T> gf = w * g[m.owner[f]] + (1 - w) * g[m.neighbour[f]];
           const T dv = extrapolate(gf, fm.skew_vector()[f]);

@@ -205,11 +205,17 @@ void IncompressibleFlow::pressure_corrector(FlowState& s, const FvMatrix<Vec3>& 
   // face fluxes of HbyA; boundary faces where U is prescribed keep U_b . S
   std::vector<double> rAUf(m.n_faces());
   std::vector<double> phiHbyA(m.n_faces());
+  // with the skewness correction, HbyA at the face centre (not at x_f', where the line
+  // between the cell centres crosses the face) from its interpolated gradient
+  std::vector<Mat3> gradHbyA;
+  if (fm_.corrections().skew) gradHbyA = fvc::grad(fm_, HbyA, s_.grad_U.for_diffusion());
   for (int f = 0; f < ni; ++f) {
     const double w = m.weight[f];
     const int P = m.owner[f], N = m.neighbour[f];
     rAUf[f] = w * rAU[P] + (1 - w) * rAU[N];
-    phiHbyA[f] = (w * HbyA.c[P] + (1 - w) * HbyA.c[N]).dot(m.Sf[f]);
+    Vec3 h = w * HbyA.c[P] + (1 - w) * HbyA.c[N];
+    if (!gradHbyA.empty()) h += (w * gradHbyA[P] + (1 - w) * gradHbyA[N]) * fm_.skew_vector()[f];
+    phiHbyA[f] = h.dot(m.Sf[f]);
   }
   for (int f = ni; f < m.n_faces(); ++f) {
     const int k = f - ni;

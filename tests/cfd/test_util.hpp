@@ -128,8 +128,10 @@ struct NsErrors {
 /// U fixed to the exact value on the other patches, p zero-gradient there; least-squares
 /// gradients, linear-upwind convection, relaxation 0.7 / 0.3, `nonorthogonal_correctors`
 /// extra pressure solves, up to 3000 iterations (until both residuals are below 1e-7;
-/// MMS_DEBUG prints them). `corrections`: the skewness and boundary non-orthogonal corrections.
-inline NsErrors ns_mms_errors(const Mesh& m, FaceCorrections corrections = {}, int nonorthogonal_correctors = 0) {
+/// MMS_DEBUG prints them). `corrections`: the skewness and boundary non-orthogonal corrections;
+/// `grad_p`: the pressure's gradient scheme (the velocity's is least squares).
+inline NsErrors ns_mms_errors(const Mesh& m, FaceCorrections corrections = {}, int nonorthogonal_correctors = 0,
+                              GradScheme grad_p = GradScheme::least_squares) {
   constexpr double pi = 3.14159265358979323846;
   FvMesh fm(m, corrections);
   const double nu = 0.05;
@@ -148,7 +150,8 @@ inline NsErrors ns_mms_errors(const Mesh& m, FaceCorrections corrections = {}, i
   }
   for (int f = ni; f < m.n_faces(); ++f) s.U.fixed[f - ni] = Uex(m.Cf[f]);
   FlowSettings fs;
-  fs.grad_U = fs.grad_p = GradientSettings{GradScheme::least_squares, false};
+  fs.grad_U = GradientSettings{GradScheme::least_squares, false};
+  fs.grad_p = GradientSettings{grad_p, false};
   fs.div_U = ConvectionScheme::linear_upwind;
   fs.alpha_U = 0.7;
   fs.alpha_p = 0.3;

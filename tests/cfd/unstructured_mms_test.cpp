@@ -88,6 +88,28 @@ Mesh triangle_layer(int n) {
   return m;
 }
 
+// one layer of bricks (n x n x 1) cut into six tetrahedra each, symmetry front and back
+// (or, `symmetry` false, the velocity fixed to the manufactured one there as on the sides)
+Mesh tetrahedron_slab(int n, bool symmetry = true) {
+  const fs::path dir = fs::temp_directory_path() / ("freerun-unstructured-mms-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path file = dir / ("tet-slab-" + std::to_string(n) + ".msh");
+  std::ofstream(file) << test::gmsh_box(n, test::Cells::tet, Vec3::Zero(), Vec3(1, 1, 1.0 / n), 1);
+  Mesh m = read_gmsh(file.string());
+  fs::remove(file);
+  for (auto& p : m.patches)
+    if ((p.name == "zmin" || p.name == "zmax") && symmetry) p.kind = PatchKind::symmetry;
+  return m;
+}
+
+// the split-hex cube (n^3, the central box split 2 x 2 x 2), symmetry front and back
+Mesh split_hex_slab(int n) {
+  Mesh m = test::split_hex_box(n);
+  for (auto& p : m.patches)
+    if (p.name == "zmin" || p.name == "zmax") p.kind = PatchKind::symmetry;
+  return m;
+}
+
 // one layer of quadrilaterals with every interior point moved by up to `amplitude` cells in x and y
 Mesh perturbed_quad_layer(int n, double amplitude) {
   BoxSpec s;
@@ -266,4 +288,285 @@ TEST(UnstructuredMms, DISABLED_PoiseuilleOnPrismLayers) {
       std::printf("Poiseuille, %s, corrections %s:%s\n", kind == test::Cells::hex ? "hexahedra" : "prisms",
                   fc.skew ? "on" : "off", line.c_str());
     }
+}
+
+// ---- Diagnostics of the Navier-Stokes MMS's parts on triangles (not in CI)
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+Vec3 ns_u(const Vec3& x) { return Vec3(std::sin(kPi * x.x()) * std::cos(kPi * x.y()), -std::cos(kPi * x.x()) * std::sin(kPi * x.y()), 0.0); }
+double ns_p(const Vec3& x) { return 0.25 * (std::cos(2 * kPi * x.x()) + std::cos(2 * kPi * x.y())); }
+Vec3 ns_gradp(const Vec3& x) { return Vec3(-0.5 * kPi * std::sin(2 * kPi * x.x()), -0.5 * kPi * std::sin(2 * kPi * x.y()), 0.0); }
+
+// The pressure equation alone: rAU = 1, HbyA = U_ex + grad p_ex at the cell centres, its
+// linear face interpolation dotted with S, U_ex . S on the boundary; p zero gradient.
+void pressure_alone(const Mesh& m, FaceCorrections fc, double* ep, double* eu, double* ephi) {
+  FvMesh fm(m, fc);
+  const int ni = m.n_internal_faces();
+  ScalarField p("p", m, 0.0);
+  for (std::size_t k = 0; k < m.patches.size(); ++k)
+    p.patch_bc[k] = m.patches[k].kind == PatchKind::symmetry ? BcKind::symmetry : BcKind::zero_gradient;
+  std::vector<Vec3> HbyA(m.n_cells);
+  for (int c = 0; c < m.n_cells; ++c) HbyA[c] = ns_u(m.C[c]) + ns_gradp(m.C[c]);
+  std::vector<double> phiH(m.n_faces()), one(m.n_faces(), 1.0);
+  for (int f = 0; f < ni; ++f) {
+    const double w = m.weight[f];
+    Vec3 h = w * HbyA[m.owner[f]] + (1 - w) * HbyA[m.neighbour[f]];
+    if (std::getenv("HBYA_AT_FACE")) h = ns_u(m.Cf[f]) + ns_gradp(m.Cf[f]);
+    phiH[f] = h.dot(m.Sf[f]);
+  }
+  for (int f = ni; f < m.n_faces(); ++f) phiH[f] = ns_u(m.Cf[f]).dot(m.Sf[f]);
+  auto lin = make_linear_solver(test::solver("pcg", 1e-14, 0, 2000));
+  std::vector<double> flux;
+  const auto divH = fvc::div(m, phiH);
+  const GradientSettings gs{std::getenv("PGAUSS") ? GradScheme::gauss_linear : GradScheme::least_squares, false};
+  for (int it = 0; it < 60; ++it) {
+    update_boundary(m, fm.face_patch(), p, phiH);
+    const auto g = fvc::grad(fm, p, gs);
+    FvMatrix<double> eq = fvm::laplacian(fm, one, p, g, true);
+    for (int c = 0; c < m.n_cells; ++c) eq.source[c] += divH[c];
+    eq.diag[0] += eq.diag[0];
+    FvMatrix<double> neg = -eq;
+    neg.solve(fm, p.c, *lin);
+    update_boundary(m, fm.face_patch(), p, phiH);
+    flux = laplacian_flux(fm, one, p, g, true);
+  }
+  update_boundary(m, fm.face_patch(), p, phiH);
+  const auto g = fvc::grad(fm, p, gs);
+  double pm = 0, pem = 0, vol = 0;
+  for (int c = 0; c < m.n_cells; ++c) pm += p.c[c] * m.V[c], pem += ns_p(m.C[c]) * m.V[c], vol += m.V[c];
+  double e2p = 0, e2u = 0, e2f = 0, af = 0;
+  for (int c = 0; c < m.n_cells; ++c) {
+    const double e = p.c[c] - pm / vol - ns_p(m.C[c]) + pem / vol;
+    e2p += e * e * m.V[c];
+    e2u += (HbyA[c] - g[c] - ns_u(m.C[c])).squaredNorm() * m.V[c];
+  }
+  for (int f = 0; f < ni; ++f) {
+    const double e = (phiH[f] - flux[f] - ns_u(m.Cf[f]).dot(m.Sf[f])) / m.magSf[f];
+    e2f += e * e * m.magSf[f], af += m.magSf[f];
+  }
+  *ep = std::sqrt(e2p / vol), *eu = std::sqrt(e2u / vol), *ephi = std::sqrt(e2f / af);
+}
+
+// The momentum equation alone: the exact face fluxes and the exact pressure gradient.
+double momentum_alone(const Mesh& m, FaceCorrections fc) {
+  FvMesh fm(m, fc);
+  const int ni = m.n_internal_faces();
+  VectorField U("U", m, Vec3::Zero());
+  for (std::size_t k = 0; k < m.patches.size(); ++k)
+    U.patch_bc[k] = m.patches[k].kind == PatchKind::symmetry ? BcKind::symmetry : BcKind::fixed_value;
+  for (int f = ni; f < m.n_faces(); ++f) U.fixed[f - ni] = ns_u(m.Cf[f]);
+  std::vector<double> phi(m.n_faces()), nu(m.n_faces(), 0.05);
+  for (int f = 0; f < m.n_faces(); ++f) phi[f] = ns_u(m.Cf[f]).dot(m.Sf[f]);
+  test::NsMmsForcing forcing;
+  forcing.nu = 0.05;
+  std::vector<Vec3> su(m.n_cells, Vec3::Zero());
+  std::vector<double> sp(m.n_cells, 0.0);
+  FlowState st;
+  forcing.add(m, st, su, sp);
+  auto lin = make_linear_solver(test::solver("pbicgstab", 1e-14, 0, 1000));
+  const GradientSettings gs{GradScheme::least_squares, false};
+  for (int it = 0; it < 100; ++it) {
+    update_boundary(m, fm.face_patch(), U, phi);
+    const auto g = fvc::grad(fm, U, gs);
+    FvMatrix<Vec3> eq = fvm::div(fm, phi, U, ConvectionScheme::linear_upwind, g) - fvm::laplacian(fm, nu, U, g, true);
+    for (int c = 0; c < m.n_cells; ++c) eq.source[c] += (su[c] - ns_gradp(m.C[c])) * m.V[c];
+    if (eq.solve(fm, U.c, *lin).initial_residual < 1e-12) break;
+  }
+  double e2 = 0, vol = 0;
+  for (int c = 0; c < m.n_cells; ++c) e2 += (U.c[c] - ns_u(m.C[c])).squaredNorm() * m.V[c], vol += m.V[c];
+  return std::sqrt(e2 / vol);
+}
+}  // namespace
+
+TEST(UnstructuredMms, DISABLED_NavierStokesParts) {
+  for (const auto& [label, fc] : {std::pair{"uncorrected", none}, std::pair{"corrected", all}}) {
+    for (int n : {8, 16, 32}) {
+      const Mesh m = triangle_layer(n);
+      double ep, eu, ef;
+      pressure_alone(m, fc, &ep, &eu, &ef);
+      std::printf("triangles %s n %d: pressure alone p %.3e U %.3e flux %.3e; momentum alone U %.3e\n", label, n, ep, eu, ef,
+                  momentum_alone(m, fc));
+    }
+  }
+}
+
+namespace {
+// The coupled solve of test::ns_mms_errors, its errors split into the cells within two
+// cell sizes of the boundary and the rest.
+void ns_split(const Mesh& m, FaceCorrections fc, int n) {
+  FvMesh fm(m, fc);
+  FlowState s;
+  s.U = VectorField("U", m, Vec3::Zero());
+  s.p = ScalarField("p", m, 0.0);
+  const int ni = m.n_internal_faces();
+  for (std::size_t p = 0; p < m.patches.size(); ++p) {
+    const bool sym = m.patches[p].kind == PatchKind::symmetry;
+    s.U.patch_bc[p] = sym ? BcKind::symmetry : BcKind::fixed_value;
+    s.p.patch_bc[p] = sym ? BcKind::symmetry : BcKind::zero_gradient;
+  }
+  for (int f = ni; f < m.n_faces(); ++f) s.U.fixed[f - ni] = ns_u(m.Cf[f]);
+  FlowSettings fs;
+  const bool gauss = std::getenv("PGAUSS") != nullptr;
+  fs.grad_U = GradientSettings{GradScheme::least_squares, false};
+  fs.grad_p = GradientSettings{gauss ? GradScheme::gauss_linear : GradScheme::least_squares, false};
+  fs.div_U = ConvectionScheme::linear_upwind;
+  fs.alpha_U = 0.7, fs.alpha_p = 0.3, fs.nonorthogonal_correctors = 1;
+  fs.include_transpose_stress = !std::getenv("NO_TRANSPOSE");
+  fs.U_solver = test::solver("pbicgstab", 1e-14, 0.01, 200);
+  fs.p_solver = test::solver("pcg", 1e-14, 0.01, 500);
+  LaminarModel lam(m, 0.05);
+  IncompressibleFlow flow(fm, fs, lam);
+  test::NsMmsForcing forcing;
+  forcing.nu = 0.05;
+  flow.add_source(&forcing);
+  if (std::getenv("START_EXACT")) {
+    for (int c = 0; c < m.n_cells; ++c) s.U.c[c] = ns_u(m.C[c]), s.p.c[c] = ns_p(m.C[c]);
+    s.phi.assign(m.n_faces(), 0.0);
+    for (int f = 0; f < m.n_faces(); ++f) s.phi[f] = ns_u(m.Cf[f]).dot(m.Sf[f]);
+  }
+  flow.initialise(s);
+  int it = 0;
+  for (; it < 3000; ++it) {
+    const auto r = flow.simple_iteration(s);
+    if (std::max(r.U.maxCoeff(), r.p) < 1e-8) break;
+  }
+  double pm = 0, pem = 0, vol = 0;
+  for (int c = 0; c < m.n_cells; ++c) pm += s.p.c[c] * m.V[c], pem += ns_p(m.C[c]) * m.V[c], vol += m.V[c];
+  double eu[2] = {0, 0}, ep[2] = {0, 0}, v[2] = {0, 0}, umax = 0, pmax = 0;
+  Vec3 xu, xp;
+  for (int c = 0; c < m.n_cells; ++c) {
+    const Vec3 x = m.C[c];
+    const int band = std::min({x.x(), x.y(), 1 - x.x(), 1 - x.y()}) < 2.0 / n ? 1 : 0;
+    const double e = (s.U.c[c] - ns_u(x)).norm(), q = std::abs(s.p.c[c] - pm / vol - ns_p(x) + pem / vol);
+    eu[band] += e * e * m.V[c], ep[band] += q * q * m.V[c], v[band] += m.V[c];
+    if (e > umax) umax = e, xu = x;
+    if (q > pmax) pmax = q, xp = x;
+  }
+  double jump = 0, nj = 0;
+  for (int f = 0; f < ni; ++f) {
+    if (std::abs(m.Sf[f].z()) > 0.5 * m.magSf[f]) continue;
+    const int P = m.owner[f], N = m.neighbour[f];
+    const double eP = s.p.c[P] - ns_p(m.C[P]), eN = s.p.c[N] - ns_p(m.C[N]);
+    jump += (eP - eN) * (eP - eN), nj += 1;
+  }
+  std::printf("   p error jump across faces (rms) %.3e\n", std::sqrt(jump / nj));
+  std::printf("n %d (%d it): U rms interior %.3e band %.3e max %.3e at (%.3f %.3f); p rms interior %.3e band %.3e max %.3e at (%.3f %.3f)\n",
+              n, it, std::sqrt(eu[0] / v[0]), std::sqrt(eu[1] / v[1]), umax, xu.x(), xu.y(), std::sqrt(ep[0] / v[0]),
+              std::sqrt(ep[1] / v[1]), pmax, xp.x(), xp.y());
+}
+}  // namespace
+
+TEST(UnstructuredMms, DISABLED_NavierStokesWhere) {
+  const std::string mesh = std::getenv("NS_MESH") ? std::getenv("NS_MESH") : "triangles";
+  for (int n : {8, 16, 32}) {
+    const Mesh m = mesh == "triangles" ? triangle_layer(n) : mesh == "quads" ? perturbed_quad_layer(n, 0.2) : test::square_mesh(n, n, 0.0);
+    ns_split(m, all, n);
+  }
+}
+
+namespace {
+struct NsStudy {
+  std::vector<double> u, p;
+};
+NsStudy ns_study(const std::function<Mesh(int)>& make, const std::vector<int>& ns, FaceCorrections fc, GradScheme grad_p) {
+  NsStudy s;
+  for (int n : ns) {
+    const test::NsErrors e = test::ns_mms_errors(make(n), fc, 1, grad_p);
+    s.u.push_back(e.u), s.p.push_back(e.p);
+  }
+  return s;
+}
+std::string ns_text(const NsStudy& s) {
+  std::string t = "U";
+  char b[64];
+  for (double e : s.u) std::snprintf(b, sizeof b, " %.3e", e), t += b;
+  t += " (orders";
+  for (std::size_t k = 1; k < s.u.size(); ++k) std::snprintf(b, sizeof b, " %.2f", std::log2(s.u[k - 1] / s.u[k])), t += b;
+  t += "), p";
+  for (double e : s.p) std::snprintf(b, sizeof b, " %.3e", e), t += b;
+  t += " (orders";
+  for (std::size_t k = 1; k < s.p.size(); ++k) std::snprintf(b, sizeof b, " %.2f", std::log2(s.p[k - 1] / s.p[k])), t += b;
+  return t + ")";
+}
+}  // namespace
+
+// Not in CI: the level study of the Navier-Stokes MMS on the unstructured cells, least
+// squares and Gauss pressure gradients, with the face corrections.
+TEST(UnstructuredMms, DISABLED_NavierStokesLevels) {
+  const struct {
+    const char* name;
+    std::function<Mesh(int)> make;
+    std::vector<int> ns;
+  } meshes[] = {{"triangular prisms", triangle_layer, {8, 16, 32}},
+                {"tetrahedra", [](int n) { return tetrahedron_slab(n); }, {8, 16, 32}},
+                {"tetrahedra, U fixed front and back", [](int n) { return tetrahedron_slab(n, false); }, {8, 16, 32}},
+                {"split hexahedra", split_hex_slab, {4, 8, 16}},
+                {"perturbed quadrilaterals (0.2 h)", [](int n) { return perturbed_quad_layer(n, 0.2); }, {8, 16, 32}}};
+  const char* only = std::getenv("NS_ONLY");
+  for (const auto& [name, make, ns] : meshes) {
+    if (only && std::string(name).find(only) == std::string::npos) continue;
+    for (const auto g : {GradScheme::gauss_linear, GradScheme::least_squares}) {
+      if (g == GradScheme::least_squares && std::getenv("NS_GAUSS_ONLY")) continue;
+      std::printf("%-34s %-14s %s\n", name, g == GradScheme::gauss_linear ? "Gauss p" : "least-squares p",
+                  ns_text(ns_study(make, ns, all, g)).c_str());
+      std::fflush(stdout);
+    }
+  }
+}
+
+// A zero normal gradient on a boundary face where the cell centre is off the face normal:
+// with the boundary non-orthogonal correction the least-squares gradient (and the Gauss
+// gradient's passes) take the face value extrapolated along the face, exact for a linear
+// field whose gradient lies along the face; phi_P as the face value is not.
+TEST(UnstructuredMms, ZeroGradientBoundariesKeepTheGradientOfALinearFieldExact) {
+  const Vec3 a(1.0, -2.0, 0.0);  // tangent to zmin and zmax
+  const Mesh m = gmsh_mesh(4, test::Cells::tet);
+  double err[2][2];  // [corrected][least squares, Gauss]
+  for (bool corrected : {false, true}) {
+    FvMesh fm(m, {corrected, corrected});
+    ScalarField phi("phi", m, 0.0);
+    const int ni = m.n_internal_faces();
+    for (std::size_t p = 0; p < m.patches.size(); ++p)
+      phi.patch_bc[p] = m.patches[p].name == "zmin" || m.patches[p].name == "zmax" ? BcKind::zero_gradient : BcKind::fixed_value;
+    for (int c = 0; c < m.n_cells; ++c) phi.c[c] = a.dot(m.C[c]);
+    for (int f = ni; f < m.n_faces(); ++f) phi.fixed[f - ni] = a.dot(m.Cf[f]);
+    update_boundary(m, fm.face_patch(), phi, {});
+    int k = 0;
+    for (const auto scheme : {GradScheme::least_squares, GradScheme::gauss_linear}) {
+      const auto g = fvc::grad(fm, phi, GradientSettings{scheme, false});
+      double e = 0;
+      for (int c = 0; c < m.n_cells; ++c) e = std::max(e, (g[c] - a).norm() / a.norm());
+      err[corrected][k++] = e;
+    }
+  }
+  std::printf("linear field, zero gradient on zmin/zmax (tetrahedra): max |grad - a| / |a| least squares %.2e -> %.2e, "
+              "Gauss %.2e -> %.2e\n", err[0][0], err[1][0], err[0][1], err[1][1]);
+  EXPECT_GT(err[0][0], 1e-3);
+  EXPECT_LT(err[1][0], 1e-12);
+  EXPECT_LT(err[1][1], 1e-10);
+}
+
+// The Navier-Stokes MMS on triangular prisms and tetrahedra (one layer of cells), 8 / 16,
+// with the face corrections and the Gauss pressure gradient: second order in U on the
+// triangular prisms (symmetry front and back) and on the tetrahedra with U fixed front and
+// back; the orders that miss (U on the tetrahedra with symmetry planes, p everywhere) are
+// asserted in a band about their measured values, so that a change shows
+// (docs/validation/unstructured-mms.md; the level study DISABLED_NavierStokesLevels).
+TEST(UnstructuredMms, NavierStokesOnTrianglesAndTetrahedraWithTheGaussPressureGradient) {
+  const struct {
+    const char* name;
+    std::function<Mesh(int)> make;
+    double min_u, max_u, min_p, max_p;
+  } cases[] = {{"triangular prisms", triangle_layer, 1.8, 2.4, 1.1, 1.6},
+               {"tetrahedra, U fixed front and back", [](int n) { return tetrahedron_slab(n, false); }, 1.8, 2.4, 0.7, 1.2},
+               {"tetrahedra, symmetry front and back", [](int n) { return tetrahedron_slab(n); }, 1.0, 1.6, 0.7, 1.2}};
+  for (const auto& c : cases) {
+    const NsStudy s = ns_study(c.make, {8, 16}, all, GradScheme::gauss_linear);
+    std::printf("Navier-Stokes %s, Gauss p: %s\n", c.name, ns_text(s).c_str());
+    const double ou = std::log2(s.u[0] / s.u[1]), op = std::log2(s.p[0] / s.p[1]);
+    EXPECT_GE(ou, c.min_u) << c.name;
+    EXPECT_LE(ou, c.max_u) << c.name;
+    EXPECT_GE(op, c.min_p) << c.name;
+    EXPECT_LE(op, c.max_p) << c.name;
+  }
 }
