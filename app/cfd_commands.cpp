@@ -1,5 +1,8 @@
 // `freerun mesh` and `freerun cfd ...`: owned by the cfd/ work (issue 4 onwards).
-//   freerun mesh MESH_SPEC --level L -o DIR      body-of-revolution mesh -> polyMesh + VTK + quality
+//   freerun mesh MESH_SPEC --level L -o DIR      body-of-revolution mesh -> polyMesh + VTK + quality;
+//                                                an appended hull's snappyHexMesh spec
+//                                                ("openfoam_snappy_mesh") -> blockMesh, snappyHexMesh,
+//                                                checkMesh -> polyMesh + freerun's quality
 //   freerun cfd run CASE [--restart]             SIMPLE/PIMPLE run (exit 3 if it diverged)
 //   freerun cfd gci --h H1 H2 H3 --f F1 F2 F3     grid convergence index (Celik et al. 2008)
 //   freerun cfd gci --runs FINE MEDIUM COARSE [-o uncertainty.json]
@@ -27,19 +30,68 @@
 #include "cfd/mesh/mesh_quality.hpp"
 #include "cfd/mesh/revolution_mesher.hpp"
 #endif
+#ifdef FREERUN_HAVE_OPENFOAM
+#include <chrono>
+#include <nlohmann/json.hpp>
+
+#include "cfd/openfoam/foam_environment.hpp"
+#include "cfd/openfoam/snappy_mesh.hpp"
+#endif
 
 namespace freerun::cli {
 
 void add_cfd_commands(CLI::App& app) {
 #ifdef FREERUN_HAVE_CFD
   {
-    auto* cmd = app.add_subcommand("mesh", "Generate a body-of-revolution mesh (polyMesh, VTK, quality report)");
-    const auto [spec, out] = add_file_to_folder(cmd, "VEHICLE", "mesh specification file (\"freerun\": \"cfd_mesh\")",
-                                                "output case directory (polyMesh in DIR/constant/polyMesh)");
+    auto* cmd = app.add_subcommand(
+        "mesh", "Generate a body-of-revolution mesh, or an appended hull's snappyHexMesh mesh (polyMesh, quality report)");
+    const auto [spec, out] = add_file_to_folder(
+        cmd, "VEHICLE",
+        "mesh specification file (\"freerun\": \"cfd_mesh\", or \"openfoam_snappy_mesh\" for an appended hull)",
+        "output case directory (polyMesh in DIR/constant/polyMesh)");
     auto level = std::make_shared<std::string>("medium");
     cmd->add_option("--level", *level, "coarse | medium | fine")->required();
     set_action(cmd, [spec, level, out] {
       using namespace freerun::cfd;
+#ifdef FREERUN_HAVE_OPENFOAM
+      if (openfoam::is_snappy_mesh_spec(*spec)) {
+        const auto s = openfoam::read_snappy_mesh_spec(*spec);
+        const MeshLevel l = mesh_level_from_string(*level, *spec);
+        const int shift = l == MeshLevel::coarse ? -1 : l == MeshLevel::fine ? 1 : 0;
+        const auto t0 = std::chrono::steady_clock::now();
+        // in place: the logs of a failed step stay for reading (with the incomplete marker)
+        OutputDir dir(*out, OutputDir::Mode::in_place);
+        try {
+          openfoam::mesh_with_snappy(s, shift, dir.path());
+        } catch (const openfoam::FoamError& e) {
+          throw RunFailure(std::string("meshing ") + *spec + " at level " + *level + ": " + e.what());
+        }
+        const double t_mesh = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        Mesh m = read_polymesh(dir.path() + "/constant/polyMesh");
+        validate_mesh(m, dir.path() + "/constant/polyMesh");
+        const auto q = mesh_quality(m);
+        const std::string qt = q.text();
+        write_text_atomic(dir.path() + "/mesh_quality.txt", "freerun " + std::string(version()) + "\n" + qt);
+        nlohmann::json sum;
+        sum["freerun_version"] = version();
+        sum["spec"] = *spec;
+        sum["level"] = *level;
+        sum["cells"] = m.n_cells;
+        sum["faces"] = m.n_faces();
+        sum["meshing_wall_time_s"] = t_mesh;
+        sum["refinement_ratio"] = s.refinement_ratio > 0 ? s.refinement_ratio : 2.0;
+        if (s.layer_yplus > 0) sum["layer_target_yplus_medium"] = s.layer_yplus;
+        sum["deflection_deg"] = s.deflection_deg;
+        for (const auto& [name, n] : openfoam::read_boundary_faces(dir.path())) sum["patch_faces"][name] = n;
+        sum["quality"] = qt;
+        write_text_atomic(dir.path() + "/mesh_summary.json", sum.dump(2) + "\n");
+        dir.commit();
+        std::printf("mesh %s level %s: %d cells, meshed in %.1f s (blockMesh, snappyHexMesh, checkMesh; logs in %s)\n",
+                    spec->c_str(), level->c_str(), m.n_cells, t_mesh, dir.path().c_str());
+        std::cout << qt;
+        return;
+      }
+#endif
       const auto s = at_level(read_revolution_mesh_spec(*spec), mesh_level_from_string(*level, *spec));
       check_revolution_mesh_memory(s, *spec, false);
       OutputDir dir(*out, OutputDir::Mode::staged);

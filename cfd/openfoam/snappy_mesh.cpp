@@ -8,10 +8,14 @@
 #include <sstream>
 
 #include "cfd/mesh/appended_surface.hpp"
+#include "cfd/mesh/body_geometry.hpp"
+#include "cfd/mesh/revolution_mesher.hpp"
+#include "cfd/openfoam/foam_environment.hpp"
 #include "freerun/content_hash.hpp"
 #include "freerun/hull_geometry.hpp"
 #include "freerun/trajectory.hpp"
 #include "freerun/json_input.hpp"
+#include "freerun/vehicle.hpp"
 #include "freerun/version.hpp"
 
 namespace freerun::cfd::openfoam {
@@ -49,7 +53,7 @@ struct Box {
   double dx, dy, dz;
 };
 
-Box background(const SnappyMeshSpec& s) {
+Box background(const SnappyMeshSpec& s, double cell_size) {
   const double L = SuboffHull().length();
   Box b;
   b.x0 = -s.upstream;
@@ -57,8 +61,8 @@ Box background(const SnappyMeshSpec& s) {
   b.y = s.half_width;
   b.z0 = -s.half_width;
   b.z1 = s.half_width;
-  b.nx = std::max(1, static_cast<int>(std::lround((b.x1 - b.x0) / s.cell_size)));
-  b.ny = odd(std::max(1, static_cast<int>(std::lround(2 * b.y / s.cell_size))));
+  b.nx = std::max(1, static_cast<int>(std::lround((b.x1 - b.x0) / cell_size)));
+  b.ny = odd(std::max(1, static_cast<int>(std::lround(2 * b.y / cell_size))));
   b.nz = b.ny;
   b.dx = (b.x1 - b.x0) / b.nx;
   b.dy = 2 * b.y / b.ny;
@@ -66,9 +70,69 @@ Box background(const SnappyMeshSpec& s) {
   return b;
 }
 
+struct BodyBox {
+  Vec3 lo, hi;
+};
+
+BodyBox body_box(const std::vector<SurfaceSolid>& solids) {
+  BodyBox b{Vec3::Constant(1e300), Vec3::Constant(-1e300)};
+  for (const auto& solid : solids)
+    for (const auto& v : solid.vertices) b.lo = b.lo.cwiseMin(v), b.hi = b.hi.cwiseMax(v);
+  return b;
+}
+
+// the background box about a body from its bounding box (hull axis on y = z = 0)
+Box background(const SnappyMeshSpec& s, const BodyBox& body, double cell) {
+  Box b;
+  b.x0 = body.lo.x() - s.upstream;
+  b.x1 = body.hi.x() + s.downstream;
+  b.y = s.half_width;
+  b.z0 = -s.half_width;
+  b.z1 = s.half_width;
+  b.nx = std::max(1, static_cast<int>(std::lround((b.x1 - b.x0) / cell)));
+  b.ny = odd(std::max(1, static_cast<int>(std::lround(2 * b.y / cell))));
+  b.nz = b.ny;
+  b.dx = (b.x1 - b.x0) / b.nx;
+  b.dy = 2 * b.y / b.ny;
+  b.dz = (b.z1 - b.z0) / b.nz;
+  return b;
+}
+
+// the planes a body_geometry file's deflections may name
+bool geometry_plane(const std::string& name) {
+  return name != "hull" && name != "hub" && name != "sail" && name != "casing" && name.rfind("fairing_", 0) != 0;
+}
+
+std::vector<SurfaceSolid> make_solids(const SnappyMeshSpec& s, const std::array<double, 4>& deflection) {
+  if (s.hull == "geometry") {
+    BodySurfaceOptions o;
+    o.resolution = s.stl_resolution;
+    for (const auto& [name, deg] : s.deflection_deg) o.deflection[name] = deg * 3.14159265358979323846 / 180.0;
+    return make_body_surfaces(read_body_geometry(s.geometry), o);
+  }
+  SuboffAppendedSpec a;
+  a.sail = s.sail;
+  a.stern_planes = s.stern_planes;
+  a.stern_te_ft = s.stern_te_ft();
+  a.deflection = deflection;
+  a.hull_stations = s.hull_stations;
+  a.hull_sectors = s.hull_sectors;
+  return make_suboff_surface(a);
+}
+
 }  // namespace
 
+std::array<double, 4> suboff_deflections(const SnappyMeshSpec& s) {
+  std::array<double, 4> d{};
+  for (int i = 0; i < 4; ++i) {
+    const auto it = s.deflection_deg.find(suboff_plane_names()[i]);
+    if (it != s.deflection_deg.end()) d[i] = it->second * 3.14159265358979323846 / 180.0;
+  }
+  return d;
+}
+
 std::vector<std::string> SnappyMeshSpec::wall_patches() const {
+  if (hull == "geometry") return body_part_names(read_body_geometry(geometry));
   std::vector<std::string> p{"hull"};
   if (sail) p.push_back("sail");
   if (stern_planes)
@@ -98,8 +162,15 @@ SnappyMeshSpec read_snappy_mesh_spec(const std::string& file) {
   const std::string tag = r.string("freerun");
   r.require(tag == "openfoam_snappy_mesh", "freerun", "the file type \"openfoam_snappy_mesh\"", "\"" + tag + "\"");
   r.optional_string("note");
-  s.hull = r.choice("hull", {"suboff"});
-  if (!j.contains("appendages") || !j["appendages"].is_array()) {
+  s.hull = r.choice("hull", {"suboff", "geometry"});
+  if (s.hull == "geometry") {
+    const std::string g = r.string("geometry");
+    if (!g.empty()) s.geometry = resolve_relative(file, g);
+    if (!g.empty() && !fs::is_regular_file(s.geometry))
+      r.error("geometry", "a readable \"body_geometry\" file", "'" + g + "' (" + s.geometry + ")");
+    if (const auto v = r.optional_quantity("stl_resolution", Dimension::length)) s.stl_resolution = *v;
+    if (r.has("appendages")) r.error("appendages", "no appendages with hull \"geometry\" (its file has the parts)", j["appendages"].dump());
+  } else if (!j.contains("appendages") || !j["appendages"].is_array()) {
     r.error("appendages", "an array of appendage names (\"sail\", \"stern_planes\"; [] for the bare hull)",
             j.contains("appendages") ? j["appendages"].dump() : "nothing");
   } else {
@@ -111,7 +182,7 @@ SnappyMeshSpec read_snappy_mesh_spec(const std::string& file) {
       else d.add(file, "/appendages/" + std::to_string(i), "\"sail\" or \"stern_planes\"", v);
     }
   }
-  (void)r.raw("appendages");  // mark it read
+  if (s.hull == "suboff") (void)r.raw("appendages");  // mark it read
   if (s.stern_planes) s.stern_position = r.choice("stern_position", {"forward", "baseline", "aft"});
   else if (r.has("stern_position")) r.error("stern_position", "no stern_position without stern_planes", j["stern_position"].dump());
   auto positive = [&](const char* key, double& v) {
@@ -128,15 +199,45 @@ SnappyMeshSpec read_snappy_mesh_spec(const std::string& file) {
     v = r.integer(key, -1);
   };
   level("level_hull", s.level_hull);
-  if (s.sail) level("level_sail", s.level_sail);
-  if (s.stern_planes) level("level_planes", s.level_planes);
+  const bool geometry = s.hull == "geometry";  // its sail, planes and fairings
+  if (s.sail || geometry) level("level_sail", s.level_sail);
+  if (s.stern_planes || geometry) level("level_planes", s.level_planes);
   s.feature_levels = r.integer("feature_levels", -1);
   level("level_near", s.level_near);
   level("level_wake", s.level_wake);
   s.layers = r.integer("layers", -1);
   if (s.layers > 0) {
     s.layer_expansion = r.number("layer_expansion_ratio", 0);
-    s.layer_final_thickness = r.number("layer_final_thickness", 0);
+    if (!r.has("layer_first_cell")) s.layer_final_thickness = r.number("layer_final_thickness", 0);
+  }
+  if (auto first = r.optional_object("layer_first_cell")) {
+    if (s.layers <= 0) r.error("layer_first_cell", "no layer_first_cell without layers", j["layer_first_cell"].dump());
+    s.layer_yplus = first->number("yplus");
+    const double U = first->quantity("speed", Dimension::velocity);
+    const double nu = first->number("kinematic_viscosity_m2ps");
+    first->finish();
+    // the flat-plate estimate at the body's length; the thickness is set in write_snappy_files
+    s.first_layer_thickness = -1;
+    s.layer_speed = U, s.layer_nu = nu;
+  }
+  if (const auto v = r.optional_number("refinement_ratio")) s.refinement_ratio = *v;
+  if (auto defl = r.optional_object("deflection_deg")) {
+    const std::vector<std::string> names =
+        s.hull == "geometry" && d.empty() && !s.geometry.empty()
+            ? body_part_names(read_body_geometry(s.geometry))
+            : std::vector<std::string>(suboff_plane_names().begin(), suboff_plane_names().end());
+    for (const auto& k : defl->keys()) {
+      const bool plane = std::find(names.begin(), names.end(), k) != names.end() && (s.hull == "suboff" || geometry_plane(k));
+      if (!plane) {
+        defl->error(k, "a plane of the " + std::string(s.hull == "suboff" ? "SUBOFF stern planes" : "geometry file's planes"),
+                    "'" + k + "'");
+        continue;
+      }
+      s.deflection_deg[k] = defl->number(k);
+    }
+    if (s.hull == "suboff" && !s.stern_planes && !s.deflection_deg.empty())
+      r.error("deflection_deg", "deflections only with stern_planes", j["deflection_deg"].dump());
+    defl->finish();
   }
   s.min_patch_faces = r.integer("min_patch_faces", -1);
   if (const auto v = r.optional_integer("stl_hull_stations")) s.hull_stations = *v;
@@ -151,14 +252,14 @@ void write_snappy_files(const SnappyMeshSpec& s, int shift, const std::array<dou
                         const std::string& case_dir, std::string& all) {
   const fs::path dir(case_dir);
   // surfaces
-  SuboffAppendedSpec a;
-  a.sail = s.sail;
-  a.stern_planes = s.stern_planes;
-  a.stern_te_ft = s.stern_te_ft();
-  a.deflection = deflection;
-  a.hull_stations = s.hull_stations;
-  a.hull_sectors = s.hull_sectors;
-  const auto solids = make_suboff_surface(a);
+  const auto solids = make_solids(s, deflection);
+  const BodyBox body = body_box(solids);
+  // the cell size ratio between levels: 2 by level shift, or the stated ratio
+  const double cell_scale = s.refinement_ratio > 0 ? std::pow(s.refinement_ratio, -shift) : 1.0;
+  if (s.refinement_ratio > 0) shift = 0;
+  double first_layer = 0;
+  if (s.first_layer_thickness != 0)
+    first_layer = cell_scale * first_cell_height_for_yplus(s.layer_yplus, s.layer_speed, body.hi.x() - body.lo.x(), s.layer_nu);
   const fs::path tri = dir / "constant" / "triSurface";
   fs::remove_all(tri);
   fs::create_directories(tri);
@@ -169,7 +270,7 @@ void write_snappy_files(const SnappyMeshSpec& s, int shift, const std::array<dou
   }
   write_stl_ascii(solids, (tri / "all-parts.stl.txt").string());  // the whole body, one named solid per part (for viewers)
 
-  const Box b = background(s);
+  const Box b = s.hull == "geometry" ? background(s, body, s.cell_size * cell_scale) : background(s, s.cell_size * cell_scale);
   {
     std::string t = header("blockMeshDict");
     t += "convertToMeters 1;\n\nvertices\n(\n";
@@ -192,24 +293,30 @@ void write_snappy_files(const SnappyMeshSpec& s, int shift, const std::array<dou
   }
   auto lv = [&](int l) { return std::max(0, l + shift); };
   {
-    const double L = SuboffHull().length(), R = SuboffHull::r_max_ft * ft;
+    const bool geo = s.hull == "geometry";
+    const double L = geo ? body.hi.x() : SuboffHull().length(), R = SuboffHull::r_max_ft * ft;
     const double top = s.sail ? 1.5625 * ft : R;
     const double m = s.near_margin;
+    // the near box about the body (SUBOFF: hull radius and sail top, as before)
+    const Vec3 near_lo = geo ? Vec3(body.lo - Vec3::Constant(m)) : Vec3(-m, -R - m, -R - m);
+    const Vec3 near_hi = geo ? Vec3(body.hi + Vec3::Constant(m)) : Vec3(L + m, R + m, top + m);
+    const double x_nose = geo ? body.lo.x() : 0.0;
     std::string t = header("snappyHexMeshDict");
     t += std::string("castellatedMesh true;\nsnap            true;\naddLayers       ") + (s.layers > 0 ? "true" : "false") +
          ";\n\ngeometry\n{\n";
     for (const auto& solid : solids)
       t += "    " + solid.name + ".stl\n    {\n        type triSurfaceMesh;\n        name " + solid.name + ";\n    }\n";
-    t += "    nearBox\n    {\n        type searchableBox;\n        min " + vec(Vec3(-m, -R - m, -R - m)) +
-         ";\n        max " + vec(Vec3(L + m, R + m, top + m)) + ";\n    }\n";
+    t += "    nearBox\n    {\n        type searchableBox;\n        min " + vec(near_lo) +
+         ";\n        max " + vec(near_hi) + ";\n    }\n";
     t += "    wakeBox\n    {\n        type searchableBox;\n        min " +
-         vec(Vec3(-m, -s.wake_radius, -s.wake_radius)) + ";\n        max " +
+         vec(Vec3(x_nose - m, -s.wake_radius, -s.wake_radius)) + ";\n        max " +
          vec(Vec3(L + s.wake_length, s.wake_radius, s.wake_radius)) + ";\n    }\n}\n\n";
     t += "castellatedMeshControls\n{\n    maxLocalCells   3000000;\n    maxGlobalCells  6000000;\n"
          "    minRefinementCells 0;\n    maxLoadUnbalance 0.10;\n    nCellsBetweenLevels 3;\n    features\n    (\n    );\n"
          "    refinementSurfaces\n    {\n";
     for (const auto& solid : solids) {
-      const int l = lv(solid.name == "hull" ? s.level_hull : solid.name == "sail" ? s.level_sail : s.level_planes);
+      const bool body_part = solid.name == "hull" || solid.name == "casing" || solid.name == "hub";
+      const int l = lv(body_part ? s.level_hull : solid.name == "sail" ? s.level_sail : s.level_planes);
       t += "        " + solid.name + "\n        {\n            level (" + std::to_string(l) + " " + std::to_string(l + s.feature_levels) +
            ");\n            patchInfo\n            {\n                type wall;\n            }\n        }\n";
     }
@@ -223,12 +330,17 @@ void write_snappy_files(const SnappyMeshSpec& s, int shift, const std::array<dou
     t += "snapControls\n{\n    nSmoothPatch    3;\n    tolerance       2.0;\n    nSolveIter      50;\n    nRelaxIter      5;\n"
          "    nFeatureSnapIter 10;\n    implicitFeatureSnap true;\n    explicitFeatureSnap false;\n"
          "    multiRegionFeatureSnap false;\n}\n\n";
-    t += "addLayersControls\n{\n    relativeSizes   true;\n    layers\n    {\n";
+    t += std::string("addLayersControls\n{\n    relativeSizes   ") + (first_layer > 0 ? "false" : "true") +
+         ";\n    layers\n    {\n";
     for (const auto& solid : solids)
       t += "        " + solid.name + "\n        {\n            nSurfaceLayers " + std::to_string(s.layers) + ";\n        }\n";
-    t += "    }\n    expansionRatio  " + num(s.layer_expansion) + ";\n    finalLayerThickness " +
-         num(s.layer_final_thickness) + ";\n    minThickness    0.1;\n    nGrow           0;\n    featureAngle    60;\n"
-         "    slipFeatureAngle 30;\n    nRelaxIter      3;\n    nSmoothSurfaceNormals 1;\n    nSmoothNormals  3;\n"
+    if (first_layer > 0)  // absolute: the first layer from the target y+, growing by the expansion ratio
+      t += "    }\n    expansionRatio  " + num(s.layer_expansion) + ";\n    firstLayerThickness " + num(first_layer) +
+           ";\n    minThickness    " + num(0.1 * first_layer) + ";\n    nGrow           0;\n    featureAngle    60;\n";
+    else
+      t += "    }\n    expansionRatio  " + num(s.layer_expansion) + ";\n    finalLayerThickness " +
+           num(s.layer_final_thickness) + ";\n    minThickness    0.1;\n    nGrow           0;\n    featureAngle    60;\n";
+    t += "    slipFeatureAngle 30;\n    nRelaxIter      3;\n    nSmoothSurfaceNormals 1;\n    nSmoothNormals  3;\n"
          "    nSmoothThickness 10;\n    maxFaceThicknessRatio 0.5;\n    maxThicknessToMedialRatio 0.3;\n"
          "    minMedialAxisAngle 90;\n    nBufferCellsNoExtrude 0;\n    nLayerIter      50;\n}\n\n";
     t += "meshQualityControls\n{\n    #include \"meshQualityDict\"\n}\n\nmergeTolerance 1e-6;\n";
@@ -310,6 +422,46 @@ int checkmesh_cells(const std::string& case_dir) {
     if (k != std::string::npos && line.find_first_not_of(" \t") == k) return std::atoi(line.c_str() + k + 6);
   }
   return -1;
+}
+
+}  // namespace freerun::cfd::openfoam
+
+namespace freerun::cfd::openfoam {
+
+void mesh_with_snappy(const SnappyMeshSpec& s, int level_shift, const std::string& case_dir) {
+  const FoamInstallation foam = require_openfoam(false);
+  const fs::path dir(case_dir);
+  std::string all;
+  write_snappy_files(s, level_shift, suboff_deflections(s), case_dir, all);
+  // the dictionaries blockMesh, snappyHexMesh and checkMesh read besides the mesh's own
+  put(dir / "system" / "controlDict",
+      header("controlDict") +
+          "application     snappyHexMesh;\nstartFrom       startTime;\nstartTime       0;\nstopAt          endTime;\n"
+          "endTime         0;\ndeltaT          1;\nwriteControl    timeStep;\nwriteInterval   1;\nwriteFormat     ascii;\n"
+          "writePrecision  12;\nwriteCompression off;\ntimeFormat      general;\nrunTimeModifiable false;\n",
+      all);
+  put(dir / "system" / "fvSchemes",
+      header("fvSchemes") +
+          "ddtSchemes\n{\n    default         steadyState;\n}\ngradSchemes\n{\n    default         Gauss linear;\n}\n"
+          "divSchemes\n{\n    default         none;\n}\nlaplacianSchemes\n{\n    default         Gauss linear corrected;\n}\n"
+          "interpolationSchemes\n{\n    default         linear;\n}\nsnGradSchemes\n{\n    default         corrected;\n}\n",
+      all);
+  put(dir / "system" / "fvSolution", header("fvSolution") + "solvers\n{\n}\n", all);
+  fs::remove_all(dir / "constant" / "polyMesh");
+  const std::pair<const char*, const char*> steps[] = {
+      {"blockMesh", "blockMesh"}, {"snappyHexMesh", "snappyHexMesh -overwrite"}, {"checkMesh", "checkMesh"}};
+  for (const auto& [name, command] : steps) {
+    const std::string script = std::string("step-") + name + ".sh";
+    write_text_atomic((dir / script).string(), std::string("set -e\n") + command + "\n");
+    const std::string log = (dir / (std::string("log.") + name)).string();
+    const int rc = run_script(foam, case_dir, script, log);
+    fs::remove(dir / script);
+    // checkMesh exits 0 also when it finds failed checks; freerun's own quality follows
+    if (rc != 0)
+      throw FoamError(std::string(name) + " failed (exit status " + std::to_string(rc) + "): see " + log);
+  }
+  const std::string missed = missed_parts(s.wall_patches(), s.min_patch_faces, case_dir);
+  if (!missed.empty()) throw FoamError(missed + ": see " + (dir / "log.snappyHexMesh").string());
 }
 
 }  // namespace freerun::cfd::openfoam

@@ -20,8 +20,21 @@
 // Every number written is a literal.
 //
 // Levels: --level coarse / medium / fine shift every refinement level by -1 / 0 / +1
-// (cell size ratio 2).
+// (cell size ratio 2), or, with "refinement_ratio" r, keep the levels and divide the
+// background cell size (so every cell size, and the first layer's thickness) by r^shift.
+//
+// The hull is SUBOFF (Groves et al., cfd/mesh/appended_surface.hpp) or, with "hull":
+// "geometry", the parts of a "body_geometry" file (cfd/mesh/body_geometry.hpp: BB2's hull,
+// casing, sail, sail planes, X-planes, fairings, hub), its planes turned by
+// "deflection_deg" about their hinges before meshing. "layer_first_cell" sizes the first
+// prism layer from a target y+ ({"yplus", "speed_m_s", "kinematic_viscosity_m2ps"}, the
+// flat-plate skin friction at the hull length: revolution_mesher.hpp's
+// first_cell_height_for_yplus); without it the layers are relative to the local cell.
+//
+// `freerun mesh SPEC --level L -o DIR` meshes such a spec with blockMesh, snappyHexMesh
+// and checkMesh (mesh_with_snappy) and reports freerun's own mesh quality of the result.
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -31,7 +44,13 @@ namespace freerun::cfd::openfoam {
 
 struct SnappyMeshSpec {
   std::string file;                 ///< where it was read from
-  std::string hull = "suboff";      ///< only "suboff"
+  std::string hull = "suboff";      ///< "suboff" or "geometry"
+  std::string geometry;             ///< hull "geometry": the body_geometry file (resolved path)
+  double stl_resolution = 0.01;     ///< hull "geometry": edge length of its STL, m (generated scale)
+  std::map<std::string, double> deflection_deg;  ///< plane deflections, deg, by part name
+  double refinement_ratio = 0;      ///< > 1: cell size ratio between levels; 0: level shift (ratio 2)
+  double first_layer_thickness = 0;  ///< -1: sized from layer_first_cell (write_snappy_files); 0: relative layers
+  double layer_yplus = 0, layer_speed = 0, layer_nu = 0;  ///< layer_first_cell: target y+, speed m/s, nu m^2/s
   bool sail = false, stern_planes = false;  ///< "appendages": ["sail", "stern_planes"] (required, may be [])
   std::string stern_position = "baseline";  ///< forward | baseline | aft (required with stern_planes)
   double upstream = 0, downstream = 0, half_width = 0;  ///< m: box from nose, from tail, |y|,|z| (required)
@@ -71,5 +90,14 @@ std::vector<std::pair<std::string, int>> read_boundary_faces(const std::string& 
 std::string missed_parts(const std::vector<std::string>& parts, int min_faces, const std::string& case_dir);
 /// Cells of the mesh from log.checkMesh, or -1.
 int checkmesh_cells(const std::string& case_dir);
+
+/// The deflections of the SUBOFF stern planes in suboff_plane_names() order, rad.
+std::array<double, 4> suboff_deflections(const SnappyMeshSpec& s);
+
+/// Mesh the spec in `case_dir` at level_shift -1/0/+1: the STLs and dictionaries
+/// (write_snappy_files), then blockMesh, snappyHexMesh -overwrite and checkMesh, each
+/// logged to case_dir/log.<step>, and the parts' patch check. A step that fails throws
+/// FoamError naming the step, its exit status and its log.
+void mesh_with_snappy(const SnappyMeshSpec& s, int level_shift, const std::string& case_dir);
 
 }  // namespace freerun::cfd::openfoam

@@ -232,3 +232,66 @@ TEST(OpenFoamAppended, ReadsTheBoundaryThatSnappyWrote) {
 
 }  // namespace
 }  // namespace freerun::cfd::openfoam
+
+namespace freerun::cfd::openfoam {
+namespace {
+
+// `freerun mesh` on a snappy spec (issue 23 item 2), without OpenFOAM: the levels a stated
+// cell size ratio apart, the first prism layer from the target y+ (absolute sizes), the
+// deflections and the body_geometry hull (BB2's parts as patches), and bad keys named.
+TEST(OpenFoamAppended, MeshSpecLevelsLayersDeflectionsAndGeometryHull) {
+  const fs::path dir = scratch();
+  auto text = [](const fs::path& p) { return read_all(p); };
+  const auto s = read_snappy_mesh_spec(source("cases/suboff/appended-mesh.json"));
+  EXPECT_NEAR(s.refinement_ratio, std::sqrt(2.0), 1e-12);
+  EXPECT_EQ(s.layer_yplus, 30);
+  std::string all;
+  write_snappy_files(s, -1, suboff_deflections(s), (dir / "coarse").string(), all);
+  write_snappy_files(s, 0, suboff_deflections(s), (dir / "medium").string(), all);
+  // background counts: 0.2 m at medium, 0.2 sqrt(2) at coarse; surface levels unchanged
+  const std::string bm = text(dir / "medium/system/blockMeshDict"), bc = text(dir / "coarse/system/blockMeshDict");
+  const double L = 4.356, length = 2.2 + L + 6.0;
+  EXPECT_NE(bm.find("(" + std::to_string(std::lround(length / 0.2)) + " 15 15)"), std::string::npos) << bm;
+  EXPECT_NE(bc.find("(" + std::to_string(std::lround(length / (0.2 * std::sqrt(2.0)))) + " 11 11)"), std::string::npos) << bc;
+  const std::string sm = text(dir / "medium/system/snappyHexMeshDict"), sc = text(dir / "coarse/system/snappyHexMeshDict");
+  EXPECT_NE(sm.find("level (3 3)"), std::string::npos);
+  EXPECT_NE(sc.find("level (3 3)"), std::string::npos);
+  // the first layer: y+ 30 at 3.046 m/s on the 4.356 m body, h = 2 y+ nu / u_tau, c_f = 0.026 Re^(-1/7)
+  const double Re = 3.046 * L / 1.004e-6, utau = 3.046 * std::sqrt(0.5 * 0.026 * std::pow(Re, -1.0 / 7.0));
+  const double h = 2 * 30 * 1.004e-6 / utau;
+  auto first_layer = [](const std::string& t) {
+    const auto k = t.find("firstLayerThickness");
+    return k == std::string::npos ? -1.0 : std::atof(t.c_str() + k + 20);
+  };
+  EXPECT_NE(sm.find("relativeSizes   false"), std::string::npos);
+  EXPECT_NEAR(first_layer(sm), h, 1e-9);
+  EXPECT_NEAR(first_layer(sc), h * std::sqrt(2.0), 1e-9);
+  // a deflection turns the plane's surface; a plane the hull does not have is named
+  nlohmann::json j = nlohmann::json::parse(text(source("cases/suboff/appended-mesh.json")));
+  j["deflection_deg"] = {{"upper_rudder", 10.0}};
+  write_file(dir / "defl.json", j.dump(1));
+  const auto d = read_snappy_mesh_spec((dir / "defl.json").string());
+  EXPECT_NEAR(suboff_deflections(d)[0], 10.0 * M_PI / 180, 1e-12);
+  write_snappy_files(d, 0, suboff_deflections(d), (dir / "defl").string(), all);
+  EXPECT_NE(text(dir / "defl/constant/triSurface/upper_rudder.stl"), text(dir / "medium/constant/triSurface/upper_rudder.stl"));
+  EXPECT_EQ(text(dir / "defl/constant/triSurface/lower_rudder.stl"), text(dir / "medium/constant/triSurface/lower_rudder.stl"));
+  j["deflection_deg"] = {{"bow_plane", 10.0}};
+  write_file(dir / "defl.json", j.dump(1));
+  try {
+    read_snappy_mesh_spec((dir / "defl.json").string());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/deflection_deg/bow_plane"), std::string::npos) << e.what();
+  }
+  // BB2 from its geometry file: every part a wall patch of its own
+  const auto b = read_snappy_mesh_spec(source("cases/bb2/appended-mesh.json"));
+  const auto walls = b.wall_patches();
+  for (const char* p : {"hull", "casing", "sail", "hub"})
+    EXPECT_NE(std::find(walls.begin(), walls.end(), p), walls.end()) << p;
+  write_snappy_files(b, 0, suboff_deflections(b), (dir / "bb2").string(), all);
+  const std::string sb = text(dir / "bb2/system/snappyHexMeshDict");
+  for (const auto& p : walls) EXPECT_NE(sb.find("        " + p + "\n        {\n            level"), std::string::npos) << p;
+}
+
+}  // namespace
+}  // namespace freerun::cfd::openfoam
