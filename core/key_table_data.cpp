@@ -561,7 +561,7 @@ const std::vector<Kind>& rows() {
            {"/wake_radius", "quantity:length", "required", "> 0", "radius of the wake box (inside the background box)"},
            {"/level_hull", "integer", "required", "[0, 8]", "refinement level at the hull"},
            {"/level_sail", "integer", "with sail or hull geometry", "[0, 8]", "refinement level at the sail"},
-           {"/level_planes", "integer", "with stern_planes or hull geometry", "[0, 8]", "refinement level at the planes (and fairings)"},
+           {"/level_planes", "integer", "with stern_planes or hull geometry", "[0, 8]", "refinement level at the planes (and the fairings and hub of a geometry)"},
            {"/feature_levels", "integer", "required", "[0, 3]", "extra levels at features"},
            {"/level_near", "integer", "required", "[0, 8]", "refinement level of the near-body box"},
            {"/level_wake", "integer", "required", "[0, 8]", "refinement level of the wake box"},

@@ -315,7 +315,8 @@ void write_snappy_files(const SnappyMeshSpec& s, int shift, const std::array<dou
          "    minRefinementCells 0;\n    maxLoadUnbalance 0.10;\n    nCellsBetweenLevels 3;\n    features\n    (\n    );\n"
          "    refinementSurfaces\n    {\n";
     for (const auto& solid : solids) {
-      const bool body_part = solid.name == "hull" || solid.name == "casing" || solid.name == "hub";
+      // the hull and the casing at the hull's level; the small hub with the planes and fairings
+      const bool body_part = solid.name == "hull" || solid.name == "casing";
       const int l = lv(body_part ? s.level_hull : solid.name == "sail" ? s.level_sail : s.level_planes);
       t += "        " + solid.name + "\n        {\n            level (" + std::to_string(l) + " " + std::to_string(l + s.feature_levels) +
            ");\n            patchInfo\n            {\n                type wall;\n            }\n        }\n";
