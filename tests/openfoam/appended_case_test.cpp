@@ -257,6 +257,7 @@ TEST(OpenFoamAppended, MeshSpecLevelsLayersDeflectionsAndGeometryHull) {
   EXPECT_NE(sm.find("level (3 3)"), std::string::npos);
   EXPECT_NE(sc.find("level (3 3)"), std::string::npos);
   // the first layer: y+ 30 at 3.046 m/s on the 4.356 m body, h = 2 y+ nu / u_tau, c_f = 0.026 Re^(-1/7)
+  // (the writer takes the body's length from its surfaces: to 1e-5)
   const double Re = 3.046 * L / 1.004e-6, utau = 3.046 * std::sqrt(0.5 * 0.026 * std::pow(Re, -1.0 / 7.0));
   const double h = 2 * 30 * 1.004e-6 / utau;
   auto first_layer = [](const std::string& t) {
@@ -264,8 +265,8 @@ TEST(OpenFoamAppended, MeshSpecLevelsLayersDeflectionsAndGeometryHull) {
     return k == std::string::npos ? -1.0 : std::atof(t.c_str() + k + 20);
   };
   EXPECT_NE(sm.find("relativeSizes   false"), std::string::npos);
-  EXPECT_NEAR(first_layer(sm), h, 1e-9);
-  EXPECT_NEAR(first_layer(sc), h * std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(first_layer(sm), h, 1e-5 * h);
+  EXPECT_NEAR(first_layer(sc), h * std::sqrt(2.0), 1e-5 * h);
   // a deflection turns the plane's surface; a plane the hull does not have is named
   nlohmann::json j = nlohmann::json::parse(text(source("cases/suboff/appended-mesh.json")));
   j["deflection_deg"] = {{"upper_rudder", 10.0}};
@@ -283,10 +284,10 @@ TEST(OpenFoamAppended, MeshSpecLevelsLayersDeflectionsAndGeometryHull) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("/deflection_deg/bow_plane"), std::string::npos) << e.what();
   }
-  // BB2 from its geometry file: every part a wall patch of its own
+  // BB2 from its geometry file: every part a wall patch of its own (the casing is part of the hull's solid)
   const auto b = read_snappy_mesh_spec(source("cases/bb2/appended-mesh.json"));
   const auto walls = b.wall_patches();
-  for (const char* p : {"hull", "casing", "sail", "hub"})
+  for (const char* p : {"hull", "sail", "sail_stbd", "up_stbd", "fairing_down_port", "hub"})
     EXPECT_NE(std::find(walls.begin(), walls.end(), p), walls.end()) << p;
   write_snappy_files(b, 0, suboff_deflections(b), (dir / "bb2").string(), all);
   const std::string sb = text(dir / "bb2/system/snappyHexMeshDict");
