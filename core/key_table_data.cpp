@@ -544,7 +544,7 @@ const std::vector<Kind>& rows() {
            {"/geometry", "string", "with hull geometry", "", "the body_geometry file (relative to this file)"},
            {"/stl_resolution", "quantity:length", "0.01 m", "> 0", "edge length of the geometry's STL (hull geometry)"},
            {"/appendages", "string_array", "with hull suboff", "", "\"sail\", \"stern_planes\" ([] for the bare hull)"},
-           {"/deflection_deg", "object", "", "", "plane deflections before meshing, deg, by plane name"},
+           {"/deflection_deg", "map", "", "", "plane deflections before meshing, deg, by plane name"},
            {"/deflection_deg/*", "number", "", "[-45, 45]", "the plane's deflection about its hinge, deg"},
            {"/refinement_ratio", "number", "2 by level shift", "(1, 2]", "cell size ratio between levels (background, layers)"},
            {"/layer_first_cell", "object", "relative layers", "", "first prism layer from a target y+ (at the medium level)"},
