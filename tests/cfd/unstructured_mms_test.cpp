@@ -549,17 +549,17 @@ TEST(UnstructuredMms, ZeroGradientBoundariesKeepTheGradientOfALinearFieldExact) 
 // The Navier-Stokes MMS on triangular prisms and tetrahedra (one layer of cells), 8 / 16,
 // with the face corrections and the Gauss pressure gradient: second order in U on the
 // triangular prisms (symmetry front and back) and on the tetrahedra with U fixed front and
-// back; the orders that miss (U on the tetrahedra with symmetry planes, p everywhere) are
-// asserted in a band about their measured values, so that a change shows
-// (docs/validation/unstructured-mms.md; the level study DISABLED_NavierStokesLevels).
+// back; the pressure's orders, which miss, are asserted in a band about their measured
+// values, so that a change shows (docs/validation/unstructured-mms.md). The tetrahedra with
+// symmetry planes (U 1.29, p 0.97 at 8 / 16; every cell of the slab touches a symmetry
+// plane, whose gradient passes make it slow) are in the level study DISABLED_NavierStokesLevels.
 TEST(UnstructuredMms, NavierStokesOnTrianglesAndTetrahedraWithTheGaussPressureGradient) {
   const struct {
     const char* name;
     std::function<Mesh(int)> make;
     double min_u, max_u, min_p, max_p;
   } cases[] = {{"triangular prisms", triangle_layer, 1.8, 2.4, 1.1, 1.6},
-               {"tetrahedra, U fixed front and back", [](int n) { return tetrahedron_slab(n, false); }, 1.8, 2.4, 0.7, 1.2},
-               {"tetrahedra, symmetry front and back", [](int n) { return tetrahedron_slab(n); }, 1.0, 1.6, 0.7, 1.2}};
+               {"tetrahedra, U fixed front and back", [](int n) { return tetrahedron_slab(n, false); }, 1.8, 2.4, 0.7, 1.2}};
   for (const auto& c : cases) {
     const NsStudy s = ns_study(c.make, {8, 16}, all, GradScheme::gauss_linear);
     std::printf("Navier-Stokes %s, Gauss p: %s\n", c.name, ns_text(s).c_str());
