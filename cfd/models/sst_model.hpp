@@ -42,6 +42,7 @@
 #include <string>
 #include <vector>
 
+#include "cfd/mesh/wall_distance.hpp"
 #include "cfd/numerics/incompressible_flow.hpp"
 
 namespace freerun::cfd {
@@ -106,15 +107,5 @@ class SstModel final : public TurbulenceModel {
   std::vector<std::pair<std::string, double>> res_;
   std::unique_ptr<LinearSolver> solver_;
 };
-
-/// Distance of every cell centre to the nearest wall face (patches of kind wall): the normal
-/// distance to the plane of the face whose centre is nearest (at most the centre distance).
-/// Beyond the edge of a wall (ahead of a plate's leading edge) this is the distance to the
-/// wall's plane extended, not to the wall.
-std::vector<double> wall_distance(const Mesh& m);
-/// Distance of every cell centre to the nearest point of the wall surface (wall faces as fans
-/// of triangles about their centres): wall_distance where the wall's normal through the centre
-/// meets a wall face, the distance to the wall's edge beyond it.
-std::vector<double> wall_surface_distance(const Mesh& m);
 
 }  // namespace freerun::cfd
