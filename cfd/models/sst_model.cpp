@@ -62,23 +62,10 @@ SstModel::SstModel(const FvMesh& fm, SstSettings s, ScalarField k, ScalarField o
   update_boundary(m, fm.face_patch(), omega_, {});
 }
 
-std::vector<double> SstModel::nu_eff_cells() const {
-  std::vector<double> v(nut_.size());
-  for (std::size_t c = 0; c < v.size(); ++c) v[c] = s_.nu + nut_[c];
-  return v;
-}
+std::vector<double> SstModel::nu_eff_cells() const { return effective_viscosity_cells(s_.nu, nut_); }
 
 std::vector<double> SstModel::nu_eff_faces() const {
-  const Mesh& m = fm_.mesh();
-  const int ni = m.n_internal_faces();
-  std::vector<double> v(m.n_faces());
-  for (int f = 0; f < ni; ++f) {
-    const double w = m.weight[f];
-    v[f] = s_.nu + w * nut_[m.owner[f]] + (1 - w) * nut_[m.neighbour[f]];
-  }
-  for (int f = ni; f < m.n_faces(); ++f)
-    v[f] = s_.nu + (is_wall_face_[f - ni] ? nut_wall_[f - ni] : nut_[m.owner[f]]);
-  return v;
+  return effective_viscosity_faces(fm_.mesh(), s_.nu, nut_, is_wall_face_, &nut_wall_);
 }
 
 std::vector<double> SstModel::wall_yplus() const {

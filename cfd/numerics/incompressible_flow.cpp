@@ -419,4 +419,23 @@ IterationResiduals IncompressibleFlow::pimple_step(FlowState& s) {
   return r;
 }
 
+std::vector<double> effective_viscosity_cells(double nu, const std::vector<double>& nut) {
+  std::vector<double> v(nut.size());
+  for (std::size_t c = 0; c < v.size(); ++c) v[c] = nu + nut[c];
+  return v;
+}
+
+std::vector<double> effective_viscosity_faces(const Mesh& m, double nu, const std::vector<double>& nut,
+                                              const std::vector<char>& is_wall_face, const std::vector<double>* wall_nut) {
+  const int ni = m.n_internal_faces();
+  std::vector<double> v(m.n_faces());
+  for (int f = 0; f < ni; ++f) {
+    const double w = m.weight[f];
+    v[f] = nu + w * nut[m.owner[f]] + (1 - w) * nut[m.neighbour[f]];
+  }
+  for (int f = ni; f < m.n_faces(); ++f)
+    v[f] = nu + (is_wall_face[f - ni] ? (wall_nut ? (*wall_nut)[f - ni] : 0.0) : nut[m.owner[f]]);
+  return v;
+}
+
 }  // namespace freerun::cfd

@@ -81,6 +81,14 @@ class TurbulenceModel {
   virtual std::vector<std::pair<std::string, double>> residuals() const { return {}; }
 };
 
+/// nu + nu_t per cell: an eddy-viscosity closure's nu_eff_cells.
+std::vector<double> effective_viscosity_cells(double nu, const std::vector<double>& nut);
+/// nu + nu_t per face: nu_t linear between the cells on internal faces, the owner's on boundary
+/// faces except walls (`is_wall_face` per boundary face), where it is `wall_nut` of the face
+/// (a wall function's value) or zero when `wall_nut` is null.
+std::vector<double> effective_viscosity_faces(const Mesh& m, double nu, const std::vector<double>& nut,
+                                              const std::vector<char>& is_wall_face, const std::vector<double>* wall_nut);
+
 /// Constant kinematic viscosity.
 class LaminarModel final : public TurbulenceModel {
  public:

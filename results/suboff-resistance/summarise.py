@@ -266,6 +266,8 @@ def current_series(old_rows, prefix="current"):
                 % ("automatic" if prefix == "current" else "standard"),
         "rows": rows,
         "gci": gcis,
+        # the same rows by name (<level>-<T>C-<speed>kn), for pointers that do not move as runs are added
+        "by_case": {"%s-%dC-%gkn" % (r["level"], r["water_temperature_C"], r["speed_kn"]): r for r in rows},
     }
 
 
