@@ -23,6 +23,7 @@ packages=(
   g++ cmake make pkg-config
   libeigen3-dev libceres-dev libsundials-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev libhypre-dev
+  gmsh       # the propeller passage mesh (freerun propeller open-water)
   chromium   # headless browser for the report test
 )
 if [[ "${FREERUN_WITH_OPENFOAM:-1}" == 1 ]]; then packages+=(openfoam openmpi-bin); fi

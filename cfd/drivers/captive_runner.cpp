@@ -682,6 +682,10 @@ CaptiveCfdSettings read_captive_cfd_settings(const std::string& file) {
   s.flow_case = read_cfd_case(case_path);
   if (s.flow_case.trip_wire)
     throw InputError(case_path, "/trip_wire", "no trip wire (only `freerun cfd run` models one)", "a trip_wire object");
+  if (s.flow_case.cyclic || s.flow_case.rotating_frame)
+    throw InputError(case_path, s.flow_case.cyclic ? "/cyclic" : "/rotating_frame",
+                     "no cyclic sides or rotating frame (only `freerun cfd run` and `freerun propeller open-water` take them)",
+                     s.flow_case.cyclic ? "a cyclic object" : "a rotating_frame object");
   if (s.flow_case.transient)
     throw InputError(case_path, "/schemes/ddt", "\"steady\" (the static runs are steady; PMM time stepping is set in " + file + ")",
                      "a transient scheme");

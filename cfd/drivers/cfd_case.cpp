@@ -1,11 +1,11 @@
 #include "cfd/drivers/cfd_case.hpp"
 #include "freerun/input_files.hpp"
+#include <cmath>
 #include <filesystem>
 
 #include "freerun/vehicle.hpp"
 
-#include <filesystem>
-
+#include "cfd/mesh/cyclic_pairing.hpp"
 #include "cfd/mesh/mesh_io.hpp"
 #include "cfd/mesh/plot3d_io.hpp"
 #include "cfd/mesh/revolution_mesher.hpp"
@@ -107,7 +107,7 @@ CfdCase read_cfd_case(const std::string& file) {
       auto p = b.object(key);
       const std::string ty =
           p.choice("type", {"velocity_inlet", "pressure_outlet", "far_field", "freestream", "no_slip_wall", "slip", "symmetry",
-                            "wedge"});
+                            "wedge", "cyclic"});
       const PhysicalBc bc = ty == "velocity_inlet"    ? PhysicalBc::velocity_inlet
                             : ty == "pressure_outlet" ? PhysicalBc::pressure_outlet
                             : ty == "far_field"       ? PhysicalBc::far_field
@@ -115,6 +115,7 @@ CfdCase read_cfd_case(const std::string& file) {
                             : ty == "no_slip_wall"    ? PhysicalBc::no_slip_wall
                             : ty == "slip"            ? PhysicalBc::slip
                             : ty == "symmetry"        ? PhysicalBc::symmetry
+                            : ty == "cyclic"          ? PhysicalBc::cyclic
                                                       : PhysicalBc::wedge;
       c.boundaries.push_back({key, bc});
       p.finish();
@@ -209,6 +210,67 @@ CfdCase read_cfd_case(const std::string& file) {
     t.finish();
     c.trip_wire = w;
   }
+  // a unit axis from a 3-component array, or an error naming the key
+  auto read_axis = [](JsonObjectReader& o, const char* key) {
+    const auto a = o.number_array(key);
+    if (a.size() != 3) {
+      o.error(key, "3 components", std::to_string(a.size()));
+      return Vec3(Vec3::UnitX());
+    }
+    const Vec3 v(a[0], a[1], a[2]);
+    if (!(v.norm() > 0) || !v.allFinite()) {
+      o.error(key, "a non-zero direction", "[" + format_number(a[0]) + ", " + format_number(a[1]) + ", " + format_number(a[2]) + "]");
+      return Vec3(Vec3::UnitX());
+    }
+    return Vec3(v.normalized());
+  };
+  if (r.has("cyclic")) {
+    auto y = r.object("cyclic");
+    CfdCase::CyclicInput ci;
+    ci.patch_a = y.string("patch_a");
+    ci.patch_b = y.string("patch_b");
+    y.require(ci.patch_a != ci.patch_b, "patch_b", "a patch other than patch_a", "\"" + ci.patch_b + "\"");
+    ci.axis = read_axis(y, "axis");
+    ci.axis_point = y.quantity3("axis_point", Dimension::length);
+    ci.sectors = y.integer("sectors");
+    y.require(ci.sectors >= 2, "sectors", "an integer >= 2 (the angle is 2 pi / sectors)", std::to_string(ci.sectors));
+    y.finish();
+    if (c.mesh_kind != "gmsh" && c.mesh_kind != "polymesh")
+      d.add(file, "/cyclic", "a gmsh or polyMesh mesh (the generated meshes have no cyclic sides)", "mesh kind \"" + c.mesh_kind + "\"");
+    // the pair's patches are the cyclic boundaries, and only they
+    for (const auto& [name, bc] : c.boundaries) {
+      const bool in_pair = name == ci.patch_a || name == ci.patch_b;
+      if (in_pair && bc != PhysicalBc::cyclic)
+        d.add(file, "/boundaries/" + name + "/type", "\"cyclic\" (the patch is in /cyclic)", "another type");
+      if (!in_pair && bc == PhysicalBc::cyclic)
+        d.add(file, "/boundaries/" + name + "/type", "\"cyclic\" only on /cyclic/patch_a or patch_b",
+              "\"cyclic\" on '" + name + "'");
+    }
+    for (const auto* n : {&ci.patch_a, &ci.patch_b}) {
+      bool found = false;
+      for (const auto& [name, bc] : c.boundaries) found = found || name == *n;
+      if (!found) d.add(file, "/boundaries/" + *n, "a \"cyclic\" boundary for the patch of /cyclic", "none");
+    }
+    c.cyclic = ci;
+  } else {
+    for (const auto& [name, bc] : c.boundaries)
+      if (bc == PhysicalBc::cyclic)
+        d.add(file, "/boundaries/" + name + "/type", "\"cyclic\" only with a /cyclic block naming the pair", "no /cyclic");
+  }
+  if (r.has("rotating_frame")) {
+    auto y = r.object("rotating_frame");
+    CfdCase::RotatingFrameInput fi;
+    fi.axis = read_axis(y, "axis");
+    fi.axis_point = y.quantity3("axis_point", Dimension::length);
+    fi.rpm = y.number("rpm");
+    y.require(fi.rpm > 0 && std::isfinite(fi.rpm), "rpm", "a positive rate (the axis gives the sense)", format_number(fi.rpm));
+    y.finish();
+    // the potential start is of the absolute flow without the frame's rotation
+    if (c.initial_field != "uniform")
+      d.add(file, "/flow/initial_field", "\"uniform\" with a rotating frame", "\"" + c.initial_field + "\"");
+    if (c.transient) d.add(file, "/schemes/ddt", "\"steady\" with a rotating frame (a steady rotation)", "a transient scheme");
+    c.rotating_frame = fi;
+  }
   {
     auto o = r.object("output");
     c.output_dir = resolve(o.string("directory"));
@@ -227,8 +289,21 @@ Eigen::Matrix3d mesh_to_body(const CfdCase& c) {
   return Eigen::Matrix3d::Identity();
 }
 
+void couple_case_cyclic(const CfdCase& c, Mesh& m) {
+  if (!c.cyclic) return;
+  const auto& y = *c.cyclic;
+  for (const auto* n : {&y.patch_a, &y.patch_b})
+    if (m.find_patch(*n) < 0) throw InputError(c.file, "/cyclic", "patches of the mesh", "no patch '" + *n + "'");
+  couple_cyclic(m, pair_cyclic_patches(m, y.patch_a, y.patch_b, y.axis_point, y.axis, 2 * 3.14159265358979323846 / y.sectors,
+                                       c.file + " (/cyclic, mesh " + c.mesh_path + ")"));
+}
+
 Mesh load_case_mesh(const CfdCase& c) {
-  if (c.mesh_kind == "polymesh") return read_polymesh(c.mesh_path);
+  if (c.mesh_kind == "polymesh") {
+    Mesh m = read_polymesh(c.mesh_path);
+    couple_case_cyclic(c, m);
+    return m;
+  }
   if (c.mesh_kind == "plot3d") return tmr_flat_plate_mesh(read_plot3d(c.mesh_path, 2), c.mesh_path);
   if (c.mesh_kind == "gmsh") {
     // a .msh file has physical names but no patch kinds: the case's conditions give them
@@ -242,6 +317,7 @@ Mesh load_case_mesh(const CfdCase& c) {
           else if (bc == PhysicalBc::slip || bc == PhysicalBc::symmetry) p.kind = PatchKind::symmetry;
           else if (bc == PhysicalBc::wedge) p.kind = PatchKind::wedge;
         }
+    couple_case_cyclic(c, m);
     return m;
   }
   const auto spec = read_revolution_mesh_spec(c.mesh_path);

@@ -16,6 +16,13 @@
 //   no_slip_wall     U = 0; p zero gradient; k and omega by the SST wall treatment, the
 //                    optional key turbulence.wall_treatment (sst_model.hpp; cell_blended if absent)
 //   slip / symmetry / wedge   symmetry condition for every field
+//   cyclic           the two sides of a rotationally periodic sector (one blade passage):
+//                    every field coupled across the pair named by the `cyclic` block
+//                    (cyclic_pairing.hpp), forces reported for the whole wheel
+// An optional `rotating_frame` (axis, axis_point, rpm) solves the relative velocity of
+// rotating_frame.hpp: the flow speed and direction are the absolute inflow, converted to
+// U_r = U - Omega x r on every boundary face and in the initial field; walls turn with the
+// frame (U_r = 0: blades and hub).
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,7 +35,7 @@
 
 namespace freerun::cfd {
 
-enum class PhysicalBc { velocity_inlet, pressure_outlet, far_field, freestream, no_slip_wall, slip, symmetry, wedge };
+enum class PhysicalBc { velocity_inlet, pressure_outlet, far_field, freestream, no_slip_wall, slip, symmetry, wedge, cyclic };
 
 struct CfdCase {
   std::string file;
@@ -70,6 +77,22 @@ struct CfdCase {
     double diameter = 0, drag_coefficient = 0;
   };
   std::optional<TripWireInput> trip_wire;
+  // rotationally periodic sides (optional): side_b is side_a turned by 2 pi / sectors about the axis
+  struct CyclicInput {
+    std::string patch_a, patch_b;
+    Vec3 axis = Vec3::UnitX();     ///< unit vector, mesh axes
+    Vec3 axis_point = Vec3::Zero();  ///< m, mesh axes
+    int sectors = 0;               ///< Z: the angle is 2 pi / Z
+  };
+  std::optional<CyclicInput> cyclic;
+  // a rotating frame for the whole domain (optional; rotating_frame.hpp)
+  struct RotatingFrameInput {
+    Vec3 axis = Vec3::UnitX();     ///< unit vector of the rotation (right-hand rule), mesh axes
+    Vec3 axis_point = Vec3::Zero();  ///< m
+    double rpm = 0;                ///< revolutions per minute, > 0
+    Vec3 omega() const { return axis * (rpm * 2 * 3.14159265358979323846 / 60); }
+  };
+  std::optional<RotatingFrameInput> rotating_frame;
   // output
   std::string output_dir;
   int checkpoint_interval = 0, progress_interval = 0;
@@ -83,6 +106,9 @@ CfdCase read_cfd_case(const std::string& file);
 void check_case_against_mesh(const CfdCase& c, const Mesh& m);
 /// Load or generate the case's mesh.
 Mesh load_case_mesh(const CfdCase& c);
+/// Pair and couple the case's cyclic sides on `m` (couple_cyclic); nothing without /cyclic.
+/// A missing patch or a face without a partner is an InputError naming the case.
+void couple_case_cyclic(const CfdCase& c, Mesh& m);
 /// Rotation from mesh axes to body axes for the case's mesh_axes (x_aft: x from the nose
 /// aft, so body x = -mesh x, y = y, z = -z; body: identity).
 Eigen::Matrix3d mesh_to_body(const CfdCase& c);

@@ -13,6 +13,7 @@
 
 #include "cfd/mesh/mesh_io.hpp"
 #include "cfd/models/trip_wire.hpp"
+#include "cfd/numerics/rotating_frame.hpp"
 #include "freerun/version.hpp"
 
 namespace freerun::cfd {
@@ -40,6 +41,11 @@ CaseFields make_case_fields(const CfdCase& c, const FvMesh& fm, bool earth_frame
   CaseFields out;
   FlowState& st = out.state;
   st.U = VectorField("U", mesh, Uinf);
+  std::optional<RotatingFrame> frame;
+  if (c.rotating_frame) {
+    frame = RotatingFrame{c.rotating_frame->omega(), c.rotating_frame->axis_point};
+    for (int cc = 0; cc < mesh.n_cells; ++cc) st.U.c[cc] = frame->relative_velocity(mesh.C[cc], Uinf);
+  }
   st.p = ScalarField("p", mesh, 0.0);
   const double kinf = 1.5 * std::pow(c.turbulence_intensity * c.speed, 2);
   const double winf = kinf / std::max(c.viscosity_ratio * c.nu, 1e-300);
@@ -57,6 +63,7 @@ CaseFields make_case_fields(const CfdCase& c, const FvMesh& fm, bool earth_frame
         u = BcKind::freestream_velocity, pp = BcKind::freestream_pressure, t = BcKind::inlet_outlet;
         break;
       case PhysicalBc::no_slip_wall: u = BcKind::fixed_value, pp = BcKind::zero_gradient, t = BcKind::zero_gradient; break;
+      case PhysicalBc::cyclic: u = pp = t = BcKind::cyclic; break;
       default: break;
     }
     if (bc == PhysicalBc::no_slip_wall) out.walls.push_back(static_cast<int>(p));
@@ -64,7 +71,10 @@ CaseFields make_case_fields(const CfdCase& c, const FvMesh& fm, bool earth_frame
     st.p.patch_bc[p] = pp;
     k.patch_bc[p] = w.patch_bc[p] = t;
     for (int f = mesh.patches[p].start; f < mesh.patches[p].start + mesh.patches[p].size; ++f) {
-      st.U.fixed[f - ni] = bc == PhysicalBc::no_slip_wall ? Vec3::Zero() : Uinf;
+      // in a rotating frame the inflow is absolute, U_r = U - Omega x r; walls turn with the frame
+      st.U.fixed[f - ni] = bc == PhysicalBc::no_slip_wall ? Vec3::Zero()
+                           : frame                        ? frame->relative_velocity(mesh.Cf[f], Uinf)
+                                                          : Uinf;
       st.p.fixed[f - ni] = 0.0;
       k.fixed[f - ni] = kinf;
       w.fixed[f - ni] = winf;
@@ -114,6 +124,11 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
     g.drag_coefficient = c.trip_wire->drag_coefficient;
     trip = std::make_unique<TripWire>(mesh, g, c.file);
     flow.add_source(trip.get());
+  }
+  std::unique_ptr<RotatingFrameSource> srf;
+  if (c.rotating_frame) {
+    srf = std::make_unique<RotatingFrameSource>(RotatingFrame{c.rotating_frame->omega(), c.rotating_frame->axis_point});
+    flow.add_source(srf.get());
   }
   flow.initialise(st);
   if (c.initial_field == "potential" && !o.restart) flow.potential_initialise(st, Vec3(c.speed * c.flow_direction), 3);
@@ -171,6 +186,8 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
   ref.point = c.reference_point;
   ref.R_BM = mesh_to_body(c);
   ref.wedge = wedge_sector(mesh);
+  // one sector of Z with cyclic sides: the whole wheel's axial force and moment about the axis
+  if (c.cyclic) ref.wedge = WedgeSector{c.cyclic->axis_point, c.cyclic->axis, double(c.cyclic->sectors)};
   const double sector_count = ref.wedge ? ref.wedge->sectors : 1.0;
   const double q = 0.5 * c.rho * c.speed * c.speed;
   std::ofstream res_csv, frc_csv;
@@ -235,6 +252,11 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
     }
     fs::rename(tmp, ckp);
   };
+  // the frame's largest speed, |Omega| r_max, for the divergence check
+  double srf_speed = 0;
+  if (srf)
+    for (int cc = 0; cc < mesh.n_cells; ++cc)
+      srf_speed = std::max(srf_speed, srf->frame().omega.cross(mesh.C[cc] - srf->frame().axis_point).norm());
   RunSummary sum;
   sum.n_cells = mesh.n_cells;
   std::vector<double> force_history;
@@ -242,7 +264,7 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
   for (int it = start_it + 1; it <= last; ++it) {
     const IterationResiduals r = c.transient ? flow.pimple_step(st) : flow.simple_iteration(st);
     // divergence check
-    const double umax = 100 * std::max(c.speed, 1e-12);
+    const double umax = 100 * std::max(c.speed, 1e-12) + (srf ? 100 * srf_speed : 0.0);
     for (int cc = 0; cc < mesh.n_cells; ++cc) {
       std::string bad;
       if (!std::isfinite(st.U.c[cc].squaredNorm()) || st.U.c[cc].norm() > umax) bad = "U";

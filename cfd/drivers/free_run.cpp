@@ -125,6 +125,10 @@ CfdFreeRunSettings read_cfd_free_run_settings(const std::string& file) {
   s.flow_case = read_cfd_case(case_path);
   if (s.flow_case.trip_wire)
     throw InputError(case_path, "/trip_wire", "no trip wire (only `freerun cfd run` models one)", "a trip_wire object");
+  if (s.flow_case.cyclic || s.flow_case.rotating_frame)
+    throw InputError(case_path, s.flow_case.cyclic ? "/cyclic" : "/rotating_frame",
+                     "no cyclic sides or rotating frame (only `freerun cfd run` and `freerun propeller open-water` take them)",
+                     s.flow_case.cyclic ? "a cyclic object" : "a rotating_frame object");
   if (!s.flow_case.transient)
     throw InputError(case_path, "/schemes/ddt", "a transient scheme (euler or bdf2) for a free run", "\"steady\"");
   s.coupling.dt = s.flow_case.flow.dt;

@@ -404,6 +404,18 @@ SurfaceSolid make_hub(const PropellerDefinition& p, int sectors) {
 
 }  // namespace
 
+std::vector<std::vector<Vec3>> blade_rings(const PropellerDefinition& p, const PropellerResolution& res, int k) {
+  const int n = std::max(res.chordwise, 4);
+  const BladeDistribution dist(p);
+  std::vector<std::vector<Vec3>> out;
+  for (double r : ring_radii(p, res.spanwise)) {
+    const BladeStation st = dist.at(r);
+    if (st.chord_over_D <= 0) break;
+    out.push_back(place_section(p, st, 2 * pi * k / p.blades, n));
+  }
+  return out;
+}
+
 std::vector<SurfaceSolid> make_propeller_surface(const PropellerDefinition& p,
                                                  const PropellerResolution& res) {
   const int n = std::max(res.chordwise, 4);

@@ -124,6 +124,12 @@ struct PropellerResolution {
 std::vector<SurfaceSolid> make_propeller_surface(const PropellerDefinition& p,
                                                  const PropellerResolution& res);
 
+/// The section rings of blade `k` (0 for blade_1) that make_propeller_surface joins, from
+/// the root ring inside the hub to the last ring with a chord (a zero tip chord's point is
+/// left out): each ring from the leading edge along the back to the trailing edge and back
+/// along the face, not repeating its first point. For a CAD kernel's lofted blade (gmsh).
+std::vector<std::vector<Vec3>> blade_rings(const PropellerDefinition& p, const PropellerResolution& res, int k);
+
 /// A section measured back from a blade's triangulated surface: the curve where the
 /// cylinder of radius r cuts it, unwrapped to the developed plane (s = r theta, x).
 /// Leading edge: the point farthest forward along the nose-tail line; trailing edge: the
