@@ -67,7 +67,8 @@ std::string mesh_passage(const PropellerDefinition& p, const PassageMeshSpec& s,
   fs::create_directories(work_dir);
   const std::string geo = work_dir + "/passage.geo", msh = work_dir + "/passage.msh", log = work_dir + "/gmsh.log";
   std::ofstream(geo) << passage_geo(p, s);
-  const std::string cmd = shell_quote(gmsh) + " -3 -nt 1 -format msh41 -o " + shell_quote(msh) + " " + shell_quote(geo) +
+  // a mesher that hangs (gmsh 4.8 can loop on a surface it cannot mesh) fails after 30 minutes
+  const std::string cmd = "timeout 1800 " + shell_quote(gmsh) + " -3 -nt 1 -format msh41 -o " + shell_quote(msh) + " " + shell_quote(geo) +
                           " > " + shell_quote(log) + " 2>&1";
   const int rc = std::system(cmd.c_str());
   if (rc != 0 || !fs::exists(msh) || fs::file_size(msh) == 0) {

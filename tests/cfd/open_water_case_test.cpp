@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "cfd/drivers/cfd_case.hpp"
+#include "cfd/drivers/cfd_run.hpp"
 
 using namespace freerun;
 using namespace freerun::cfd;
@@ -28,7 +29,7 @@ fs::path temp_dir(const std::string& what) {
 /// A passage case on a stand-in .msh path (the reader checks only that it can be read).
 nlohmann::json passage_case(const fs::path& dir) {
   std::ofstream(dir / "stand-in.msh") << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
-  nlohmann::json j = nlohmann::json::parse(std::ifstream(std::string(FREERUN_SOURCE_DIR) + "/cases/propellers/p4119-open-water-cfd.json"));
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(std::string(FREERUN_SOURCE_DIR) + "/results/p4119-open-water/cfd-template.json"));
   j["mesh"] = {{"kind", "gmsh"}, {"path", (dir / "stand-in.msh").string()}};
   j["flow"]["speed_mps"] = 3.0;
   j["boundaries"] = {{"inlet", {{"type", "velocity_inlet"}}}, {"outlet", {{"type", "pressure_outlet"}}},
@@ -97,5 +98,30 @@ TEST(OpenWaterCase, CyclicAndRotatingFrameKeysAreReadAndChecked) {
   bad = j;
   bad["flow"]["initial_field"] = "potential";
   expect_error(bad, "/flow/initial_field");
+  fs::remove_all(dir);
+}
+
+// tests/cfd/data/open-water/sector.msh: gmsh's periodic constraint (sector.geo) on a 120 deg
+// annular sector; the case couples its sides (couple_case_cyclic) and a few SIMPLE
+// iterations run in the turning frame.
+TEST(OpenWaterCase, GmshPeriodicSidesPairAndTheCaseRuns) {
+  const std::string src = std::string(FREERUN_SOURCE_DIR) + "/tests/cfd/data/open-water/sector-case.json";
+  const fs::path dir = temp_dir("open-water-sector-test");
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(src));
+  j["mesh"]["path"] = std::string(FREERUN_SOURCE_DIR) + "/tests/cfd/data/open-water/sector.msh";
+  j["output"]["directory"] = (dir / "run").string();
+  std::ofstream(dir / "case.json") << j.dump(2);
+  const CfdCase c = read_cfd_case((dir / "case.json").string());
+  const Mesh m = load_case_mesh(c);
+  check_case_against_mesh(c, m);
+  int coupled = 0;
+  for (int k = 0; k < m.n_faces() - m.n_internal_faces(); ++k) coupled += m.cyclic.coupled(k) ? 1 : 0;
+  EXPECT_EQ(coupled, m.patches[m.find_patch("side_a")].size + m.patches[m.find_patch("side_b")].size);
+  EXPECT_GT(coupled, 10);
+  RunOptions o;
+  o.quiet = true;
+  const RunSummary s = run_case(c, o);
+  EXPECT_NE(s.status, RunStatus::diverged) << s.message;
+  EXPECT_EQ(s.iterations, 20);
   fs::remove_all(dir);
 }
