@@ -705,11 +705,7 @@ CaptiveCfdSettings read_captive_cfd_settings(const std::string& file) {
   d.throw_if_any();
   require_file_reference(file, "/case", case_path, "a readable CFD case file (\"freerun\": \"cfd_case\")");
   s.flow_case = read_cfd_case(case_path);
-  if (s.flow_case.trip_wire)
-    throw InputError(case_path, "/trip_wire", "no trip wire (only `freerun cfd run` models one)", "a trip_wire object");
-  if (s.flow_case.turbulence == "SSGLRR-omega")
-    throw InputError(case_path, "/turbulence/model", "laminar or kOmegaSST (only `freerun cfd run` has the Reynolds-stress model)",
-                     "\"SSGLRR-omega\"");
+  require_moving_body_case(case_path, s.flow_case);
   if (s.flow_case.transient)
     throw InputError(case_path, "/schemes/ddt", "\"steady\" (the static runs are steady; PMM time stepping is set in " + file + ")",
                      "a transient scheme");
