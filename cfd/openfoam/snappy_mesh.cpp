@@ -53,23 +53,6 @@ struct Box {
   double dx, dy, dz;
 };
 
-Box background(const SnappyMeshSpec& s, double cell_size) {
-  const double L = SuboffHull().length();
-  Box b;
-  b.x0 = -s.upstream;
-  b.x1 = L + s.downstream;
-  b.y = s.half_width;
-  b.z0 = -s.half_width;
-  b.z1 = s.half_width;
-  b.nx = std::max(1, static_cast<int>(std::lround((b.x1 - b.x0) / cell_size)));
-  b.ny = odd(std::max(1, static_cast<int>(std::lround(2 * b.y / cell_size))));
-  b.nz = b.ny;
-  b.dx = (b.x1 - b.x0) / b.nx;
-  b.dy = 2 * b.y / b.ny;
-  b.dz = (b.z1 - b.z0) / b.nz;
-  return b;
-}
-
 struct BodyBox {
   Vec3 lo, hi;
 };
@@ -96,6 +79,11 @@ Box background(const SnappyMeshSpec& s, const BodyBox& body, double cell) {
   b.dy = 2 * b.y / b.ny;
   b.dz = (b.z1 - b.z0) / b.nz;
   return b;
+}
+
+// the background box of the analytic SUBOFF hull (nose at x = 0, tail at its length)
+Box background(const SnappyMeshSpec& s, double cell_size) {
+  return background(s, BodyBox{Vec3::Zero(), Vec3(SuboffHull().length(), 0.0, 0.0)}, cell_size);
 }
 
 // the planes a body_geometry file's deflections may name
