@@ -37,6 +37,9 @@ def main():
                 c = copy.deepcopy(template)
                 name = "%s-%dC-%s-%skn" % (series, temp, level, speed_label(kn))
                 c["mesh"]["level"] = level
+                # the fine level needs up to about 4,500 SIMPLE iterations to meet the force tolerance
+                # (the wallres series' fine cases have the same 6,000)
+                c["simple"]["iterations"] = 6000 if level == "fine" else 3000
                 c["fluid"] = {"density_kgpm3": rho, "kinematic_viscosity_m2ps": nu}
                 c["flow"]["speed_kn"] = kn
                 c["turbulence"]["wall_treatment"] = wall
