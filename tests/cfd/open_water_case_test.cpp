@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "cfd/drivers/cfd_case.hpp"
+#include "case_error.hpp"
 #include "cfd/drivers/cfd_run.hpp"
 
 using namespace freerun;
@@ -56,15 +57,7 @@ TEST(OpenWaterCase, CyclicAndRotatingFrameKeysAreReadAndChecked) {
   EXPECT_DOUBLE_EQ(c.cyclic->axis.x(), 1.0);  // normalised
   EXPECT_NEAR(c.rotating_frame->omega().x(), -600 * 2 * pi / 60, 1e-12);
 
-  auto expect_error = [&](const nlohmann::json& bad, const std::string& key) {
-    std::ofstream(file) << bad.dump(2);
-    try {
-      read_cfd_case(file.string());
-      ADD_FAILURE() << "no error for " << key;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
-    }
-  };
+  auto expect_error = [&](const nlohmann::json& bad, const std::string& key) { test::expect_case_error(file, bad, key); };
   nlohmann::json bad = j;
   bad["cyclic"]["sectors"] = 1;
   expect_error(bad, "/cyclic/sectors");

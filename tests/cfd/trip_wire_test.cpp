@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cfd/drivers/cfd_case.hpp"
+#include "case_error.hpp"
 #include "cfd/mesh/mesh_builder.hpp"
 
 using namespace freerun;
@@ -182,15 +183,7 @@ TEST(TripWire, CaseFileKeyIsReadAndChecked) {
   EXPECT_DOUBLE_EQ(c.trip_wire->diameter, 0.000635);
   EXPECT_DOUBLE_EQ(c.trip_wire->drag_coefficient, 1.2);
   // an unknown key, a missing one
-  auto expect_error = [&](nlohmann::json bad, const std::string& key) {
-    std::ofstream(file) << bad.dump(2);
-    try {
-      read_cfd_case(file.string());
-      ADD_FAILURE() << "no error for " << key;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
-    }
-  };
+  auto expect_error = [&](const nlohmann::json& bad, const std::string& key) { test::expect_case_error(file, bad, key); };
   nlohmann::json bad = j;
   bad["trip_wire"]["colour"] = "red";
   expect_error(bad, "/trip_wire/colour");
