@@ -378,7 +378,7 @@ const std::vector<Kind>& rows() {
                  {"/turbulence/model", "choice:laminar|kOmegaSST|SSGLRR-omega", "\"kOmegaSST\"", "", "model: laminar, k-omega SST, or the SSG/LRR-omega Reynolds-stress model"},
                  {"/turbulence/intensity", "number", "with a turbulence model", "[0, 1]", "onset turbulence intensity (fraction)"},
                  {"/turbulence/viscosity_ratio", "number", "with a turbulence model", "> 0", "onset eddy to molecular viscosity"},
-                 {"/turbulence/wall_treatment", "choice:cell_blended|standard|sublayer_corrected|automatic", "\"cell_blended\" (SSGLRR-omega: \"standard\", its only one)", "", "omega at the wall: blended in the wall cell, Menter's wall value, its sublayer correction, or automatic (wall functions)"},
+                 {"/turbulence/wall_treatment", "choice:cell_blended|standard|sublayer_corrected|automatic", "\"automatic\" (SSGLRR-omega: \"standard\", its only one; a resolved case without the key ran \"cell_blended\")", "", "omega at the wall: blended in the wall cell, Menter's wall value, its sublayer correction, or automatic (wall functions)"},
                  {"/boundaries", "map", "required", "", "boundary condition by patch name"},
                  {"/boundaries/*", "object", "", "", "one patch"},
                  {"/boundaries/*/type", "choice:velocity_inlet|pressure_outlet|far_field|freestream|no_slip_wall|slip|symmetry|wedge|cyclic", "required", "", "condition (cyclic: a side of the /cyclic pair)"},

@@ -102,9 +102,12 @@ CfdCase read_cfd_case(const std::string& file) {
         if (t.has("wall_treatment"))
           t.choice("wall_treatment", {"standard"});
       } else if (t.has("wall_treatment")) {
-        // optional; cell_blended (the treatment of every result before the key) when absent
         c.wall_treatment = t.choice("wall_treatment", {"cell_blended", "standard", "sublayer_corrected", "automatic"});
       }
+      // optional; automatic when absent (y+-robust from the sublayer to the log layer on the TMR
+      // plate, docs/validation/flat-plate.md). The resolved configuration carries the treatment
+      // the run used; a result whose resolved case has no wall_treatment ran cell_blended.
+      c.resolved["turbulence"]["wall_treatment"] = c.wall_treatment;
     }
     t.finish();
   }

@@ -14,7 +14,7 @@
 //                    omega inlet-outlet. The switch follows the free stream, not the face
 //                    flux, so it does not flip on a far-field cylinder (field.hpp)
 //   no_slip_wall     U = 0; p zero gradient; k and omega by the SST wall treatment, the
-//                    optional key turbulence.wall_treatment (sst_model.hpp; cell_blended if absent);
+//                    optional key turbulence.wall_treatment (sst_model.hpp; automatic if absent);
 //                    SSGLRR-omega: R_ij = 0 and Menter's omega (ssg_lrr_model.hpp; "standard" only)
 //   slip / symmetry / wedge   symmetry condition for every field
 //   cyclic           the two sides of a rotationally periodic sector (one blade passage):
@@ -53,7 +53,7 @@ struct CfdCase {
   std::string turbulence;               ///< laminar | kOmegaSST | SSGLRR-omega (ssg_lrr_model.hpp)
   double turbulence_intensity = 0, viscosity_ratio = 0;
   /// turbulence.wall_treatment: cell_blended | standard | sublayer_corrected | automatic (sst_model.hpp)
-  std::string wall_treatment = "cell_blended";
+  std::string wall_treatment = "automatic";
   std::string initial_field;  ///< uniform | potential (potentialFoam-like, see IncompressibleFlow)
   std::vector<std::pair<std::string, PhysicalBc>> boundaries;
   // numerics

@@ -54,7 +54,7 @@ SstWallTreatment sst_wall_treatment_from_string(const std::string& s, bool* ok);
 
 struct SstSettings {
   double nu = 0;
-  SstWallTreatment wall = SstWallTreatment::cell_blended;
+  SstWallTreatment wall = SstWallTreatment::automatic;
   ConvectionScheme div_scheme = ConvectionScheme::upwind;
   GradientSettings grad;
   double alpha = 0.5;  ///< under-relaxation of k and omega
