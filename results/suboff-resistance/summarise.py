@@ -289,6 +289,8 @@ def validation():
     old_rows = {(k, r["level"], r["speed_mps"]): r for k in keys for r in old.get(k, [])}
     out = {"freerun": "cfd_validation_summary", "produced_by": "results/suboff-resistance/summarise.py",
            **{k: [] for k in keys}}
+    # the wall-resolved series as run with the cell_blended wall treatment, before the automatic default
+    out.update({k: v for k, v in old.items() if k.endswith("_cell_blended")})
     fresh = False
     for name in sorted(os.listdir(runs)):
         m = re.fullmatch(r"(suboff-scaled|spheroid)-(wallres-)?(coarse|medium|fine)-([0-9.]+)mps(-relax)?", name)

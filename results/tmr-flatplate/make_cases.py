@@ -128,7 +128,7 @@ def main():
         model = entry[4] if len(entry) > 4 else "kOmegaSST"
         path = os.path.join(run, name + ".json")
         c = case(grid, os.path.join(run, name), t, its, model)
-        if model != "kOmegaSST":
+        if model != "kOmegaSST" or name.startswith("family-"):
             c["output"]["vtk"] = True  # the u+ profile at x = 0.97 (uplus_profile.py)
         with open(path, "w") as f:
             json.dump(c, f, indent=1)

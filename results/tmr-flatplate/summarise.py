@@ -3,13 +3,20 @@
 (family) and x = 1.5 (y+ study), C_D, the average first-cell y+ on the plate, against the resource's
 tables (../shared/data/tmr-flatplate: cf_convergence_sstv.dat, cf_incomp_results_sstv.dat,
 effect_yplus.dat); the family's observed order and extrapolated value by freerun's GCI (Celik et
-al. 2008, `freerun cfd gci`). Usage: summarise.py RUN_DIR [FREERUN]"""
+al. 2008, `freerun cfd gci`); for the family runs that wrote fields.vtk, u+ against y+ at x = 0.97 against
+Spalding and the resource's SST profile (uplus_profile.py). Usage: summarise.py RUN_DIR [FREERUN];
+summarise.py --law-of-the-wall RUN_DIR adds only the profiles of RUN_DIR's family runs to the committed
+summary."""
+import contextlib
 import csv
 import glob
+import io
 import json
 import os
 import subprocess
 import sys
+
+import uplus_profile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TMR_FAMILY = {  # c_f at x = 0.97008 on each grid: CFL3D, FUN3D, FUN3D incompressible, SC/Tetra, GHOST
@@ -66,7 +73,30 @@ def gci(freerun, f, h):
     return out.stdout.strip() + out.stderr.strip()
 
 
+def law_of_the_wall(run_dir, name):
+    """uplus_profile.py's summary line (largest deviations for 30 < y+ < 300) of a run with fields.vtk."""
+    if not os.path.exists(os.path.join(run_dir, name, "fields.vtk")):
+        return None
+    out = io.StringIO()
+    argv, sys.argv = sys.argv, ["uplus_profile.py", os.path.join(run_dir, name), "sstv"]
+    with contextlib.redirect_stdout(out):
+        uplus_profile.main()
+    sys.argv = argv
+    return json.loads(out.getvalue().splitlines()[-1])
+
+
 def main():
+    if sys.argv[1] == "--law-of-the-wall":
+        path = os.path.join(HERE, "summary.json")
+        s = json.load(open(path))
+        for js in sorted(glob.glob(os.path.join(sys.argv[2], "family-*.json"))):
+            name = os.path.basename(js)[:-5]
+            law = law_of_the_wall(sys.argv[2], name)
+            if law and name in s["family"]:
+                s["family"][name]["law_of_the_wall"] = law
+                print(name, law)
+        json.dump(s, open(path, "w"), indent=1)
+        return
     run = sys.argv[1]
     freerun = sys.argv[2] if len(sys.argv) > 2 else os.path.join(os.path.dirname(os.path.dirname(HERE)), "build/app/freerun")
     s = {"freerun": "tmr_flatplate_summary", "source": "NASA TMR 2DZP flat plate (turbmodels.larc.nasa.gov/flatplate.html), "
@@ -85,6 +115,9 @@ def main():
         case = r.pop("case")
         s.setdefault("version", r["version"])
         s.setdefault("configuration", case)
+        law = law_of_the_wall(run, name) if kind == "family" else None
+        if law:
+            r["law_of_the_wall"] = law
         s[kind][name] = r
     # grid by grid against the resource, and the family's order
     for t in ["standard", "automatic", "cell_blended"]:

@@ -177,12 +177,6 @@ Plot3dGrid yplus_study_grid(double dy1, double r, double dx) {
   return g;
 }
 
-const PlateSolution& plate_yplus_grid_standard() {
-  static const PlateSolution s = solve_plate(tmr_flat_plate_mesh(yplus_study_grid(2e-6, 1.12157, 0.08), "y+ study grid"),
-                                             SstWallTreatment::standard);
-  return s;
-}
-
 const PlateSolution& plate_35x25(SstWallTreatment wall) {
   static std::map<SstWallTreatment, PlateSolution> s;
   if (!s.count(wall)) {
@@ -252,20 +246,19 @@ double tmr_sst_uplus(double yp) {
   return 0.0;
 }
 
-// u+ through the sublayer, buffer and log layer above the face nearest x = 0.97, on a grid
-// with the resource's wall-normal distribution (97 points, y+ 0.37). Against the resource's own
-// SST profile: within 2 % (measured +1.7 to +1.9 % for 30 < y+ < 300). Against Spalding's law
-// (kappa 0.41, B 5.0) the 2 % of issue 24 is met only up to y+ 47 (+1.6 to +3.4 % over 30 to
-// 280): the resource's SST itself lies +0.3 to +1.7 % above Spalding there, and this grid's
-// c_f(0.97) is 0.6 % below CFL3D's finest (x thinned eightfold); the test holds the Spalding
-// deviation to the measured 3.5 %. On the 69 x 49 grid the log layer is 3 to 4.5 % above
-// Spalding (c_f 1 % low, 10 cells stretched by 1.2 between y+ 30 and 300).
-TEST(FlatPlate, LawOfTheWallAtTheSkinFrictionStationAgainstTheResourcesSstAndSpalding) {
-  const auto& s = plate_yplus_grid_standard();
-  std::printf("y+ study grid (dy1 2e-6, 29 x 97), SST standard wall: %d iterations, c_f(0.97) = %.6f\n", s.iterations,
-              s.cf_at(0.97008));
+// u+ through the sublayer, buffer and log layer above the face nearest x = 0.97 on the resource's
+// 69 x 49 grid (wall cell centres below y+ 0.4, 10 cells between y+ 30 and 300), with the default
+// wall treatment, automatic. Issue 24 asks for u+ within 2 % of Spalding's law (kappa 0.41, B 5.0)
+// in the log layer; measured -0.8 to +1.6 % over 30 < y+ < 300 (the resource's SST itself lies
+// -0.4 to +1.8 % from Spalding there) and -0.5 to -0.1 % from the resource's SST profile. On the
+// 137 x 97 grid (results/tmr-flatplate, docs/validation/flat-plate.md) the same: +1.65 % and
+// 0.28 %. The standard treatment on 69 x 49 is 3 to 4.5 % above Spalding (its c_f 1 % low).
+TEST(FlatPlate, LawOfTheWallAtTheSkinFrictionStationAgainstSpaldingAndTheResourcesSst) {
+  const std::string f = grid_dir + "flatplate_clust2_3levelsdown_69x49.p2dfmt";
+  const auto s = solve_plate(tmr_flat_plate_mesh(read_plot3d(f, 2), f), SstWallTreatment::automatic);
+  std::printf("TMR 69x49, SST automatic wall: %d iterations, c_f(0.97) = %.6f\n", s.iterations, s.cf_at(0.97008));
   double worst_s = 0, worst_t = 0;
-  int n = 0;
+  int n = 0, sublayer = 0;
   for (const auto& [yp, up] : s.uplus_yplus) {
     const double ref = spalding_uplus(yp), tmr = tmr_sst_uplus(yp);
     if (yp < 5 || (yp > 30 && yp < 300))
@@ -276,13 +269,17 @@ TEST(FlatPlate, LawOfTheWallAtTheSkinFrictionStationAgainstTheResourcesSstAndSpa
       worst_s = std::max(worst_s, std::abs(up / ref - 1));
       worst_t = std::max(worst_t, std::abs(up / tmr - 1));
     }
-    if (yp < 1) EXPECT_NEAR(up, yp, 0.01 * yp);  // the sublayer, u+ = y+
+    if (yp < 1) {  // the sublayer, u+ = y+
+      ++sublayer;
+      EXPECT_NEAR(up, yp, 0.01 * yp);
+    }
   }
-  std::printf("log layer 30 < y+ < 300: %d cells, largest deviation: from the resource's SST %.2f %%, from Spalding %.2f %%\n",
-              n, 100 * worst_t, 100 * worst_s);
-  EXPECT_GE(n, 10);
-  EXPECT_LT(worst_t, 0.02);
-  EXPECT_LT(worst_s, 0.035);
+  std::printf("log layer 30 < y+ < 300: %d cells, largest deviation: from Spalding %.2f %%, from the resource's SST %.2f %%\n",
+              n, 100 * worst_s, 100 * worst_t);
+  EXPECT_GE(sublayer, 1);
+  EXPECT_GE(n, 8);
+  EXPECT_LT(worst_s, 0.02);
+  EXPECT_LT(worst_t, 0.01);
 }
 
 // The sublayer correction of `automatic` (sst_model.cpp) takes omega_vis = 6 nu / (beta1 d^2) at the
