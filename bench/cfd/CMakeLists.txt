@@ -15,3 +15,10 @@ set_target_properties(bench_cfd_pressure PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${C
 add_executable(bench_cfd_turbulence turbulence_model_bench.cpp)
 target_link_libraries(bench_cfd_turbulence PRIVATE freerun::cfd)
 set_target_properties(bench_cfd_turbulence PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+
+# bench_cfd_polymesh: cell-iterations per CPU second and memory per cell on a snappyHexMesh
+# polyMesh against the structured SUBOFF hull mesh, in one command (issue 23)
+add_executable(bench_cfd_polymesh polymesh_bench.cpp)
+target_link_libraries(bench_cfd_polymesh PRIVATE freerun::cfd)
+target_compile_definitions(bench_cfd_polymesh PRIVATE FREERUN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(bench_cfd_polymesh PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

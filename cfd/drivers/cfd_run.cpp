@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -282,6 +283,8 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
   sum.n_cells = mesh.n_cells;
   std::vector<double> force_history;
   const int last = o.max_iterations_override >= 0 ? o.max_iterations_override : c.iterations;
+  const std::clock_t cpu0 = std::clock();
+  const auto iterations_cpu = [&] { return double(std::clock() - cpu0) / CLOCKS_PER_SEC; };
   for (int it = start_it + 1; it <= last; ++it) {
     const IterationResiduals r = c.transient ? flow.pimple_step(st) : flow.simple_iteration(st);
     // divergence check
@@ -303,6 +306,7 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
         sum.status = RunStatus::diverged;
         sum.message = msg.str();
         sum.iterations = it;
+        sum.iterations_cpu_s = iterations_cpu();
         return sum;
       }
     }
@@ -360,6 +364,7 @@ RunSummary run_case(const CfdCase& c, const RunOptions& o) {
       break;
     }
   }
+  sum.iterations_cpu_s = iterations_cpu();
   write_checkpoint();
   res_csv.flush();
   frc_csv.flush();

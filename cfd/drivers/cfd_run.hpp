@@ -32,6 +32,10 @@ struct RunSummary {
   std::vector<PatchForces> forces;  ///< last iteration, body axes
   std::optional<Vec3> trip_wire_N;   ///< the trip wire's force, body axes, if the case has one
   double wall_time_s = 0;
+  /// Process CPU time of the iterations alone (the solver steps, the forces and the
+  /// histories of every iteration; not the mesh, the setup, the potential start or the
+  /// end-of-run output): the cost per cell-iteration of bench/cfd/polymesh_bench.cpp.
+  double iterations_cpu_s = 0;
   int n_cells = 0;
 };
 

@@ -56,6 +56,7 @@ FvMesh::FvMesh(const Mesh& m, FaceCorrections corrections)
 }
 
 void FvMesh::update_geometry() {
+  ++geometry_version_;
   const Mesh& m = *m_;
   lsq_inv_.assign(m.n_cells, Mat3::Zero());
   const int ni = m.n_internal_faces();
@@ -246,12 +247,51 @@ std::vector<Grad<T>> grad(const FvMesh& fm, const Field<T>& fld, const GradientS
   if (!lsq && (fm.corrections().skew || bnonorth)) {
     // face values moved to the face centres with the previous pass's gradient, until the
     // gradient changes by less than 1e-12 of its largest value (a linear field's gradient
-    // is then exact on planar faces: the error falls by a factor 5 to 10 per pass on
-    // tetrahedra and pyramids), at most 30 passes
+    // is then exact on planar faces), at most 30 passes. The passes solve
+    // g = g0 + (1/V) sum_f S_f (grad_f . r_f) for the fixed point: the terms in the cell's
+    // own gradient (its weight in grad_f' on the internal faces, the extrapolation along its
+    // zero-gradient boundary faces) are taken implicitly, g (I - M) = g0 + the neighbours'
+    // terms, with M the cell's 3x3 self-coupling (block Jacobi). The neighbours' terms alone
+    // fall by a factor 10 or more per pass, where the explicit self-terms of the layer
+    // cells that snappyHexMesh leaves (tetrahedra and pyramids where the layers end: up to
+    // 0.7 of the cell's own gradient per pass) stalled the plain passes at a change of 1e-5
+    // after 30. A cell whose I - M is near singular keeps its self-terms explicit; a
+    // vector's symmetry face (its projection does not act on the gradient from the right)
+    // stays explicit too.
     const std::vector<Grad<T>> g0 = g;
+    std::vector<Mat3> self_inv(m.n_cells);  // (I - M)^-1 (scalars: its transpose)
+    std::vector<char> implicit(m.n_cells, 0);
+#pragma omp parallel for schedule(static)
+    for (int c = 0; c < m.n_cells; ++c) {
+      Mat3 M = Mat3::Zero();
+      for (int k = m.cell_face_offsets[c]; k < m.cell_face_offsets[c + 1]; ++k) {
+        const int f = m.cell_faces[k];
+        if (f >= ni) {
+          const BcKind bc = fld.patch_bc[fm.face_patch()[f - ni]];
+          if (bnonorth && zero_normal_gradient(fld, bc, f - ni)) {
+            const Vec3 n = m.Sf[f] / m.magSf[f], d = m.Cf[f] - m.C[c];
+            M += Vec3(d - n * n.dot(d)) * m.Sf[f].transpose();
+          }
+        } else if (fm.corrections().skew) {
+          const bool own = m.owner[f] == c;
+          M += (own ? m.weight[f] : 1 - m.weight[f]) * fm.skew_vector()[f] *
+               (own ? Vec3(m.Sf[f]) : Vec3(-m.Sf[f])).transpose();
+        }
+      }
+      const Mat3 A = Mat3::Identity() - M / m.V[c];
+      // well conditioned: |det| of at least 0.01 of the product of its row norms
+      const double det = A.determinant();
+      const double scale = A.row(0).norm() * A.row(1).norm() * A.row(2).norm();
+      if (std::abs(det) > 1e-2 * scale) {
+        const Mat3 inv = A.inverse();
+        self_inv[c] = std::is_same_v<T, double> ? Mat3(inv.transpose()) : inv;
+        implicit[c] = 1;
+      }
+    }
     for (int pass = 0; pass < 30; ++pass) {
       std::vector<Grad<T>> gn(m.n_cells);
-#pragma omp parallel for schedule(static)
+      double change2 = 0, size2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : change2, size2)
       for (int c = 0; c < m.n_cells; ++c) {
         Grad<T> acc = GradOf<T>::zero();
         for (int k = m.cell_face_offsets[c]; k < m.cell_face_offsets[c + 1]; ++k) {
@@ -259,31 +299,33 @@ std::vector<Grad<T>> grad(const FvMesh& fm, const Field<T>& fld, const GradientS
           if (f >= ni) {
             // a zero normal gradient: the face value phi_P extrapolated along the face
             const BcKind bc = fld.patch_bc[fm.face_patch()[f - ni]];
-            if (bnonorth && (zero_normal_gradient(fld, bc, f - ni) || vector_symmetry<T>(bc))) {
+            if (!bnonorth) continue;
+            const bool sym = vector_symmetry<T>(bc);
+            if (sym || (!implicit[c] && zero_normal_gradient(fld, bc, f - ni))) {
               const Vec3 n = m.Sf[f] / m.magSf[f], d = m.Cf[f] - m.C[c];
               T dv = extrapolate(g[c], Vec3(d - n * n.dot(d)));
               if constexpr (!std::is_same_v<T, double>) {
-                if (bc == BcKind::symmetry) dv -= n * n.dot(dv);
+                if (sym) dv -= n * n.dot(dv);
               }
               acc += outer<T>(dv, Vec3(m.Sf[f]));
             }
             continue;
           }
           if (!fm.corrections().skew) continue;
+          const bool own = m.owner[f] == c;
           const double w = m.weight[f];
-          const Grad<T> gf = w * g[m.owner[f]] + (1 - w) * g[m.neighbour[f]];
+          const Grad<T> gf = implicit[c] ? Grad<T>((own ? 1 - w : w) * g[own ? m.neighbour[f] : m.owner[f]])
+                                      : Grad<T>(w * g[m.owner[f]] + (1 - w) * g[m.neighbour[f]]);
           const T dv = extrapolate(gf, fm.skew_vector()[f]);
-          acc += outer<T>(dv, m.owner[f] == c ? Vec3(m.Sf[f]) : Vec3(-m.Sf[f]));
+          acc += outer<T>(dv, own ? Vec3(m.Sf[f]) : Vec3(-m.Sf[f]));
         }
-        gn[c] = g0[c] + Grad<T>(acc / m.V[c]);
-      }
-      double change = 0, size = 0;
-      for (int c = 0; c < m.n_cells; ++c) {
-        change = std::max(change, double((gn[c] - g[c]).norm()));
-        size = std::max(size, double(gn[c].norm()));
+        const Grad<T> rhs = g0[c] + Grad<T>(acc / m.V[c]);
+        gn[c] = implicit[c] ? apply_lsq<T>(rhs, self_inv[c]) : rhs;
+        change2 = std::max(change2, double((gn[c] - g[c]).squaredNorm()));
+        size2 = std::max(size2, double(gn[c].squaredNorm()));
       }
       g = std::move(gn);
-      if (change <= 1e-12 * size) break;
+      if (std::sqrt(change2) <= 1e-12 * std::sqrt(size2)) break;
     }
   }
   if (s.limited) {
@@ -324,6 +366,30 @@ std::vector<Grad<T>> grad(const FvMesh& fm, const Field<T>& fld, const GradientS
   }
   return g;
 }
+
+template <class T>
+std::vector<Grad<T>> CachedGradient<T>::operator()(const FvMesh& fm, const Field<T>& f, const GradientSettings& s) {
+  const bool same = fm_ == &fm && geometry_ == fm.geometry_version() && s_.scheme == s.scheme &&
+                    s_.limited == s.limited && s_.limit_convection_only == s.limit_convection_only && c_ == f.c &&
+                    b_ == f.b && bc_ == f.patch_bc && enters_ == f.enters;
+  if (same) {
+    ++hits_;
+    return g_;
+  }
+  ++misses_;
+  g_ = grad(fm, f, s);
+  fm_ = &fm;
+  geometry_ = fm.geometry_version();
+  s_ = s;
+  c_ = f.c;
+  b_ = f.b;
+  bc_ = f.patch_bc;
+  enters_ = f.enters;
+  return g_;
+}
+
+template class CachedGradient<double>;
+template class CachedGradient<Vec3>;
 
 std::vector<double> div(const Mesh& m, const std::vector<double>& phi) {
   std::vector<double> d(m.n_cells, 0.0);

@@ -84,6 +84,9 @@ class FvMesh {
   /// |n . (x_f - x_P)| for boundary faces (index f - n_internal)
   const std::vector<double>& boundary_distance() const { return bdist_; }
   void update_geometry();
+  /// Counts the calls of update_geometry (the construction's is 1): derived data keyed on it
+  /// (fvc::CachedGradient) is stale once it changes.
+  long geometry_version() const { return geometry_version_; }
 
  private:
   const Mesh* m_;
@@ -93,6 +96,7 @@ class FvMesh {
   CsrPattern csr_;
   std::vector<Mat3> lsq_inv_;
   std::vector<double> bdist_;
+  long geometry_version_ = 0;
 };
 
 /// k = S - d |S|^2/(d.S), d = x_f - x_P, of boundary face f: the part of its area vector
@@ -143,6 +147,31 @@ namespace fvc {
 
 template <class T>
 std::vector<Grad<T>> grad(const FvMesh& fm, const Field<T>& f, const GradientSettings& s);
+/// fvc::grad that keeps its last result: a call on a field whose cell values, boundary
+/// values, boundary kinds and free-stream directions are those of the previous call (the
+/// same FvMesh, settings and geometry) returns the stored gradient instead of computing it
+/// again, the same numbers bit for bit. SIMPLE takes the pressure gradient of the same p
+/// twice per iteration (the momentum predictor's and the pressure corrector's first pass),
+/// and the velocity gradient of the same U (the turbulence model's, then the next momentum
+/// predictor's).
+template <class T>
+class CachedGradient {
+ public:
+  std::vector<Grad<T>> operator()(const FvMesh& fm, const Field<T>& f, const GradientSettings& s);
+  /// Calls answered from the stored gradient and calls computed, since construction.
+  long hits() const { return hits_; }
+  long misses() const { return misses_; }
+
+ private:
+  const FvMesh* fm_ = nullptr;
+  long geometry_ = -1;
+  GradientSettings s_;
+  std::vector<T> c_, b_;
+  std::vector<BcKind> bc_;
+  std::vector<char> enters_;
+  std::vector<Grad<T>> g_;
+  long hits_ = 0, misses_ = 0;
+};
 /// Integrated divergence of a face flux (per cell, not divided by V).
 std::vector<double> div(const Mesh& m, const std::vector<double>& phi);
 /// Linear interpolation of cell values to internal faces; boundary faces take b.

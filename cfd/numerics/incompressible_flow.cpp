@@ -132,7 +132,7 @@ void IncompressibleFlow::initialise(FlowState& s) {
 FvMatrix<Vec3> IncompressibleFlow::momentum_predictor(FlowState& s, double alpha_U, IterationResiduals& r) {
   const Mesh& m = fm_.mesh();
   update_velocity_boundaries(s);
-  const auto gradU = fvc::grad(fm_, s.U, s_.grad_U.for_diffusion());
+  const auto gradU = grad_U_(fm_, s.U, s_.grad_U.for_diffusion());
   std::vector<Mat3> gradU_limited;  // scope "convection": the convection's own, limited gradient
   if (s_.grad_U.separate_diffusion_gradient() && uses_gradient(s_.div_U)) gradU_limited = fvc::grad(fm_, s.U, s_.grad_U);
   const auto& gradU_conv = gradU_limited.empty() ? gradU : gradU_limited;
@@ -188,7 +188,7 @@ FvMatrix<Vec3> IncompressibleFlow::momentum_predictor(FlowState& s, double alpha
   UEqn.relax(m, alpha_U, s.U.c);
   // solve(UEqn == -grad(p))
   update_boundary(m, fm_.face_patch(), s.p, s.phi);
-  const auto gradp = fvc::grad(fm_, s.p, s_.grad_p);
+  const auto gradp = grad_p_(fm_, s.p, s_.grad_p);
   FvMatrix<Vec3> withP = UEqn;
   for (int c = 0; c < m.n_cells; ++c) withP.source[c] -= gradp[c] * m.V[c];
   // residual per component
@@ -287,7 +287,7 @@ void IncompressibleFlow::pressure_corrector(FlowState& s, const FvMatrix<Vec3>& 
   CsrMatrix A;
   for (int nc = 0; nc < n_nonorth; ++nc) {
     update_boundary(m, fm_.face_patch(), s.p, s.phi);
-    const auto gradp = fvc::grad(fm_, s.p, s_.grad_p);
+    const auto gradp = grad_p_(fm_, s.p, s_.grad_p);
     FvMatrix<double> pEqn = fvm::laplacian(fm_, rAUf, s.p, gradp, s_.nonorthogonal_correction);
     const auto divPhi = fvc::div(m, phiHbyA);
     for (int c = 0; c < m.n_cells; ++c) pEqn.source[c] += divPhi[c];
@@ -314,7 +314,7 @@ void IncompressibleFlow::pressure_corrector(FlowState& s, const FvMatrix<Vec3>& 
   // explicit pressure relaxation, then the velocity correction with the relaxed pressure
   for (int c = 0; c < m.n_cells; ++c) s.p.c[c] = p_prev[c] + alpha_p * (s.p.c[c] - p_prev[c]);
   update_boundary(m, fm_.face_patch(), s.p, s.phi);
-  const auto gradp = fvc::grad(fm_, s.p, s_.grad_p);
+  const auto gradp = grad_p_(fm_, s.p, s_.grad_p);
   for (int c = 0; c < m.n_cells; ++c) s.U.c[c] = HbyA.c[c] - rAU[c] * gradp[c];
   update_velocity_boundaries(s);
 }
@@ -386,7 +386,7 @@ IterationResiduals IncompressibleFlow::simple_iteration(FlowState& s) {
   move_frame(s);
   const FvMatrix<Vec3> UEqn = momentum_predictor(s, s_.alpha_U, r);
   pressure_corrector(s, UEqn, s_.alpha_p, r, true);
-  const auto gradU = fvc::grad(fm_, s.U, s_.grad_U.for_diffusion());
+  const auto gradU = grad_U_(fm_, s.U, s_.grad_U.for_diffusion());
   turb_.correct(s, gradU);
   r.turbulence = turb_.residuals();
   ++s.iteration;
@@ -407,7 +407,7 @@ IterationResiduals IncompressibleFlow::pimple_step(FlowState& s) {
     const FvMatrix<Vec3> UEqn = momentum_predictor(s, final ? 1.0 : s_.alpha_U, ro);
     for (int corr = 0; corr < s_.pressure_correctors; ++corr)
       pressure_corrector(s, UEqn, final ? 1.0 : s_.alpha_p, ro, corr == 0);
-    const auto gradU = fvc::grad(fm_, s.U, s_.grad_U.for_diffusion());
+    const auto gradU = grad_U_(fm_, s.U, s_.grad_U.for_diffusion());
     turb_.correct(s, gradU);
     if (outer == 0) {
       r = ro;

@@ -187,6 +187,9 @@ class IncompressibleFlow {
   std::vector<int> moving_walls_;
   FrameState frame_now_;
   std::vector<double> phi_frame_, phi_frame_old_, phi_frame_old_old_;  ///< empty without a frame
+  /// The gradients of p and U, each computed once per distinct field (CachedGradient).
+  fvc::CachedGradient<double> grad_p_;
+  fvc::CachedGradient<Vec3> grad_U_;
 };
 
 /// Face fluxes of the Laplacian term gamma grad(phi) . S for a solved field (internal

@@ -570,3 +570,89 @@ TEST(UnstructuredMms, NavierStokesOnTrianglesAndTetrahedraWithTheGaussPressureGr
     EXPECT_LE(op, c.max_p) << c.name;
   }
 }
+
+// The Gauss gradient with the face corrections is the fixed point of its passes: the Gauss
+// sum of the face values corrected with the returned gradient itself (phi_f' + grad_f' .
+// (x_f - x_f') on internal faces, phi_P + grad_P . d_t on zero-gradient boundary faces) gives
+// the returned gradient back, to 1e-10 of its largest value, for a field that is not linear
+// (so that the corrections do not vanish) on tetrahedra and split hexahedra with zero
+// gradient on two sides. The passes take each cell's own terms implicitly; explicit passes
+// stalled at a change of 1e-5 after their 30 on the layer cells of a snappyHexMesh mesh.
+TEST(UnstructuredMms, GaussGradientWithTheCorrectionsIsTheFixedPointOfItsPasses) {
+  const struct {
+    const char* name;
+    std::function<Mesh()> make;
+  } meshes[] = {
+      {"tetrahedra", [] { return gmsh_mesh(4, test::Cells::tet); }},
+      {"split hexahedra (2 x 2 x 2)", [] { return test::split_hex_box(4); }},
+  };
+  for (const auto& [name, make] : meshes) {
+    const Mesh m = make();
+    const int ni = m.n_internal_faces();
+    FvMesh fm(m, {true, true});
+    ScalarField phi("phi", m, 0.0);
+    for (std::size_t p = 0; p < m.patches.size(); ++p)
+      phi.patch_bc[p] = p < 2 ? BcKind::zero_gradient : BcKind::fixed_value;
+    const auto field = [](const Vec3& x) { return std::sin(3 * x.x()) * std::cos(2 * x.y()) + x.z() * x.z(); };
+    for (int c = 0; c < m.n_cells; ++c) phi.c[c] = field(m.C[c]);
+    for (int f = ni; f < m.n_faces(); ++f) phi.fixed[f - ni] = field(m.Cf[f]);
+    update_boundary(m, fm.face_patch(), phi, {});
+    const auto g = fvc::grad(fm, phi, GradientSettings{GradScheme::gauss_linear, false});
+    std::vector<Vec3> again(m.n_cells, Vec3::Zero());
+    for (int f = 0; f < m.n_faces(); ++f) {
+      const int P = m.owner[f];
+      double v;
+      if (f < ni) {
+        const int N = m.neighbour[f];
+        const double w = m.weight[f];
+        v = w * phi.c[P] + (1 - w) * phi.c[N] + (w * g[P] + (1 - w) * g[N]).dot(fm.skew_vector()[f]);
+        again[N] -= v * m.Sf[f];
+      } else {
+        const int k = f - ni;
+        v = phi.b[k];
+        if (phi.patch_bc[fm.face_patch()[k]] == BcKind::zero_gradient) {
+          const Vec3 n = m.Sf[f] / m.magSf[f], d = m.Cf[f] - m.C[P];
+          v += g[P].dot(d - n * n.dot(d));
+        }
+      }
+      again[P] += v * m.Sf[f];
+    }
+    double err = 0, size = 0;
+    for (int c = 0; c < m.n_cells; ++c) {
+      err = std::max(err, (again[c] / m.V[c] - g[c]).norm());
+      size = std::max(size, g[c].norm());
+    }
+    std::printf("%-30s Gauss gradient with the corrections: |G(grad) - grad| / max |grad| = %.2e\n", name, err / size);
+    EXPECT_LT(err, 1e-10 * size) << name;
+  }
+}
+
+// fvc::CachedGradient answers a call on an unchanged field from its store, the same numbers
+// as fvc::grad, and computes again when a cell value, a boundary value or the settings change.
+TEST(UnstructuredMms, CachedGradientIsTheGradientOfTheFieldItIsGiven) {
+  const Mesh m = test::split_hex_box(4);
+  FvMesh fm(m, {true, true});
+  VectorField u("U", m, Vec3::Zero());
+  for (int c = 0; c < m.n_cells; ++c) u.c[c] = Vec3(std::sin(m.C[c].x()), m.C[c].y() * m.C[c].z(), 1.0);
+  update_boundary(m, fm.face_patch(), u, {});
+  const GradientSettings gauss{GradScheme::gauss_linear, true}, lsq{GradScheme::least_squares, false};
+  fvc::CachedGradient<Vec3> cached;
+  const auto same = [&](const GradientSettings& s) {
+    const auto a = cached(fm, u, s), b = fvc::grad(fm, u, s);
+    for (int c = 0; c < m.n_cells; ++c)
+      if (a[c] != b[c]) return false;
+    return true;
+  };
+  EXPECT_TRUE(same(gauss));
+  EXPECT_TRUE(same(gauss));
+  EXPECT_EQ(cached.misses(), 1);
+  EXPECT_EQ(cached.hits(), 1);
+  EXPECT_TRUE(same(lsq));  // other settings
+  EXPECT_EQ(cached.misses(), 2);
+  u.c[7].x() += 0.5;  // a cell value
+  EXPECT_TRUE(same(lsq));
+  u.b[3].y() -= 0.25;  // a boundary value
+  EXPECT_TRUE(same(lsq));
+  EXPECT_EQ(cached.misses(), 4);
+  EXPECT_EQ(cached.hits(), 1);
+}
