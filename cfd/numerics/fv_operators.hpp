@@ -27,8 +27,9 @@
 //    centre with the interpolated cell gradient, phi_f = phi_f' + grad(phi)_f' . (x_f - x_f')
 //    (OpenFOAM's skewCorrected, Ferziger & Peric 2002 sec. 9.7), in the linear and TVD
 //    convection schemes and in the Gauss gradient's face values (repeated passes, the
-//    gradient of the previous pass corrects the next, until it no longer changes: exact
-//    for a linear field on planar faces; least squares is exact for it without passes); the implicit part of the face-normal gradient,
+//    gradient of the previous pass corrects the next, each cell's own terms implicit, until
+//    it no longer changes: exact for a linear field on planar faces; least squares is exact
+//    for it without passes); the implicit part of the face-normal gradient,
 //    D (phi_N - phi_P), the gradient at the midpoint x_m of P and N, is moved to the face
 //    centre with D (grad_N - grad_P) . (x_f - x_m);
 //  - boundary_nonorthogonal: on a boundary face with a fixed value the diffusive flux
