@@ -329,37 +329,43 @@ std::vector<Grad<T>> grad(const FvMesh& fm, const Field<T>& fld, const GradientS
     }
   }
   if (s.limited) {
+    // per cell: every component's bounds over the face neighbours in one sweep of the faces,
+    // then every component's limiter in a second (the arithmetic of one component at a time)
     constexpr int nc = n_components<T>();
 #pragma omp parallel for schedule(static)
     for (int c = 0; c < m.n_cells; ++c) {
+      double pc[nc], mx[nc], mn[nc], lim[nc];
+      Vec3 gi[nc];
       for (int i = 0; i < nc; ++i) {
-        const double pc = component(fld.c[c], i);
-        double mx = pc, mn = pc;
-        for (int k = m.cell_face_offsets[c]; k < m.cell_face_offsets[c + 1]; ++k) {
-          const int f = m.cell_faces[k];
-          const double v = f < ni ? component(fld.c[m.owner[f] == c ? m.neighbour[f] : m.owner[f]], i)
-                                  : component(fld.b[f - ni], i);
-          mx = std::max(mx, v);
-          mn = std::min(mn, v);
-        }
-        Vec3 gi;
+        pc[i] = mx[i] = mn[i] = component(fld.c[c], i);
+        lim[i] = 1.0;
         if constexpr (std::is_same_v<T, double>) {
-          gi = g[c];
+          gi[i] = g[c];
         } else {
-          gi = g[c].row(i).transpose();
+          gi[i] = g[c].row(i).transpose();
         }
-        double lim = 1.0;
-        for (int k = m.cell_face_offsets[c]; k < m.cell_face_offsets[c + 1]; ++k) {
-          const int f = m.cell_faces[k];
-          const double dlt = gi.dot(m.Cf[f] - m.C[c]);
-          if (dlt > 1e-300) lim = std::min(lim, (mx - pc) / dlt);
-          else if (dlt < -1e-300) lim = std::min(lim, (mn - pc) / dlt);
+      }
+      for (int k = m.cell_face_offsets[c]; k < m.cell_face_offsets[c + 1]; ++k) {
+        const int f = m.cell_faces[k];
+        const T& v = f < ni ? fld.c[m.owner[f] == c ? m.neighbour[f] : m.owner[f]] : fld.b[f - ni];
+        for (int i = 0; i < nc; ++i) {
+          mx[i] = std::max(mx[i], component(v, i));
+          mn[i] = std::min(mn[i], component(v, i));
         }
-        lim = std::max(lim, 0.0);
+      }
+      for (int k = m.cell_face_offsets[c]; k < m.cell_face_offsets[c + 1]; ++k) {
+        const Vec3 d = m.Cf[m.cell_faces[k]] - m.C[c];
+        for (int i = 0; i < nc; ++i) {
+          const double dlt = gi[i].dot(d);
+          if (dlt > 1e-300) lim[i] = std::min(lim[i], (mx[i] - pc[i]) / dlt);
+          else if (dlt < -1e-300) lim[i] = std::min(lim[i], (mn[i] - pc[i]) / dlt);
+        }
+      }
+      for (int i = 0; i < nc; ++i) {
         if constexpr (std::is_same_v<T, double>) {
-          g[c] *= lim;
+          g[c] *= std::max(lim[i], 0.0);
         } else {
-          g[c].row(i) *= lim;
+          g[c].row(i) *= std::max(lim[i], 0.0);
         }
       }
     }
