@@ -252,10 +252,11 @@ std::vector<Grad<T>> grad(const FvMesh& fm, const Field<T>& fld, const GradientS
     // own gradient (its weight in grad_f' on the internal faces, the extrapolation along its
     // zero-gradient boundary faces) are taken implicitly, g (I - M) = g0 + the neighbours'
     // terms, with M the cell's 3x3 self-coupling (block Jacobi). The neighbours' terms alone
-    // fall by a factor 10 or more per pass, where the explicit self-terms of the layer
-    // cells that snappyHexMesh leaves (tetrahedra and pyramids where the layers end: up to
-    // 0.7 of the cell's own gradient per pass) stalled the plain passes at a change of 1e-5
-    // after 30. A cell whose I - M is near singular keeps its self-terms explicit; a
+    // fall by a factor 10 or more per pass (12 to 13 passes on the coarse appended SUBOFF
+    // polyMesh); with the self-terms explicit, the layer cells that snappyHexMesh leaves
+    // (tetrahedra and pyramids where the layers end: up to 0.7 of the cell's own gradient
+    // per pass) hold the change at 1e-5 after 30 passes. A cell whose I - M is near
+    // singular keeps its self-terms explicit; a
     // vector's symmetry face (its projection does not act on the gradient from the right)
     // stays explicit too.
     const std::vector<Grad<T>> g0 = g;

@@ -576,8 +576,8 @@ TEST(UnstructuredMms, NavierStokesOnTrianglesAndTetrahedraWithTheGaussPressureGr
 // (x_f - x_f') on internal faces, phi_P + grad_P . d_t on zero-gradient boundary faces) gives
 // the returned gradient back, to 1e-10 of its largest value, for a field that is not linear
 // (so that the corrections do not vanish) on tetrahedra and split hexahedra with zero
-// gradient on two sides. The passes take each cell's own terms implicitly; explicit passes
-// stalled at a change of 1e-5 after their 30 on the layer cells of a snappyHexMesh mesh.
+// gradient on two sides. The passes take each cell's own terms implicitly (with them
+// explicit, the layer cells of a snappyHexMesh mesh hold the change at 1e-5 after 30 passes).
 TEST(UnstructuredMms, GaussGradientWithTheCorrectionsIsTheFixedPointOfItsPasses) {
   const struct {
     const char* name;
