@@ -27,8 +27,9 @@
 //    centre with the interpolated cell gradient, phi_f = phi_f' + grad(phi)_f' . (x_f - x_f')
 //    (OpenFOAM's skewCorrected, Ferziger & Peric 2002 sec. 9.7), in the linear and TVD
 //    convection schemes and in the Gauss gradient's face values (repeated passes, the
-//    gradient of the previous pass corrects the next, until it no longer changes: exact
-//    for a linear field on planar faces; least squares is exact for it without passes); the implicit part of the face-normal gradient,
+//    gradient of the previous pass corrects the next, each cell's own terms implicit, until
+//    it no longer changes: exact for a linear field on planar faces; least squares is exact
+//    for it without passes); the implicit part of the face-normal gradient,
 //    D (phi_N - phi_P), the gradient at the midpoint x_m of P and N, is moved to the face
 //    centre with D (grad_N - grad_P) . (x_f - x_m);
 //  - boundary_nonorthogonal: on a boundary face with a fixed value the diffusive flux
@@ -84,6 +85,9 @@ class FvMesh {
   /// |n . (x_f - x_P)| for boundary faces (index f - n_internal)
   const std::vector<double>& boundary_distance() const { return bdist_; }
   void update_geometry();
+  /// Counts the calls of update_geometry (the construction's is 1): derived data keyed on it
+  /// (fvc::CachedGradient) is stale once it changes.
+  long geometry_version() const { return geometry_version_; }
 
  private:
   const Mesh* m_;
@@ -93,6 +97,7 @@ class FvMesh {
   CsrPattern csr_;
   std::vector<Mat3> lsq_inv_;
   std::vector<double> bdist_;
+  long geometry_version_ = 0;
 };
 
 /// k = S - d |S|^2/(d.S), d = x_f - x_P, of boundary face f: the part of its area vector
@@ -143,6 +148,31 @@ namespace fvc {
 
 template <class T>
 std::vector<Grad<T>> grad(const FvMesh& fm, const Field<T>& f, const GradientSettings& s);
+/// fvc::grad that keeps its last result: a call on a field whose cell values, boundary
+/// values, boundary kinds and free-stream directions are those of the previous call (the
+/// same FvMesh, settings and geometry) returns the stored gradient instead of computing it
+/// again, the same numbers bit for bit. SIMPLE takes the pressure gradient of the same p
+/// twice per iteration (the momentum predictor's and the pressure corrector's first pass),
+/// and the velocity gradient of the same U (the turbulence model's, then the next momentum
+/// predictor's).
+template <class T>
+class CachedGradient {
+ public:
+  std::vector<Grad<T>> operator()(const FvMesh& fm, const Field<T>& f, const GradientSettings& s);
+  /// Calls answered from the stored gradient and calls computed, since construction.
+  long hits() const { return hits_; }
+  long misses() const { return misses_; }
+
+ private:
+  const FvMesh* fm_ = nullptr;
+  long geometry_ = -1;
+  GradientSettings s_;
+  std::vector<T> c_, b_;
+  std::vector<BcKind> bc_;
+  std::vector<char> enters_;
+  std::vector<Grad<T>> g_;
+  long hits_ = 0, misses_ = 0;
+};
 /// Integrated divergence of a face flux (per cell, not divided by V).
 std::vector<double> div(const Mesh& m, const std::vector<double>& phi);
 /// Linear interpolation of cell values to internal faces; boundary faces take b.
