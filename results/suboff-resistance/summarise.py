@@ -268,6 +268,7 @@ def current_series(old_rows, prefix="current"):
         "gci": gcis,
         # the same rows by name (<level>-<T>C-<speed>kn), for pointers that do not move as runs are added
         "by_case": {"%s-%dC-%gkn" % (r["level"], r["water_temperature_C"], r["speed_kn"]): r for r in rows},
+        "gci_by_case": {"%dC-%gkn" % (g["water_temperature_C"], g["speed_kn"]): g for g in gcis},
     }
 
 
