@@ -73,12 +73,13 @@ def gci(freerun, f, h):
     return out.stdout.strip() + out.stderr.strip()
 
 
-def law_of_the_wall(run_dir, name):
-    """uplus_profile.py's summary line (largest deviations for 30 < y+ < 300) of a run with fields.vtk."""
+def law_of_the_wall(run_dir, name, tag="sstv"):
+    """uplus_profile.py's summary line (largest deviations for 30 < y+ < 300) of a run with fields.vtk,
+    against the resource's profile `tag` (sstv: SST, rsme: SSG/LRR-omega); None without fields.vtk."""
     if not os.path.exists(os.path.join(run_dir, name, "fields.vtk")):
         return None
     out = io.StringIO()
-    argv, sys.argv = sys.argv, ["uplus_profile.py", os.path.join(run_dir, name), "sstv"]
+    argv, sys.argv = sys.argv, ["uplus_profile.py", os.path.join(run_dir, name), tag]
     with contextlib.redirect_stdout(out):
         uplus_profile.main()
     sys.argv = argv

@@ -5,9 +5,7 @@ rsm_yplus): c_f at x = 0.97008 on the resource's family against its SSG/LRR-RSM-
 gci`, the u+ profile at x = 0.97 against Spalding and the resource's profile (uplus_profile.py; runs
 with fields.vtk), and the y+ study's c_f at x = 1.5 against the resource's SSG/LRR-w2012 row
 (effect_yplus.dat, CFL3D). Usage: summarise_ssglrr.py RUN_DIR [FREERUN]"""
-import contextlib
 import glob
-import io
 import json
 import os
 import sys
@@ -15,7 +13,6 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import summarise  # noqa: E402
-import uplus_profile  # noqa: E402
 
 TMR_FAMILY = {  # SSG/LRR-RSM-w2012, c_f at x = 0.97008: CFL3D, TAU
     "545x385": [0.002689866, 0.00269044001], "273x193": [0.002684443, 0.00268344385],
@@ -47,12 +44,9 @@ def main():
             r["percent_from_tmr"] = {k: round(100 * (r["cf"] / v - 1), 3) for k, v in r["tmr"].items()}
             r["percent_from_tmr_finest"] = {k: round(100 * (r["cf"] / v - 1), 3)
                                             for k, v in zip(["CFL3D", "TAU"], TMR_FAMILY["545x385"])}
-            if os.path.exists(os.path.join(run, name, "fields.vtk")):
-                out = io.StringIO()
-                sys.argv = ["uplus_profile.py", os.path.join(run, name), "rsme"]
-                with contextlib.redirect_stdout(out):
-                    uplus_profile.main()
-                r["law_of_the_wall"] = json.loads(out.getvalue().splitlines()[-1])
+            law = summarise.law_of_the_wall(run, name, "rsme")
+            if law:
+                r["law_of_the_wall"] = law
         else:
             dy1 = float(name[:-len("-standard")].split("-", 3)[3])  # rsm-yplus-TAG-DY1-standard
             for d, yp, cf in TMR_YPLUS:
