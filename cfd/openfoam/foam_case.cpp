@@ -82,6 +82,10 @@ nlohmann::json FoamNumerics::to_json() const {
           {"pimple_relaxation_U", pimple_relaxation_U},
           {"pimple_relaxation_p", pimple_relaxation_p},
           {"pimple_relaxation_turbulence", pimple_relaxation_turbulence},
+          {"simple_consistent", simple_consistent},
+          {"simple_relaxation_U", simple_relaxation_U},
+          {"simple_relaxation_p", simple_relaxation_p},
+          {"simple_relaxation_turbulence", simple_relaxation_turbulence},
           {"nonorthogonal_correctors", nonorthogonal_correctors},
           {"turbulence_intensity", turbulence_intensity},
           {"viscosity_ratio", viscosity_ratio},
@@ -128,6 +132,13 @@ FoamNumerics read_foam_numerics(const std::string& file) {
   fraction("pimple_relaxation_U", n.pimple_relaxation_U);
   fraction("pimple_relaxation_p", n.pimple_relaxation_p);
   fraction("pimple_relaxation_turbulence", n.pimple_relaxation_turbulence);
+  if (const auto b = r.optional_boolean("simple_consistent")) n.simple_consistent = *b;
+  fraction("simple_relaxation_U", n.simple_relaxation_U);
+  fraction("simple_relaxation_p", n.simple_relaxation_p);
+  fraction("simple_relaxation_turbulence", n.simple_relaxation_turbulence);
+  // SIMPLE without the consistent correction and without pressure relaxation diverges
+  r.require(n.simple_consistent || n.simple_relaxation_p < 1, "simple_relaxation_p",
+            "a pressure relaxation below 1 with \"simple_consistent\": false", format_number(n.simple_relaxation_p));
   integer("nonorthogonal_correctors", n.nonorthogonal_correctors, 0);
   positive("turbulence_intensity", n.turbulence_intensity);
   positive("viscosity_ratio", n.viscosity_ratio);
@@ -362,10 +373,14 @@ std::string write_foam_case(const FoamCase& c, const std::string& polymesh_dir, 
              ";\n        \"(U|k|omega)Final\" 1;\n    }\n}\n";
     } else {
       s += "SIMPLE\n{\n    nNonOrthogonalCorrectors " + std::to_string(n.nonorthogonal_correctors) +
-           ";\n    consistent      yes;\n    residualControl\n    {\n        p               " + num(n.residual_p) +
+           ";\n    consistent      " + (n.simple_consistent ? "yes" : "no") +
+           ";\n    residualControl\n    {\n        p               " + num(n.residual_p) +
            ";\n        " + c.velocity_field() + "    " + num(n.residual_U) + ";\n        \"(k|omega)\"     " +
-           num(n.residual_turbulence) + ";\n    }\n}\n\n"
-           "relaxationFactors\n{\n    equations\n    {\n        " + c.velocity_field() + "    0.9;\n        \"(k|omega)\"     0.7;\n    }\n}\n";
+           num(n.residual_turbulence) + ";\n    }\n}\n\nrelaxationFactors\n{\n";
+      if (n.simple_relaxation_p < 1)
+        s += "    fields\n    {\n        p               " + num(n.simple_relaxation_p) + ";\n    }\n";
+      s += "    equations\n    {\n        " + c.velocity_field() + "    " + num(n.simple_relaxation_U) +
+           ";\n        \"(k|omega)\"     " + num(n.simple_relaxation_turbulence) + ";\n    }\n}\n";
     }
     put(dir / "system" / "fvSolution", s, all);
   }

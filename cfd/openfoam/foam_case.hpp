@@ -54,6 +54,10 @@ struct FoamNumerics {
   /// PIMPLE under-relaxation of the outer correctors but the last (which is never relaxed);
   /// 1: none
   double pimple_relaxation_U = 1.0, pimple_relaxation_p = 1.0, pimple_relaxation_turbulence = 1.0;
+  /// simpleFoam: SIMPLEC (consistent yes, the default) or SIMPLE, and its relaxation
+  /// factors; a pressure factor of 1 leaves the pressure field unrelaxed (SIMPLEC's setting)
+  bool simple_consistent = true;
+  double simple_relaxation_U = 0.9, simple_relaxation_p = 1.0, simple_relaxation_turbulence = 0.7;
   int nonorthogonal_correctors = 1;
   double turbulence_intensity = 0.001; ///< inflow I: k = 1.5 (I U)^2
   double viscosity_ratio = 1.0;        ///< inflow nu_t / nu: omega = k / (ratio nu)

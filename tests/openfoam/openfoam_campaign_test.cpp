@@ -160,6 +160,47 @@ TEST(OpenFoamCampaign, PmmWithAPrecursorAndRelaxedPimple) {
   }
 }
 
+// The steady solver's algorithm and relaxation are settings: SIMPLEC with the momentum and
+// turbulence factors 0.9 / 0.7 by default; SIMPLE with relaxed pressure when asked (the appended
+// SUBOFF's snappy mesh diverges in SIMPLEC at 0.9 / 0.7). SIMPLE without a pressure factor is bad
+// input naming the file and key.
+TEST(OpenFoamCampaign, SteadySimpleAlgorithmAndRelaxationFromTheSettings) {
+  ScopedEnv no_foam("WM_PROJECT_DIR", "/nonexistent-openfoam");
+  const fs::path dir = scratch();
+  auto o = options(programme(dir, tow), dir / "out");
+  o.write_only = true;
+  std::ostringstream log;
+  const auto d = run_captive_campaign(o, log);
+  ASSERT_EQ(d.cases.size(), 1u);
+  const std::string fv0 = read_all(fs::path(d.cases[0]) / "system" / "fvSolution");
+  EXPECT_NE(fv0.find("consistent      yes;"), std::string::npos) << fv0;
+  EXPECT_NE(fv0.find("U    0.9;"), std::string::npos) << fv0;
+  EXPECT_NE(fv0.find("\"(k|omega)\"     0.7;"), std::string::npos) << fv0;
+  EXPECT_EQ(fv0.find("fields"), std::string::npos) << fv0;
+
+  const fs::path settings = dir / "settings.json";
+  write_file(settings, R"({"freerun": "openfoam_settings", "simple_consistent": false, "simple_relaxation_U": 0.7,
+                           "simple_relaxation_p": 0.3, "simple_relaxation_turbulence": 0.5})");
+  o.out = (dir / "out-simple").string();
+  const auto s = run_captive_campaign(o, log, read_foam_numerics(settings.string()));
+  ASSERT_EQ(s.cases.size(), 1u);
+  const std::string fv = read_all(fs::path(s.cases[0]) / "system" / "fvSolution");
+  EXPECT_NE(fv.find("consistent      no;"), std::string::npos) << fv;
+  EXPECT_NE(fv.find("fields\n    {\n        p               0.3;"), std::string::npos) << fv;
+  EXPECT_NE(fv.find("U    0.7;"), std::string::npos) << fv;
+  EXPECT_NE(fv.find("\"(k|omega)\"     0.5;"), std::string::npos) << fv;
+
+  write_file(settings, R"({"freerun": "openfoam_settings", "simple_consistent": false})");
+  try {
+    read_foam_numerics(settings.string());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("settings.json"), std::string::npos) << m;
+    EXPECT_NE(m.find("simple_relaxation_p"), std::string::npos) << m;
+  }
+}
+
 TEST(OpenFoamCampaign, MissingOpenFoamIsReportedBeforeAnythingIsWritten) {
   ScopedEnv no_foam("WM_PROJECT_DIR", "/nonexistent-openfoam");
   const fs::path dir = scratch();
