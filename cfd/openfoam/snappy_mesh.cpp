@@ -422,12 +422,15 @@ void mesh_with_snappy(const SnappyMeshSpec& s, int level_shift, const std::strin
   const fs::path dir(case_dir);
   std::string all;
   write_snappy_files(s, level_shift, suboff_deflections(s), case_dir, all);
-  // the dictionaries blockMesh, snappyHexMesh and checkMesh read besides the mesh's own
+  // the dictionaries blockMesh, snappyHexMesh and checkMesh read besides the mesh's own; 17
+  // digits write every point as the double it is, so that snappyHexMesh reads blockMesh's
+  // mesh as the OpenFOAM backend's cases (binary) do and builds the same mesh from the spec
+  // (at 12 digits the points differ by up to 37 mm in the coarse appended SUBOFF's tail cap)
   put(dir / "system" / "controlDict",
       header("controlDict") +
           "application     snappyHexMesh;\nstartFrom       startTime;\nstartTime       0;\nstopAt          endTime;\n"
           "endTime         0;\ndeltaT          1;\nwriteControl    timeStep;\nwriteInterval   1;\nwriteFormat     ascii;\n"
-          "writePrecision  12;\nwriteCompression off;\ntimeFormat      general;\nrunTimeModifiable false;\n",
+          "writePrecision  17;\nwriteCompression off;\ntimeFormat      general;\nrunTimeModifiable false;\n",
       all);
   put(dir / "system" / "fvSchemes",
       header("fvSchemes") +
