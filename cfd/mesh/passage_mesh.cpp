@@ -1,8 +1,10 @@
 #include "cfd/mesh/passage_mesh.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <vector>
 
 namespace freerun::cfd {
 
@@ -31,21 +33,51 @@ std::string passage_geo(const PropellerDefinition& p, const PassageMeshSpec& s) 
     << "SetFactory(\"OpenCASCADE\");\n"
     << "General.AbortOnError = 1;\n"
     << "Mesh.MshFileVersion = 4.1;\n";
-  // the blade: a loft through the generator's closed section rings
+  // the blade: a loft through the generator's section rings, each ring a wire of two
+  // splines, the back (leading to trailing edge) and the face (trailing edge, across a
+  // blunt trailing edge's thickness, back to the leading edge), so that the loft's two faces
+  // meet along the edges. One closed spline per ring carries the trailing edge inside the
+  // curve and gmsh does not finish the loft's surface mesh; the blunt trailing edge as a
+  // face of its own (a line per ring) meshes, but its tetrahedra at the tip reach 88 deg of
+  // non-orthogonality (at most 77 deg as part of the face). The tip and root rings lie on
+  // cylinders, so their caps are filling surfaces, and the blade solid is sewn from the
+  // loft's faces and the caps (ThruSections' own caps are planar: it leaves them out, and
+  // the solid open at the tip).
   const auto rings = blade_rings(p, s.rings, 0);
+  const int n = std::max(s.rings.chordwise, 4);  // ring: LE, back, TE at n (and n + 1 when blunt), face
   std::string wires;
+  std::vector<std::vector<int>> ring_curves;
   int pt = 1, cu = 1;
   for (std::size_t j = 0; j < rings.size(); ++j) {
-    const int first = pt;
+    const int first = pt, m = static_cast<int>(rings[j].size());
     for (const auto& v : rings[j]) g << "Point(" << pt++ << ") = {" << v.x() << ", " << v.y() << ", " << v.z() << "};\n";
+    std::vector<int> curves;
     g << "Spline(" << cu << ") = {";
-    for (int q = first; q < pt; ++q) g << q << ", ";
+    for (int q = 0; q <= n; ++q) g << (q ? ", " : "") << first + q;
+    g << "};\n";
+    curves.push_back(cu++);
+    g << "Spline(" << cu << ") = {";
+    for (int q = n; q < m; ++q) g << first + q << ", ";
     g << first << "};\n";
-    g << "Wire(" << cu << ") = {" << cu << "};\n";
-    wires += (j ? ", " : "") + std::to_string(cu);
-    ++cu;
+    curves.push_back(cu++);
+    g << "Wire(" << j + 1 << ") = {";
+    for (std::size_t q = 0; q < curves.size(); ++q) g << (q ? ", " : "") << curves[q];
+    g << "};\n";
+    wires += (j ? ", " : "") + std::to_string(j + 1);
+    ring_curves.push_back(curves);
   }
-  g << "ThruSections(1) = {" << wires << "};\n";
+  auto loop = [](const std::vector<int>& c) {
+    std::string l;
+    for (std::size_t q = 0; q < c.size(); ++q) l += (q ? ", " : "") + std::to_string(c[q]);
+    return l;
+  };
+  g << "ThruSections(1) = {" << wires << "};\n"
+    << "loft[] = Boundary{ Volume{1}; };\n"
+    << "ctip = newll;\nCurve Loop(ctip) = {" << loop(ring_curves.back()) << "};\nstip = news;\nSurface(stip) = {ctip};\n"
+    << "croot = newll;\nCurve Loop(croot) = {" << loop(ring_curves.front()) << "};\nsroot = news;\nSurface(sroot) = {croot};\n"
+    << "Delete { Volume{1}; }\n"
+    << "sblade = newsl;\nSurface Loop(sblade) = {loft[], stip, sroot} Using Sewing;\nVolume(1) = {sblade};\n"
+    << "Delete { Surface{loft[], stip, sroot}; }\n";
   // the sector: the meridian rectangle at theta = +a/2 (y > 0), turned by a about +x (which
   // decreases theta, measured from +z toward +y) to theta = -a/2
   const double ca = std::cos(a / 2), sa = std::sin(a / 2);

@@ -6,8 +6,9 @@
 // generator line (+z), between the hub radius and an outer cylinder, from an inlet plane
 // upstream to an outlet plane downstream. The hub is taken as a shaft of the hub radius
 // through the whole passage (the propeller case's end caps are not modelled), the blade is
-// lofted through the generator's section rings (blade_rings, propeller_geometry.hpp) and
-// cut out of the sector. The two sides carry gmsh's periodic constraint (side_b is side_a
+// lofted through the generator's section rings (blade_rings, propeller_geometry.hpp; each
+// ring two splines, back and face, the tip and root capped by filling surfaces and the
+// solid sewn) and cut out of the sector. The two sides carry gmsh's periodic constraint (side_b is side_a
 // turned by 2 pi / Z about +x, right-hand rule), so their faces match one for one, as
 // pair_cyclic_patches needs. Physical names: inlet, outlet, outer, hub, blade, side_a,
 // side_b (volume: fluid).

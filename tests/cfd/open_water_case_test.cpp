@@ -12,6 +12,8 @@
 #include "cfd/drivers/cfd_case.hpp"
 #include "case_error.hpp"
 #include "cfd/drivers/cfd_run.hpp"
+#include "cfd/drivers/open_water.hpp"
+#include "cfd/mesh/propeller_geometry.hpp"
 
 using namespace freerun;
 using namespace freerun::cfd;
@@ -116,5 +118,35 @@ TEST(OpenWaterCase, GmshPeriodicSidesPairAndTheCaseRuns) {
   const RunSummary s = run_case(c, o);
   EXPECT_NE(s.status, RunStatus::diverged) << s.message;
   EXPECT_EQ(s.iterations, 20);
+  fs::remove_all(dir);
+}
+
+// P4119's one-blade passage at the coarse level (cfd/mesh/passage_mesh.hpp): gmsh meshes the
+// lofted blade cut out of the sector (each ring two splines, the tip and root capped by
+// filling surfaces; a single closed spline per ring never finished the surface mesh), the
+// mesh passes the solver's quality checks (non-orthogonality at most 85 deg) with every
+// patch present, and the periodic sides pair face for face.
+TEST(OpenWaterCase, P4119PassageMeshesAndPassesTheQualityChecks) {
+  if (std::system("gmsh --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no gmsh on PATH";
+  const fs::path dir = temp_dir("open-water-passage-test");
+  const auto p = read_propeller_definition(std::string(FREERUN_SOURCE_DIR) + "/cases/propellers/p4119.json");
+  PassageMeshSpec spec;
+  const std::string msh = mesh_passage(p, spec, (dir / "mesh").string());
+  std::ifstream gin(dir / "mesh" / "passage.geo");
+  const std::string geo((std::istreambuf_iterator<char>(gin)), std::istreambuf_iterator<char>());
+  EXPECT_NE(geo.find("Surface Loop(sblade) = {loft[], stip, sroot} Using Sewing;"), std::string::npos);
+  nlohmann::json j = passage_case(dir);
+  j["mesh"]["path"] = msh;
+  j["boundaries"]["hub"] = {{"type", "no_slip_wall"}};
+  std::ofstream(dir / "case.json") << j.dump(2);
+  const CfdCase c = read_cfd_case((dir / "case.json").string());
+  const Mesh m = load_case_mesh(c);
+  check_case_against_mesh(c, m);
+  for (const char* patch : {"inlet", "outlet", "outer", "hub", "blade", "side_a", "side_b"})
+    EXPECT_GT(m.patches[m.find_patch(patch)].size, 10) << patch;
+  int coupled = 0;
+  for (int k = 0; k < m.n_faces() - m.n_internal_faces(); ++k) coupled += m.cyclic.coupled(k) ? 1 : 0;
+  EXPECT_EQ(coupled, m.patches[m.find_patch("side_a")].size + m.patches[m.find_patch("side_b")].size);
+  EXPECT_GT(m.n_cells, 5000);
   fs::remove_all(dir);
 }
