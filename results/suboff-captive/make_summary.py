@@ -82,17 +82,17 @@ DERIV_NOTE = ("Linear derivatives in prime form on L_BP: Yv, Nv from `freerun id
 
 UNCERTAINTY = {
     "iterative": "per run: iterative_band = range of each channel over the last 100 iterations (the stopping window); "
-                 "X' < 0.2 %, N' 0.13-0.26 %, Y' 0.3-1.7 % in the sweep, arm Y' 2-3 %; PMM last two cycles repeat to 0.04 %; "
-                 "a ten times tighter stopping criterion at 6 deg (iterative_check) moves X', Y', N' by 0.04 % at most",
+                 "X' 0.04-0.35 %, N' 0.14-0.34 %, Y' 0.3-1.6 % in the sweep, arm Y' 1.9-2.9 %; PMM last two cycles repeat to "
+                 "0.04 %; a ten times tighter stopping criterion at 6 deg (iterative_check) moves X', Y', N' by 0.02 % at most",
     "grid": "grid_three_level (22,344 / 64,000 / 180,348 cells, ratio sqrt 2) at beta = 6 and 12 deg: at 12 deg monotone, "
-            "GCI_medium X' 6.2 %, Y' 27 %, N' 8.5 %; at 6 deg X' GCI_medium 1.0 %, Y' oscillatory and N' divergent (no GCI "
-            "claimed; fine - medium Y' +2.7 %, N' -4.1 %). Arm: fine - medium at r' = 0.2 Y' +27 %, N' +15 % "
+            "GCI_medium X' 1.8 %, Y' 26 %, N' 9.9 %; at 6 deg X' and Y' oscillatory and N' divergent (no GCI claimed; "
+            "fine - medium X' -1.2 %, Y' +0.2 %, N' -3.7 %). Arm: fine - medium at r' = 0.2 Y' +12 %, N' +11 % "
             "(grid_two_level_arm). PMM: medium only",
     "scheme": "gradient limiter on/off changes Y by 14-22 %, N by 1-3 %, X by 0-3 % (beta 2 deg at 6.5 kn, 6 deg at 3.046 m/s)",
-    "fit": "Yv: -11 % / +20 % for fit ranges beta <= 2 / <= 6 deg, and -0.0007 with Yvabsv over the whole sweep; "
-           "Nv 3-5 %; Yr, Nr: +41 % / -10 % with the |r| terms; Yr from the PMM yaw harmonic route about 0",
+    "fit": "Yv: -11 % / +19 % for fit ranges beta <= 2 / <= 6 deg, and -0.0011 with Yvabsv over the whole sweep; "
+           "Nv 3-5 %; Yr, Nr: +49 % / -9 % with the |r| terms; Yr from the PMM yaw harmonic route about 0",
     "overall_medium_level": "not a formal interval: X' a few %, N' and Nv 5-10 %, Y' 20-30 %, Yv about +-30 %, Yr poorly "
-                            "determined (about 0 to +0.0004), Nr about 20-30 %, acceleration derivatives: one run each, "
+                            "determined (about 0 to +0.0007), Nr about 10-20 %, acceleration derivatives: one run each, "
                             "no grid study, time-step difference T/48 to T/96 1-6 %",
 }
 
@@ -199,12 +199,9 @@ def pmm_list(folder, wall_of):
 
 
 APPENDED = {
-    "sail": ("the hull with its fairwater (sail), no stern appendages", "settings/cfd-captive-sail.json"),
-    "planes": ("the hull with its four stern appendages (cruciform, baseline position, no ring wing), no sail",
-               "settings/cfd-captive-planes.json"),
     "planes-wf": ("the hull with its four stern appendages as 'planes', the planes sampling their inflow "
                   "'wall_following' (one chord ahead at each strip's own wall distance; with 'ahead', the sampling of "
-                  "'planes', the inner two of each plane's four strips sampled inside the afterbody: cfd/README.md "
+                  "the earlier configuration, the inner two of each plane's four strips sampled inside the afterbody: cfd/README.md "
                   "'Inflow sampling')", "settings/cfd-captive-planes-wf.json"),
     "sail-wf": ("the hull with its fairwater as 'sail', the sail sampling its inflow 'wall_following' (its "
                 "'ahead' point lies on the forebody, farther from the wall than the strips)",
@@ -258,6 +255,20 @@ def appended_grid(cfg, bare_coarse, bare_medium, bare_fine):
     return out
 
 
+def arm_note(arm):
+    """What the rotating-arm records of an appended configuration allow for Y'r, N'r."""
+    have = sorted(r["r_prime_LOA"] for r in arm)
+    small = [r for r in have if r <= 0.2 + 1e-9]
+    if len(small) >= 2:
+        return ""
+    if small:
+        return (" A linear arm fit from one record (r' = %g): the other small-r' run did not converge "
+                "(README.md)." % small[0])
+    return (" No linear arm fit: the runs at r' = 0.1 and 0.2 did not converge (a limit cycle of Z and M; "
+            "README.md), so Y'r and N'r are not obtained; the record at r' = %s enters the full arm fit only."
+            % ", ".join("%g" % r for r in have))
+
+
 def appended(cfg, conv, walls, bare_rows, bare_derivs, bare_dt48):
     """The summary entry of an appended configuration from records/<cfg>/{medium,arm,pmm} and fit/<cfg>/."""
     what, settings = APPENDED[cfg]
@@ -307,11 +318,8 @@ def appended(cfg, conv, walls, bare_rows, bare_derivs, bare_dt48):
         "freerun_version": med[0]["version"],
         "cells": med[0]["cells"],
         "derivatives": derivs,
-        "derivatives_note": DERIV_NOTE.replace("fit/identify", "fit/%s/identify" % cfg) + (
-            " The PMM runs of the appended configurations ran at 48 time steps per period (settings pmm block), the bare "
-            "hull's at 96: change_from_bare compares their acceleration derivatives with the bare hull's 48-step "
-            "values (bare.pmm_time_step_check). A linear arm fit from one record (r' = 0.2) where the "
-            "r' = 0.1 run did not converge (sweep_runs, README.md)."),
+        "derivatives_note": DERIV_NOTE.replace("fit/identify", "fit/%s/identify" % cfg) + arm_note(arm) + (
+            " No PMM runs, so no acceleration derivatives." if not pmm else ""),
         "fits": fits,
         "not_obtained": [k for k in ("Yv", "Nv", "Yr", "Nr", "Yvdot", "Nvdot", "Yrdot", "Nrdot") if k not in derivs],
         "change_from_bare": inc,
@@ -485,7 +493,7 @@ def main():
     s = {
         "freerun": "suboff_captive_summary",
         "note": ("Blind CFD captive predictions for DARPA SUBOFF at 6.5 kn (3.344 m/s), freerun's native URANS engine "
-                 "(k-omega SST, steady SIMPLE in the moving frame), no propeller. Prime form on L_BP = 4.261 m "
+                 "(k-omega SST with the automatic wall treatment, steady SIMPLE in the moving frame), no propeller. Prime form on L_BP = 4.261 m "
                  "(forces / (0.5 rho U^2 L^2), moments / (0.5 rho U^2 L^3)), body axes about 2.013 m aft of the nose. "
                  "Not tuned to any published coefficient. Built by make_summary.py from records/."),
         "reference": {"L_BP_m": L_BP, "speed_mps": med[0]["U"], "density_kgpm3": med[0]["rho"],
@@ -517,7 +525,7 @@ def main():
             "grid_three_level": gci,
         },
     }
-    for cfg in ("sail", "planes", "planes-wf", "sail-wf"):
+    for cfg in ("planes-wf", "sail-wf"):
         e = appended(cfg, conv, walls, med, derivs,
                      {k: v["48_steps_per_period"] for k, v in pmm_dt.items() if isinstance(v, dict)})
         if e is not None and os.path.isdir(os.path.join(HERE, "records", cfg, "fine")):

@@ -24,9 +24,13 @@ if ls $RR/arm/arm_*.json >/dev/null 2>&1; then
   RA="Yvdot Kvdot Nvdot Yrdot Krdot Nrdot Yv Kv Nv"
   # arm, linear: r' = 0.1 and 0.2, no quadratic terms
   # the small-r' records that exist (the sail configuration has no record at r' = 0.1: README.md)
+  # (the stern-plane configuration has none with the automatic wall: README.md)
   ARMLIN=$(ls $RR/arm/arm_r0.1_b0.json $RR/arm/arm_r0.2_b0.json 2>/dev/null || true)
-  $FR identify $ARMLIN --vehicle $V -o $FD/identify-arm-linear.json \
-      --report $FD/identify-arm-linear.md --drop-term $NOT $RA Yrabsr Nrabsr Xrr Zrr Mrr
+  rm -f $FD/identify-arm-linear.*
+  if [ -n "$ARMLIN" ]; then
+    $FR identify $ARMLIN --vehicle $V -o $FD/identify-arm-linear.json \
+        --report $FD/identify-arm-linear.md --drop-term $NOT $RA Yrabsr Nrabsr Xrr Zrr Mrr
+  fi
   $FR identify $RR/arm/arm_*.json --vehicle $V -o $FD/identify-arm-full.json --report $FD/identify-arm-full.md \
       --drop-term $NOT $RA || true
 fi
