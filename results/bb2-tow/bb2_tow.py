@@ -33,6 +33,11 @@ def write_cases():
             c["mesh"]["level"] = level
             c["turbulence"]["wall_treatment"] = t
             c["simple"].update({"iterations": 5000, "force_tolerance": 0.0005, "force_window": 200})
+            if level == "fine":
+                # the fine level's residuals fall below 1e-6 at 289 iterations while its drag still
+                # changes by 0.06 % per 40: there only the drag criterion ends the run
+                c["simple"]["residual_tolerance"] = 0.0
+                c["note"] += "; residual_tolerance 0 on this level: its residuals fall below 1e-6 before the drag settles"
             c["output"].update({"directory": "../runs/" + name, "checkpoint_interval": 1000})
             with open(os.path.join(HERE, "cases", name + ".json"), "w") as f:
                 json.dump(c, f, indent=2)
