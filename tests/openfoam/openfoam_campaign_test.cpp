@@ -16,6 +16,18 @@ using namespace testing;
 
 const char* tow = R"([{"type": "straight_tow", "name": "tow", "speed_mps": 1.0, "duration_s": 1.0}])";
 
+/// The message of the InputError that reading the settings file throws ("" and a failure
+/// when it reads).
+std::string settings_error(const fs::path& settings) {
+  try {
+    read_foam_numerics(settings.string());
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no error for " << settings;
+  return "";
+}
+
 std::string read_all(const fs::path& p) {
   std::ifstream in(p);
   std::stringstream s;
@@ -149,15 +161,10 @@ TEST(OpenFoamCampaign, PmmWithAPrecursorAndRelaxedPimple) {
   EXPECT_EQ(load_json_file((c / "case.json").string())["precursor"]["iterations"], 150);
 
   write_file(settings, R"({"freerun": "openfoam_settings", "pimple_relaxation_p": 1.5})");
-  try {
-    read_foam_numerics(settings.string());
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("settings.json"), std::string::npos) << m;
-    EXPECT_NE(m.find("pimple_relaxation_p"), std::string::npos) << m;
-    EXPECT_NE(m.find("1.5"), std::string::npos) << m;
-  }
+  const std::string m = settings_error(settings);
+  EXPECT_NE(m.find("settings.json"), std::string::npos) << m;
+  EXPECT_NE(m.find("pimple_relaxation_p"), std::string::npos) << m;
+  EXPECT_NE(m.find("1.5"), std::string::npos) << m;
 }
 
 // The steady solver's algorithm and relaxation are settings: SIMPLEC with the momentum and
@@ -191,14 +198,9 @@ TEST(OpenFoamCampaign, SteadySimpleAlgorithmAndRelaxationFromTheSettings) {
   EXPECT_NE(fv.find("\"(k|omega)\"     0.5;"), std::string::npos) << fv;
 
   write_file(settings, R"({"freerun": "openfoam_settings", "simple_consistent": false})");
-  try {
-    read_foam_numerics(settings.string());
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("settings.json"), std::string::npos) << m;
-    EXPECT_NE(m.find("simple_relaxation_p"), std::string::npos) << m;
-  }
+  const std::string m = settings_error(settings);
+  EXPECT_NE(m.find("settings.json"), std::string::npos) << m;
+  EXPECT_NE(m.find("simple_relaxation_p"), std::string::npos) << m;
 }
 
 TEST(OpenFoamCampaign, MissingOpenFoamIsReportedBeforeAnythingIsWritten) {
