@@ -68,7 +68,7 @@ def summary(freerun):
         if all((lev, t) in by and by[(lev, t)]["resistance_N"] is not None for lev in LEVELS):
             lv = ("fine", "medium", "coarse")
             out["gci"][t] = {part: {"f": [by[(l, t)][part] for l in lv],
-                                    **summarise.gci([by[(l, t)]["cells"] for l in lv], [by[(l, t)][part] for l in lv])}
+                                    **summarise.gci([by[(l, t)]["cells"] for l in lv], [by[(l, t)][part] for l in lv], dim=3)}
                              for part in ("resistance_N", "pressure_N", "viscous_N")}
     for level in LEVELS:
         a, b = by.get((level, "automatic")), by.get((level, "cell_blended"))

@@ -200,8 +200,8 @@ def pmm_list(folder, wall_of):
 
 APPENDED = {
     "planes-wf": ("the hull with its four stern appendages as 'planes', the planes sampling their inflow "
-                  "'wall_following' (one chord ahead at each strip's own wall distance; with 'ahead', the sampling of "
-                  "the earlier configuration, the inner two of each plane's four strips sampled inside the afterbody: cfd/README.md "
+                  "'wall_following' (one chord ahead at each strip's own wall distance; with 'ahead', the sampling "
+                  "along the body axis, the inner two of each plane's four strips sampled inside the afterbody: cfd/README.md "
                   "'Inflow sampling')", "settings/cfd-captive-planes-wf.json"),
     "sail-wf": ("the hull with its fairwater as 'sail', the sail sampling its inflow 'wall_following' (its "
                 "'ahead' point lies on the forebody, farther from the wall than the strips)",
@@ -255,18 +255,31 @@ def appended_grid(cfg, bare_coarse, bare_medium, bare_fine):
     return out
 
 
-def arm_note(arm):
-    """What the rotating-arm records of an appended configuration allow for Y'r, N'r."""
+def appended_note(cfg, arm, pmm):
+    """DERIV_NOTE for an appended configuration: its fit files, and what its arm and PMM
+    records allow."""
     have = sorted(r["r_prime_LOA"] for r in arm)
     small = [r for r in have if r <= 0.2 + 1e-9]
+    note = ("Linear derivatives in prime form on L_BP: Yv, Nv from `freerun identify` on the static-drift records "
+            "with beta <= 4 deg and no v|v| term (fit/%s/identify-drift-linear.json)" % cfg)
     if len(small) >= 2:
-        return ""
-    if small:
-        return (" A linear arm fit from one record (r' = %g): the other small-r' run did not converge "
-                "(README.md)." % small[0])
-    return (" No linear arm fit: the runs at r' = 0.1 and 0.2 did not converge (a limit cycle of Z and M; "
-            "README.md), so Y'r and N'r are not obtained; the record at r' = %s enters the full arm fit only."
-            % ", ".join("%g" % r for r in have))
+        note += ", Yr, Nr likewise from the rotating-arm records at r' = 0.1, 0.2 (fit/%s/identify-arm-linear.json)" % cfg
+    elif small:
+        note += (", Yr, Nr from the one rotating-arm record at r' = %g (fit/%s/identify-arm-linear.json; the other "
+                 "small-r' run did not settle, README.md)" % (small[0], cfg))
+    elif have:
+        note += ("; no Yr, Nr: no rotating-arm record at r' <= 0.2 settled (README.md), the records at r' = %s "
+                 "enter fit/%s/identify-arm-full.json only" % (", ".join("%g" % r for r in have), cfg))
+    else:
+        note += "; no rotating-arm record"
+    if pmm:
+        note += ", acceleration derivatives from the fit of every record including the PMM runs (fit/%s/identify-pmm.json)" % cfg
+    else:
+        note += "; no PMM runs, so no acceleration derivatives"
+    return note + (". Each is converted from the vehicle's L_OA = 4.356 m prime system by (L_OA/L_BP)^k, k the term's "
+                   "power of L; `fits` holds the full sets, including the nonlinear fits over the whole sweep "
+                   "(drift-full). Standard errors from identify reflect the lack of fit only (steady records repeat "
+                   "one value per run).")
 
 
 def appended(cfg, conv, walls, bare_rows, bare_derivs, bare_dt48):
@@ -318,8 +331,7 @@ def appended(cfg, conv, walls, bare_rows, bare_derivs, bare_dt48):
         "freerun_version": med[0]["version"],
         "cells": med[0]["cells"],
         "derivatives": derivs,
-        "derivatives_note": DERIV_NOTE.replace("fit/identify", "fit/%s/identify" % cfg) + arm_note(arm) + (
-            " No PMM runs, so no acceleration derivatives." if not pmm else ""),
+        "derivatives_note": appended_note(cfg, arm, pmm),
         "fits": fits,
         "not_obtained": [k for k in ("Yv", "Nv", "Yr", "Nr", "Yvdot", "Nvdot", "Yrdot", "Nrdot") if k not in derivs],
         "change_from_bare": inc,

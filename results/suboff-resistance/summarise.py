@@ -74,8 +74,10 @@ def read_run(d, digits=3):
     }
 
 
-def gci(cells, f):
-    out = subprocess.run([FR, "cfd", "gci", "--cells", "--dim", "2", "--h", *map(str, cells), "--f", *map(str, f)],
+def gci(cells, f, dim=2):
+    """`freerun cfd gci` on cell counts: dim 2 for the wedge meshes here (refined in x and r), 3 for
+    a full revolution refined in every direction."""
+    out = subprocess.run([FR, "cfd", "gci", "--cells", "--dim", str(dim), "--h", *map(str, cells), "--f", *map(str, f)],
                          capture_output=True, text=True)
     if out.returncode != 0:
         return {"error": (out.stdout + out.stderr).strip()}

@@ -1,7 +1,7 @@
 #!/bin/bash
 # The freerun identify fits of results/suboff-captive (run from this folder: bash fit/run_fits.sh [freerun] [CONFIG]).
-# CONFIG empty: the bare hull (records/medium, records/arm, records/pmm -> fit/); sail or planes: the appended
-# configuration (records/CONFIG/{medium,arm,pmm} -> fit/CONFIG/).
+# CONFIG empty: the bare hull (records/medium, records/arm, records/pmm -> fit/); sail-wf or planes-wf: the
+# appended configuration (records/CONFIG/{medium,arm,pmm} -> fit/CONFIG/).
 # Prime form on the vehicle's L = L_OA = 4.356 m; make_summary.py converts to L_BP = 4.261 m.
 set -e
 FR=${1:-freerun}
