@@ -44,12 +44,12 @@ std::string passage_geo(const PropellerDefinition& p, const PassageMeshSpec& s) 
   // loft's faces and the caps (ThruSections' own caps are planar: it leaves them out, and
   // the solid open at the tip).
   const auto rings = blade_rings(p, s.rings, 0);
-  const int n = std::max(s.rings.chordwise, 4);  // ring: LE, back, TE at n (and n + 1 when blunt), face
   std::string wires;
   std::vector<std::vector<int>> ring_curves;
   int pt = 1, cu = 1;
   for (std::size_t j = 0; j < rings.size(); ++j) {
-    const int first = pt, m = static_cast<int>(rings[j].size());
+    // ring (ring_points): LE at 0, the back, the TE at n (and n + 1 when blunt: 2n + 1 points), the face
+    const int first = pt, m = static_cast<int>(rings[j].size()), n = m / 2;
     for (const auto& v : rings[j]) g << "Point(" << pt++ << ") = {" << v.x() << ", " << v.y() << ", " << v.z() << "};\n";
     std::vector<int> curves;
     g << "Spline(" << cu << ") = {";

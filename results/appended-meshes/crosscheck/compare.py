@@ -20,7 +20,9 @@ import sys
 
 WINDOW = 200
 CH = ("X", "Y", "Z", "K", "M", "N")
-BODY = (-1.0, 1.0, -1.0)  # body axes from mesh axes, per component
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "openfoam-appended"))
+import window_means  # noqa: E402  (the OpenFOAM case's forces in body axes)
 
 
 def last_window(rows):
@@ -40,33 +42,16 @@ def native(run_dir):
     return {"iterations": len(rows), "window": last_window(rows)}
 
 
-def foam_table(path):
-    """force.dat / moment.dat: iteration, (total), (pressure), (viscous) vectors."""
-    out = []
-    for line in open(path):
-        if line.startswith("#") or not line.strip():
-            continue
-        nums = [float(x) for x in re.findall(r"[-+0-9.eE]+", line)]
-        out.append(nums)
-    return out
-
-
 def openfoam(case_dir):
-    pp = os.path.join(case_dir, "postProcessing")
-    f = foam_table(os.path.join(pp, "forces", "0", "force.dat"))
-    m = foam_table(os.path.join(pp, "forces", "0", "moment.dat"))
-    rows = [[BODY[i] * fr[1 + i] for i in range(3)] + [BODY[i] * mr[1 + i] for i in range(3)] for fr, mr in zip(f, m)]
-    res = {"iterations": len(rows), "window": last_window(rows)}
-    tail = f[-WINDOW:]
-    res["drag_pressure_N"] = round(sum(r[4] for r in tail) / len(tail), 3)
-    res["drag_viscous_N"] = round(sum(r[7] for r in tail) / len(tail), 3)
-    parts = {}
-    for d in sorted(glob.glob(os.path.join(pp, "forces_*"))):
-        t = foam_table(os.path.join(d, "0", "force.dat"))[-WINDOW:]
-        parts[os.path.basename(d)[len("forces_"):]] = {
-            "drag_N": round(sum(r[1] for r in t) / len(t), 3),
-            "Y_N": round(sum(r[2] for r in t) / len(t), 3)}
-    res["parts"] = parts
+    """The case's forces over its last WINDOW iterations (window_means.window: body axes, per part)."""
+    last = window_means.window(case_dir, 0)["last_iteration"]
+    w = window_means.window(case_dir, last - WINDOW)
+    t = w.pop("total")
+    w.pop("last_iteration")
+    res = {"iterations": int(last),
+           "window": {c: {"mean": round(t[c][0], 4), "band": round(t[c][2] - t[c][1], 4)} for c in CH},
+           "drag_pressure_N": round(t["pressure_drag"][0], 3), "drag_viscous_N": round(t["viscous_drag"][0], 3),
+           "parts": {p: {"drag_N": round(q["drag"][0], 3), "Y_N": round(q["Y"][0], 3)} for p, q in sorted(w.items())}}
     log = open(os.path.join(case_dir, "log.simpleFoam")).read()
     cpu = re.findall(r"ExecutionTime = ([0-9.]+) s", log)
     if cpu:
